@@ -1,0 +1,39 @@
+# Thin wrapper around CMake presets. `make demo` and `make test` are the quick start.
+PRESET ?= ci
+BUILD := build/$(PRESET)
+JOBS ?= $(shell nproc)
+
+.PHONY: all deps configure build demo test fuzz bench clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps
+
+configure: deps
+	@cmake --preset $(PRESET) >/dev/null
+
+build: configure
+	@cmake --build --preset $(PRESET) -j $(JOBS)
+
+demo: build
+	@bash scripts/demo $(BUILD)
+
+test: build
+	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# Coverage-guided fuzzing with libFuzzer (clang-14); FUZZ_SECONDS per run.
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz -j $(JOBS) --target fuzz_lang
+	@mkdir -p fuzz-corpus
+	@build/fuzz/tests/fuzz/fuzz_lang -max_total_time=$(FUZZ_SECONDS) -max_len=4096 \
+	    -timeout=10 -rss_limit_mb=2048 fuzz-corpus tests/fuzz/corpus
+
+bench: PRESET = release
+bench: build
+	@bash bench/run-all build/release
+
+clean:
+	rm -rf build

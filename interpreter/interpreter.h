@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scene/scene.h"
+#include "support/diagnostics.h"
+#include "support/source.h"
+
+namespace snell::interp {
+
+/// Limits on evaluation. The language is Turing-complete (#while, recursive #macro), so every
+/// run is bounded; hitting a limit is an error that names the limit and the option raising it.
+struct Budget {
+    std::uint64_t steps = 200'000'000;        ///< --max-steps: evaluated nodes
+    int macroDepth = 1000;                    ///< --max-depth: nested macro calls
+    int includeDepth = 10;                    ///< POV-Ray's limit for nested #include
+    std::uint64_t objects = 20'000'000;       ///< --max-objects: objects created
+    std::uint64_t memoryBytes = 8ull << 30;   ///< --max-memory: estimated bytes of values
+};
+
+struct Options {
+    /// Extra include directories (-L DIR, +LDIR), searched after the scene's own folder and
+    /// before snell's stdlib.
+    std::vector<std::string> libraryPaths;
+    /// snell's own stdlib/ folder (searched last).
+    std::string stdlibPath;
+    /// --declare NAME=VALUE / Declare=NAME=VALUE, evaluated as expressions before the scene.
+    std::vector<std::pair<std::string, std::string>> declares;
+    double clock = 0.0;
+    Budget budget;
+    /// Where #debug text goes (null: discarded). #warning/#error go to the diagnostics.
+    std::ostream* debugOut = nullptr;
+};
+
+/// Evaluates the file into a scene. Errors and warnings go to `diags`; returns nullopt if any
+/// error was reported. `sources` grows with every included file.
+std::optional<scene::Scene> Evaluate(support::SourceManager& sources, support::FileId file,
+                                     support::Diagnostics& diags, const Options& options);
+
+}  // namespace snell::interp

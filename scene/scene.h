@@ -1,0 +1,241 @@
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "scene/transform.h"
+#include "support/source.h"
+
+/// The evaluated scene: plain data, no behaviour beyond small helpers. The interpreter writes
+/// it, the renderer, the dumper and the POV-Ray exporter read it. Every node keeps the source
+/// range of the statement that made it, so later stages can report errors at the right place.
+namespace snell::scene {
+
+/// A POV-Ray colour: linear rgb plus filter (tinted transparency) and transmit (untinted).
+struct Colour {
+    glm::dvec3 rgb{0.0};
+    double filter = 0.0;
+    double transmit = 0.0;
+
+    std::string ToString() const;
+    bool operator==(const Colour&) const = default;
+};
+
+// ---------------------------------------------------------------------------------- textures
+
+enum class PigmentKind { Solid, Checker, ImageMap };
+
+/// `image_map { png "file" map_type N interpolate N once }`.
+struct ImageMap {
+    std::string format;        ///< "png", "exr", "jpeg", "tiff", "ppm", "tga", "gif", "sys"
+    std::string path;          ///< as written in the scene
+    std::string resolvedPath;  ///< found through the library path; empty if not found
+    int mapType = 0;           ///< 0 planar, 1 spherical, 2 cylindrical, 5 torus
+    int interpolate = 0;       ///< 0 none, 2 bilinear, 4 normalized distance
+    bool once = false;
+    double filterAll = 0.0;
+    double transmitAll = 0.0;
+    support::SourceRange range;
+};
+
+struct Pigment {
+    PigmentKind kind = PigmentKind::Solid;
+    Colour colour;                         ///< Solid
+    std::array<Colour, 2> checker{};       ///< Checker: the two colours
+    std::shared_ptr<const ImageMap> image;  ///< ImageMap
+    Transform textureFromPigment;          ///< the pigment's own modifiers
+    support::SourceRange range;
+};
+
+/// `reflection { Cmin, Cmax fresnel falloff exponent metallic }` after POV-Ray's rules.
+struct Reflection {
+    glm::dvec3 min{0.0};
+    glm::dvec3 max{0.0};
+    bool fresnel = false;
+    double falloff = 1.0;
+    double exponent = 1.0;
+    double metallic = 0.0;
+};
+
+/// How the Fresnel term is computed. Exact is POV-Ray's; the others are teaching extensions.
+enum class FresnelMode { Exact, Schlick, Polarized };
+
+struct Finish {
+    glm::dvec3 ambient{0.1};
+    glm::dvec3 emission{0.0};
+    double diffuse = 0.6;
+    double brilliance = 1.0;
+    double phong = 0.0;
+    double phongSize = 40.0;
+    double specular = 0.0;
+    double roughness = 0.05;
+    double metallic = 0.0;  ///< highlight tint by the pigment (finish-level `metallic`)
+    Reflection reflection;
+    bool conserveEnergy = false;
+    FresnelMode fresnelMode = FresnelMode::Exact;
+    support::SourceRange range;
+};
+
+/// Whether the texture has a normal{} block (parsed, reported as unsupported for rendering).
+struct Texture {
+    Pigment pigment;
+    Finish finish;
+    bool hasNormal = false;
+    Transform objectFromTexture;  ///< the texture's own modifiers
+    support::SourceRange range;
+};
+
+struct Interior {
+    double ior = 1.0;
+    double dispersion = 1.0;
+    double fadeDistance = 0.0;
+    double fadePower = 0.0;
+    support::SourceRange range;
+};
+
+// ---------------------------------------------------------------------------------- shapes
+
+struct Sphere {
+    glm::dvec3 center{0.0};
+    double radius = 1.0;
+};
+/// `plane { normal, distance }`: points with dot(p, normal) = distance; inside is below.
+struct Plane {
+    glm::dvec3 normal{0, 1, 0};
+    double distance = 0.0;
+};
+struct Box {
+    glm::dvec3 corner1{-1.0};
+    glm::dvec3 corner2{1.0};
+};
+struct Cylinder {
+    glm::dvec3 base{0.0};
+    glm::dvec3 cap{0, 1, 0};
+    double radius = 1.0;
+    bool open = false;
+};
+struct Cone {
+    glm::dvec3 base{0.0};
+    double baseRadius = 1.0;
+    glm::dvec3 cap{0, 1, 0};
+    double capRadius = 0.0;
+    bool open = false;
+};
+struct Disc {
+    glm::dvec3 center{0.0};
+    glm::dvec3 normal{0, 1, 0};
+    double radius = 1.0;
+    double holeRadius = 0.0;
+};
+/// In the xz plane around the y axis, as POV-Ray.
+struct Torus {
+    double major = 1.0;
+    double minor = 0.25;
+    bool sturm = false;
+};
+
+enum class CsgOp { Union, Merge, Intersection, Difference };
+
+struct Object;
+
+struct Csg {
+    CsgOp op = CsgOp::Union;
+    std::vector<Object> children;
+};
+
+enum class ShapeKind { Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Csg };
+
+/// One node of the object tree: a primitive or a CSG of children.
+struct Object {
+    std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Csg> shape;
+    /// Maps this object's own coordinates to its parent's (the world for top-level objects).
+    Transform parentFromObject;
+    /// Null: inherit from the enclosing CSG, or POV-Ray's default texture at the top.
+    std::shared_ptr<const Texture> texture;
+    /// Where the texture sits in this object's coordinates. A texture given after a transform
+    /// is not moved by it, one given before is; the interpreter folds that into this transform.
+    Transform objectFromTexture;
+    /// Null: inherit from the enclosing CSG, or the default interior (ior 1).
+    std::shared_ptr<const Interior> interior;
+    bool inverse = false;
+    bool noShadow = false;
+    bool hollow = false;
+    support::SourceRange range;
+
+    ShapeKind Kind() const { return static_cast<ShapeKind>(shape.index()); }
+    const Csg* AsCsg() const { return std::get_if<Csg>(&shape); }
+};
+
+// ---------------------------------------------------------------------------------- the rest
+
+/// The camera after POV-Ray's rules were applied (look_at, angle, sky folded in): a ray through
+/// image point (u, v) in [0,1]^2, u right and v down, has direction
+///   direction + (u - 0.5) * right + (0.5 - v) * up
+/// from `location`. The interpreter computes these; the renderer only uses them.
+struct Camera {
+    glm::dvec3 location{0.0};
+    glm::dvec3 direction{0, 0, 1};
+    glm::dvec3 right{1.33, 0, 0};
+    glm::dvec3 up{0, 1, 0};
+    support::SourceRange range;
+};
+
+struct Light {
+    glm::dvec3 position{0.0};
+    glm::dvec3 colour{1.0};
+    bool shadowless = false;
+    support::SourceRange range;
+};
+
+/// How spawned rays avoid re-hitting the surface they left. Robust is snell's default; the
+/// other two reproduce naive ray tracers on purpose (teaching: self-shadowing acne).
+enum class RayOffsetMode { Robust, Fixed };
+
+/// Texture filtering over the ray footprint (`--texture-filter`, global_settings extension).
+enum class TextureFilter { Default, None, Distance, Differentials };
+
+struct GlobalSettings {
+    int maxTraceLevel = 5;
+    double adcBailout = 1.0 / 255.0;
+    double assumedGamma = 1.0;
+    bool assumedGammaSet = false;
+    glm::dvec3 ambientLight{1.0};
+    // snell extensions (documented as such; export-pov warns about them)
+    RayOffsetMode rayOffset = RayOffsetMode::Robust;
+    double rayOffsetEpsilon = 0.0;  ///< for RayOffsetMode::Fixed; 0 = no offset at all
+    TextureFilter textureFilter = TextureFilter::Default;
+    support::SourceRange range;
+};
+
+/// Which constructs a scene uses, so later stages can leave out what it does not need and
+/// `--stats` can say so.
+struct Features {
+    bool usesExtensions = false;  ///< any snell-only construct (export-pov has to translate)
+    std::vector<std::string> extensions;  ///< names of the snell-only constructs used
+};
+
+struct Scene {
+    Camera camera;
+    bool hasCamera = false;
+    std::vector<Light> lights;
+    Colour background;  ///< POV-Ray default: black
+    GlobalSettings globals;
+    std::vector<Object> objects;
+    Features features;
+    double version = 3.7;  ///< from #version, if any
+
+    /// Number of objects in the tree, CSG nodes included.
+    std::size_t CountObjects() const;
+};
+
+/// POV-Ray's default texture: black pigment, default finish.
+std::shared_ptr<const Texture> DefaultTexture();
+/// POV-Ray's default interior: ior 1.
+std::shared_ptr<const Interior> DefaultInterior();
+
+}  // namespace snell::scene

@@ -1,0 +1,3 @@
+add_executable(support_tests source_test.cpp diagnostics_test.cpp)
+target_link_libraries(support_tests PRIVATE snell_support snell_options GTest::gtest_main)
+gtest_discover_tests(support_tests)
