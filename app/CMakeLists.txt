@@ -1,1 +1,16 @@
-# owned by the app stage
+# The snell binary. Command files are split by concern; the library lets tests link commands.
+add_library(snell_app STATIC
+    check_command.cpp
+    pov_args.cpp
+    scene_input.cpp
+    ${SNELL_APP_EXTRA_SOURCES}
+)
+target_include_directories(snell_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(snell_app PRIVATE SNELL_STDLIB_DIR="${SNELL_STDLIB_DIR}")
+target_link_libraries(snell_app PUBLIC snell_interpreter snell_grammar snell_scene snell_support
+    CLI11::CLI11 PRIVATE snell_options)
+include(${CMAKE_CURRENT_SOURCE_DIR}/render_sources.cmake OPTIONAL)
+
+add_executable(snell main.cpp)
+target_link_libraries(snell PRIVATE snell_app snell_options)
+set_target_properties(snell PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

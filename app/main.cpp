@@ -1,0 +1,47 @@
+// The `snell` binary: subcommands, plus POV-Ray style command lines routed to `render`.
+
+#include <algorithm>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.h"
+#include "app/pov_args.h"
+
+int main(int argc, char** argv) {
+    using namespace snell::app;
+    std::vector<std::string> args(argv + 1, argv + argc);
+
+    CLI::App app{"snell: a POV-Ray 3.7 style scene interpreter and Whitted ray tracer.\n"
+                 "A POV-Ray command line (snell scene.pov +W640 +H480 +A0.3) renders."};
+    app.require_subcommand(1);
+    CommandState state;
+    RegisterCheckCommands(app, state);
+    RegisterRenderCommand(app, state);
+    RegisterCompareCommands(app, state);
+
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    if (LooksLikePovCommandLine(args, names)) {
+        std::vector<std::string> translated{"render"};
+        std::string error;
+        std::vector<std::string> notes;
+        if (!TranslatePovArguments(args, translated, error, notes)) {
+            std::cerr << "snell: error: " << error << "\n";
+            return kUsageError;
+        }
+        for (const std::string& n : notes) std::cerr << "snell: note: " << n << "\n";
+        args = std::move(translated);
+    }
+
+    std::reverse(args.begin(), args.end());  // CLI11 takes its argument vector reversed
+    try {
+        app.parse(args);
+    } catch (const CLI::ParseError& e) {
+        int code = app.exit(e);
+        return code == 0 ? kOk : kUsageError;
+    }
+    return state.exitCode;
+}

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "interpreter/interpreter.h"
+#include "scene/scene.h"
+#include "support/diagnostics.h"
+#include "support/source.h"
+
+namespace CLI {
+class App;
+}
+
+namespace snell::app {
+
+/// The options every scene-reading command shares: the file, -L paths, --declare, budgets.
+struct SceneInput {
+    std::string file;
+    std::vector<std::string> libraryPaths;
+    std::vector<std::string> declares;  ///< "NAME=VALUE"
+    interp::Budget budget;
+    double clock = 0.0;
+    bool quiet = false;  ///< -q: suppress warnings
+    int errorLimit = 20;
+
+    /// Adds FILE, -L/--library-path, -D/--declare, --clock, --max-* and -q to `command`.
+    void AddOptions(CLI::App& command);
+    /// Interpreter options built from these settings (stdlib path resolved).
+    interp::Options InterpreterOptions() const;
+};
+
+/// Loads and evaluates the scene; diagnostics go to `diags`. Nullopt on any error.
+std::optional<scene::Scene> LoadScene(const SceneInput& input, support::SourceManager& sources,
+                                      support::Diagnostics& diags);
+
+/// Where snell's stdlib/ lives: $SNELL_STDLIB, else next to the binary's install prefix, else
+/// the source tree it was built from.
+std::string StdlibPath();
+
+}  // namespace snell::app

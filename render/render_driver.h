@@ -1,0 +1,83 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "render/tracer.h"
+
+/// The render driver: turns a Tracer into an image (pixel loop, anti-aliasing, tiles, threads)
+/// and writes images. Used by `snell render`, `snell compare`, `snell converge` and the tests.
+namespace snell::render {
+
+/// A linear-light RGB float image, row-major, top row first.
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<glm::vec3> pixels;
+
+    glm::vec3& At(int x, int y) { return pixels[static_cast<std::size_t>(y) * width + x]; }
+    const glm::vec3& At(int x, int y) const {
+        return pixels[static_cast<std::size_t>(y) * width + x];
+    }
+};
+
+enum class AntiAlias {
+    Off,         ///< one sample per pixel, where POV-Ray puts it
+    Adaptive,    ///< POV-Ray's +A with +AM1 / +AM2, +R depth, +J jitter
+    Stratified,  ///< --spp N: N = k*k stratified jittered samples (convergence studies)
+};
+
+struct RenderSettings {
+    int width = 640;
+    int height = 480;
+    AntiAlias antiAlias = AntiAlias::Off;
+    double aaThreshold = 0.3;  ///< +A0.3
+    int aaMethod = 1;          ///< +AM1 / +AM2
+    int aaDepth = 3;           ///< +R3
+    double jitter = 1.0;       ///< +J amount; 0 = off
+    int samplesPerPixel = 1;   ///< for Stratified
+    int threads = 0;           ///< 0 = all cores
+    /// Partial render window (POV-Ray +SR/+ER/+SC/+EC), 0-based inclusive pixel rows/cols;
+    /// -1 = full image. Pixels outside stay black.
+    int startRow = -1, endRow = -1, startCol = -1, endCol = -1;
+    /// Displays gamma for the AA colour difference (POV-Ray compares gamma-adjusted values).
+    double displayGamma = 2.2;
+};
+
+struct RenderResult {
+    Image image;
+    RayStats stats;
+    double traceSeconds = 0.0;
+    bool interrupted = false;  ///< cancelled: image holds the finished tiles, rest black
+};
+
+/// Called from the rendering threads with the fraction done (0..1); must be thread-safe.
+using ProgressCallback = std::function<void(double)>;
+
+/// Renders the image. Deterministic: the same settings give the same bits for any thread count.
+/// `cancel` (may be null) is polled between tiles; when it becomes true the render stops.
+RenderResult RenderImage(const Tracer& tracer, const RenderSettings& settings,
+                         const std::atomic<bool>* cancel = nullptr,
+                         const ProgressCallback& progress = {});
+
+enum class ImageFormat { FromExtension, Png, Exr, Ppm, Tiff };
+
+struct WriteOptions {
+    ImageFormat format = ImageFormat::FromExtension;
+    int bits = 8;  ///< PNG/TIFF: 8 or 16 (sRGB-encoded as POV-Ray writes them); EXR is float
+};
+
+/// Writes via OpenImageIO to a temporary name in the same folder, then renames it over `path`,
+/// so a failed or interrupted write never destroys an existing file. False + `error` on failure.
+bool WriteImage(const std::string& path, const Image& image, const WriteOptions& options,
+                std::string* error);
+
+/// Reads any image OpenImageIO can read into linear RGB (sRGB-decoded for 8/16-bit formats).
+bool ReadImage(const std::string& path, Image& image, std::string* error);
+
+}  // namespace snell::render

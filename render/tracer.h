@@ -1,0 +1,88 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "scene/scene.h"
+#include "support/diagnostics.h"
+
+/// The contract between the ray-tracing core (shapes, CSG, BVH, Whitted integrator) and the
+/// render driver (film, anti-aliasing, threads, output, statistics printing).
+namespace snell::render {
+
+/// Ray counters, kept per thread and merged at the end (so counting costs no atomics).
+struct RayStats {
+    std::uint64_t cameraRays = 0;
+    std::uint64_t shadowRays = 0;
+    std::uint64_t reflectedRays = 0;
+    std::uint64_t refractedRays = 0;
+    std::uint64_t intersectionTests = 0;  ///< ray-primitive tests (not BVH node visits)
+    std::uint64_t bvhNodeVisits = 0;
+    std::uint64_t totalInternalReflections = 0;
+    std::uint64_t traceLevelCutoffs = 0;  ///< rays that hit max_trace_level (returned black)
+    std::uint64_t bailouts = 0;           ///< rays dropped by adc_bailout
+    std::uint64_t nanSamples = 0;         ///< non-finite radiance replaced by black (must be 0)
+    std::uint64_t textureLookups = 0;
+    std::uint64_t filteredLookups = 0;
+    double footprintSum = 0.0;  ///< sum of filter widths of filtered lookups (mean = / count)
+    int maxDepth = 0;           ///< deepest ray-tree level reached
+
+    void Merge(const RayStats& other);
+};
+
+/// Options of the core that do not come from the scene file.
+struct TraceOptions {
+    /// Overrides the scene's global_settings texture_filter when not Default.
+    scene::TextureFilter textureFilter = scene::TextureFilter::Default;
+    /// Image size, for the camera's pixel footprint (ray differentials).
+    int width = 640;
+    int height = 480;
+    /// Samples per pixel the driver will take (differentials are scaled by 1/sqrt(spp)).
+    int samplesPerPixel = 1;
+};
+
+/// Which subsystems the built scene needs and uses: "leave out what a scene does not need".
+/// Tests assert on these; `--stats` prints them.
+struct FeatureReport {
+    bool shadowRays = false;       ///< some light casts shadows and some object casts them
+    bool reflection = false;       ///< some finish reflects
+    bool refraction = false;       ///< some object is transparent with ior != 1
+    bool transparency = false;     ///< some pigment has filter/transmit
+    bool interiorStack = false;    ///< the interior stack is built (only with refraction)
+    bool bvh = false;              ///< a BVH was built (not for one or two objects)
+    bool csg = false;
+    bool textures = false;         ///< non-solid pigments (checker, image_map)
+    bool differentials = false;    ///< rays carry differentials (only for filtered textures)
+    std::size_t boundedPrimitives = 0;
+    std::size_t unboundedPrimitives = 0;
+    std::size_t bvhNodes = 0;
+    /// Names of the features in use, for printing ("shadows", "reflection", ...).
+    std::vector<std::string> Names() const;
+};
+
+/// The scene as the core traces it: built once, then shared read-only by all threads.
+class Tracer {
+public:
+    virtual ~Tracer() = default;
+
+    /// Builds render-side objects, bounds and the BVH. Problems (e.g. a degenerate shape) are
+    /// reported to `diags`; returns null if the scene cannot be rendered.
+    static std::unique_ptr<Tracer> Build(const scene::Scene& scene, const TraceOptions& options,
+                                         support::Diagnostics& diags);
+
+    /// Linear RGB radiance through image point (u, v) in [0,1]^2 (u right, v down), using the
+    /// camera's ray for that point. `du`, `dv` are the sample spacing in u and v (one pixel
+    /// divided by the sampling rate), used for ray differentials. Never returns NaN or Inf.
+    virtual glm::dvec3 TraceCamera(double u, double v, double du, double dv,
+                                   RayStats& stats) const = 0;
+
+    virtual const FeatureReport& Features() const = 0;
+    /// Seconds spent in Build().
+    virtual double BuildSeconds() const = 0;
+};
+
+}  // namespace snell::render
