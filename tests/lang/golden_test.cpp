@@ -1,0 +1,105 @@
+// Golden tests for the language: each case is tests/lang/NAME.scene, run as
+//   snell <command> NAME.scene      (in tests/lang, so diagnostics show relative paths)
+// where <command> comes from a first line `// test: dump-scene --json` (default: dump-scene).
+// NAME.out holds the expected stdout, NAME.err the expected stderr (full diagnostic text,
+// underline included). A case with .err expects exit code 1 unless `// exit: N` says otherwise.
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string ReadFile(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void WriteFile(const fs::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary);
+    out << text;
+}
+
+std::vector<std::string> Cases() {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(SNELL_LANG_DIR)) {
+        if (entry.path().extension() == ".scene") names.push_back(entry.path().stem().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+// A line "// key: value" among the first lines of the scene.
+std::string Header(const std::string& text, const std::string& key, const std::string& def) {
+    std::istringstream in(text);
+    std::string line;
+    for (int i = 0; i < 5 && std::getline(in, line); ++i) {
+        std::string prefix = "// " + key + ":";
+        if (line.rfind(prefix, 0) == 0) {
+            std::string v = line.substr(prefix.size());
+            v.erase(0, v.find_first_not_of(' '));
+            while (!v.empty() && (v.back() == '\r' || v.back() == ' ')) v.pop_back();
+            return v;
+        }
+    }
+    return def;
+}
+
+class Golden : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Golden, MatchesExpectedOutput) {
+    const std::string name = GetParam();
+    const fs::path dir = SNELL_LANG_DIR;
+    const std::string scene = ReadFile(dir / (name + ".scene"));
+    const std::string command = Header(scene, "test", "dump-scene");
+    const bool update = std::getenv("SNELL_UPDATE_GOLDEN") != nullptr;
+    const bool hasErr = fs::exists(dir / (name + ".err"));
+    const bool hasOut = fs::exists(dir / (name + ".out"));
+    ASSERT_TRUE(update || hasErr || hasOut) << "case " << name << " has neither .out nor .err";
+    const int expectedExit = std::stoi(Header(scene, "exit", hasErr && !hasOut ? "1" : "0"));
+
+    const fs::path tmp = fs::temp_directory_path() / ("snell-golden-" + name);
+    const std::string outFile = tmp.string() + ".stdout", errFile = tmp.string() + ".stderr";
+    const std::string cmd = "cd '" + dir.string() + "' && '" SNELL_BINARY "' " + command + " '" +
+                            name + ".scene' > '" + outFile + "' 2> '" + errFile + "'";
+    int status = std::system(cmd.c_str());
+    int exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::string out = ReadFile(outFile), err = ReadFile(errFile);
+    fs::remove(outFile);
+    fs::remove(errFile);
+
+    if (update) {
+        if (!out.empty() || !hasErr) WriteFile(dir / (name + ".out"), out);
+        if (!err.empty()) WriteFile(dir / (name + ".err"), err);
+        if (err.empty() && hasErr) fs::remove(dir / (name + ".err"));
+        if (out.empty() && hasOut && hasErr) fs::remove(dir / (name + ".out"));
+        return;
+    }
+    EXPECT_EQ(exitCode, expectedExit) << "stderr:\n" << err;
+    if (hasOut) EXPECT_EQ(out, ReadFile(dir / (name + ".out"))) << "stdout of " << name;
+    if (hasErr) EXPECT_EQ(err, ReadFile(dir / (name + ".err"))) << "stderr of " << name;
+    if (!hasErr) EXPECT_EQ(err, "") << "unexpected diagnostics for " << name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Lang, Golden, ::testing::ValuesIn(Cases()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             std::string n = info.param;
+                             for (char& c : n)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return n;
+                         });
+
+}  // namespace
