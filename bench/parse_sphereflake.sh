@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Issue 2's parse benchmark: the recursive-macro sphereflake (depth 6: 597,871 spheres),
+# evaluated by `snell check` and parsed by POV-Ray 3.7, side by side in one run.
+# Prints the median wall time and peak RSS of each over RUNS runs, and their ratio.
+# Usage: bench/parse_sphereflake.sh [BUILD_DIR] [DEPTH] [RUNS]
+set -euo pipefail
+build=${1:-build/release}
+depth=${2:-6}
+runs=${3:-3}
+root=$(cd "$(dirname "$0")/.." && pwd)
+scene="$root/bench/sphereflake.pov"
+snell="$build/snell"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
+
+measure() {  # label, command...: appends "seconds kilobytes" lines to $tmp/label
+    local label=$1; shift
+    for _ in $(seq "$runs"); do
+        /usr/bin/time -f "%e %M" -o "$tmp/t" "$@" >/dev/null 2>"$tmp/err" || {
+            echo "$label failed:"; cat "$tmp/err"; exit 1; }
+        cat "$tmp/t" >> "$tmp/$label"
+        [ "$label" = povray ] && grep -a "Parse Time" "$tmp/err" | tail -1 >> "$tmp/povparse" || true
+    done
+}
+
+measure snell "$snell" check "$scene" --declare "Depth=$depth"
+# POV-Ray: parse plus a 1x1 render, display off; its own "Parse Time" line is recorded too.
+measure povray povray "+I$scene" "Declare=Depth=$depth" +W1 +H1 -D -GA +GS +WT2 "+O$tmp/p.png"
+
+st=$(cut -d' ' -f1 "$tmp/snell" | median); sm=$(cut -d' ' -f2 "$tmp/snell" | median)
+pt=$(cut -d' ' -f1 "$tmp/povray" | median); pm=$(cut -d' ' -f2 "$tmp/povray" | median)
+echo "sphereflake depth $depth, $runs runs each (medians)"
+printf "  snell check : %8.3f s  %8.1f MB peak\n" "$st" "$(echo "$sm/1024" | bc -l)"
+printf "  povray      : %8.3f s  %8.1f MB peak (parse + 1x1 render)\n" "$pt" "$(echo "$pm/1024" | bc -l)"
+[ -s "$tmp/povparse" ] && echo "  povray's own report: $(tail -1 "$tmp/povparse" | tr -s ' ')"
+printf "  ratio povray/snell wall time: %.1fx\n" "$(echo "$pt/$st" | bc -l)"

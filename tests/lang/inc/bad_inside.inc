@@ -1,0 +1,2 @@
+#declare Fine = 1;
+#declare Broken = Fine + ;
