@@ -48,6 +48,11 @@ struct Expr {
         Member,   ///< args[0] . text   (x y z t u v red green blue filter transmit gray)
         Colour,   ///< colour: the items, in order
         Block,    ///< text { body }: object, texture, pigment, ...; nameRange = the keyword
+        // Added by the grammar stage (not in the first contract):
+        Index,    ///< args[0] [ args[1] ]: array element
+        Entry,    ///< [ body ]: an entry of color_map, pigment_map, ... (a body item)
+        Array,    ///< array[args...] { body }: dimensions; body = initialisers (may be empty)
+        List,     ///< { body }: a nested array initialiser (inside Array bodies only)
     };
 
     Kind kind = Kind::Number;
@@ -81,7 +86,7 @@ struct Item {
     enum class Kind {
         Keyword,  ///< bare keyword: name (`translate`, `no_shadow`, `checker`, `on`...)
         Expr,     ///< expr: an expression, a block, a macro call
-        Declare,  ///< #declare / #local name = expr   (isLocal)
+        Declare,  ///< #declare / #local name = expr   (isLocal); exprs = indices of name[i][j]
         Undef,    ///< #undef name
         If,       ///< branches (Kind::If...), elseBody
         Ifdef,    ///< #ifdef (name) body #else elseBody #end

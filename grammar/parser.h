@@ -12,6 +12,10 @@ namespace snell::grammar {
 /// Limits that keep hostile input (deep nesting, huge files) from exhausting the stack.
 struct ParseLimits {
     int maxNesting = 256;  ///< blocks, parentheses, vectors, directives nested in each other
+    /// Physical depth of the tree (long operator chains such as `- - - x` or `1+1+...+1` count
+    /// too). The parser guarantees that no tree is deeper, so code walking it recursively (the
+    /// interpreter, the printers, destructors) needs stack for this many levels only.
+    int maxDepth = 2048;
 };
 
 /// Lexes and parses one file. Syntax errors are reported to `diags` with recovery (several per

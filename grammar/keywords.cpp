@@ -1,0 +1,152 @@
+#include "grammar/keywords.h"
+
+#include <algorithm>
+#include <array>
+
+#include "grammar/parser.h"
+
+namespace snell::grammar {
+
+namespace {
+
+// The one list of reserved words. Keep it sorted (a static_assert checks it): the lexer
+// binary-searches it for every identifier. Expression words (pi, x, true, on, clock...) and
+// built-in function names are deliberately absent: they are plain identifiers that the
+// interpreter resolves. The colour words (rgb, red, filter...) have their own tokens and are
+// not listed; `array` is listed but also gets its own token (the lexer checks it first).
+constexpr std::array kReserved = std::to_array<std::string_view>({
+    "adc_bailout",
+    "agate",
+    "all",
+    "ambient",
+    "ambient_light",
+    "angle",
+    "area_light",
+    "array",
+    "assumed_gamma",
+    "background",
+    "box",
+    "bozo",
+    "brilliance",
+    "bumps",
+    "camera",
+    "caustics",
+    "charset",
+    "checker",
+    "color_map",
+    "colour_map",
+    "cone",
+    "conserve_energy",
+    "crand",
+    "cylinder",
+    "dents",
+    "difference",
+    "differentials",
+    "diffuse",
+    "direction",
+    "disc",
+    "dispersion",
+    "distance",
+    "emission",
+    "exponent",
+    "exr",
+    "fade_distance",
+    "fade_power",
+    "falloff",
+    "finish",
+    "fresnel",
+    "gif",
+    "global_settings",
+    "gradient",
+    "granite",
+    "hollow",
+    "image_map",
+    "interior",
+    "interpolate",
+    "intersection",
+    "inverse",
+    "ior",
+    "irid",
+    "jpeg",
+    "light_source",
+    "location",
+    "look_at",
+    "map_type",
+    "marble",
+    "material",
+    "matrix",
+    "max_trace_level",
+    "merge",
+    "metallic",
+    "no_shadow",
+    "none",
+    "normal",
+    "object",
+    "once",
+    "open",
+    "orthographic",
+    "parallel",
+    "perspective",
+    "phong",
+    "phong_size",
+    "pigment",
+    "pigment_map",
+    "plane",
+    "png",
+    "point_at",
+    "polarized",
+    "ppm",
+    "radius",
+    "ray_offset",
+    "reflection",
+    "right",
+    "ripples",
+    "rotate",
+    "roughness",
+    "scale",
+    "schlick",
+    "shadowless",
+    "sky",
+    "specular",
+    "sphere",
+    "spotlight",
+    "sturm",
+    "sys",
+    "texture",
+    "texture_filter",
+    "tga",
+    "tiff",
+    "tightness",
+    "torus",
+    "transform",
+    "translate",
+    "union",
+    "up",
+    "waves",
+    "wood",
+    "wrinkles",
+});
+
+constexpr std::array kDirectives = std::to_array<std::string_view>({
+    "break", "case",   "debug",  "declare", "else",  "elseif",  "end",     "error",
+    "for",   "if",     "ifdef",  "ifndef",  "include", "local", "macro",   "range",
+    "switch", "undef", "version", "warning", "while",
+});
+
+static_assert(std::is_sorted(kReserved.begin(), kReserved.end()), "keep kReserved sorted");
+static_assert(std::adjacent_find(kReserved.begin(), kReserved.end()) == kReserved.end(),
+              "kReserved has a duplicate");
+static_assert(std::is_sorted(kDirectives.begin(), kDirectives.end()),
+              "keep kDirectives sorted");
+
+}  // namespace
+
+std::span<const std::string_view> ReservedKeywords() { return kReserved; }
+
+std::span<const std::string_view> DirectiveWords() { return kDirectives; }
+
+bool IsReservedKeyword(std::string_view word) {
+    return std::binary_search(kReserved.begin(), kReserved.end(), word);
+}
+
+}  // namespace snell::grammar

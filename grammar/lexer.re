@@ -1,0 +1,447 @@
+// The scanner (re2c 3.0; the build turns this into generated/pov_lexer.cpp).
+//
+// Bounds: re2c runs in sentinel mode on the NUL that ends every std::string. No rule matches
+// a NUL except the single-byte one, so the generated automaton stops at the first NUL it sees,
+// and that rule compares the position with the real end: a NUL inside the text is a stray
+// byte, the final one is the end of file. Comments and strings are scanned by hand with
+// explicit `cursor < limit` checks, because they may legitimately contain anything.
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <system_error>
+
+#include "grammar/keywords.h"
+#include "grammar/parse_context.h"
+#include "support/spelling.h"
+
+namespace snell::grammar {
+
+namespace {
+
+using Kind = BisonParser::token::token_kind_type;
+
+bool IsSpace(unsigned char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+}
+
+// Bytes that can begin a token or separate tokens. Everything else (control characters,
+// '@', '$', '%', '^', '~', '`', '\'', '\\', non-ASCII bytes) is stray outside strings and
+// comments.
+bool IsSourceByte(unsigned char c) {
+    if (IsSpace(c)) return true;
+    if (c >= 'a' && c <= 'z') return true;
+    if (c >= 'A' && c <= 'Z') return true;
+    if (c >= '0' && c <= '9') return true;
+    static constexpr std::string_view kPunctuation = "_\"#{}()[]<>,;.?:+-*/=!&|";
+    return c != 0 && kPunctuation.find(static_cast<char>(c)) != std::string_view::npos;
+}
+
+// Length of the valid UTF-8 sequence at p (at most `available` bytes), 0 if invalid.
+std::size_t Utf8Length(const unsigned char* p, std::size_t available) {
+    unsigned char c = p[0];
+    std::size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3
+                                      : (c >> 3) == 0x1E ? 4 : 0;
+    if (length == 0 || length > available) return 0;
+    for (std::size_t i = 1; i < length; ++i)
+        if ((p[i] & 0xC0) != 0x80) return 0;
+    // Reject overlong forms, surrogates and code points past U+10FFFF.
+    if (length == 2 && c < 0xC2) return 0;
+    if (length == 3 && c == 0xE0 && p[1] < 0xA0) return 0;
+    if (length == 3 && c == 0xED && p[1] >= 0xA0) return 0;
+    if (length == 4 && c == 0xF0 && p[1] < 0x90) return 0;
+    if (length == 4 && (c > 0xF4 || (c == 0xF4 && p[1] >= 0x90))) return 0;
+    return length;
+}
+
+struct WordToken {
+    std::string_view word;
+    Kind kind;
+};
+
+constexpr WordToken kColourWords[] = {
+    {"blue", Kind::BLUE},   {"color", Kind::COLOR}, {"colour", Kind::COLOR},
+    {"filter", Kind::FILTER}, {"green", Kind::GREEN}, {"red", Kind::RED},
+    {"rgb", Kind::RGB},     {"rgbf", Kind::RGBF},   {"rgbft", Kind::RGBFT},
+    {"rgbt", Kind::RGBT},   {"transmit", Kind::TRANSMIT},
+};
+
+constexpr WordToken kDirectiveTokens[] = {
+    {"break", Kind::DIR_BREAK},     {"case", Kind::DIR_CASE},     {"debug", Kind::DIR_DEBUG},
+    {"declare", Kind::DIR_DECLARE}, {"else", Kind::DIR_ELSE},     {"elseif", Kind::DIR_ELSEIF},
+    {"end", Kind::DIR_END},         {"error", Kind::DIR_ERROR},   {"for", Kind::DIR_FOR},
+    {"if", Kind::DIR_IF},           {"ifdef", Kind::DIR_IFDEF},   {"ifndef", Kind::DIR_IFNDEF},
+    {"include", Kind::DIR_INCLUDE}, {"local", Kind::DIR_LOCAL},   {"macro", Kind::DIR_MACRO},
+    {"range", Kind::DIR_RANGE},     {"switch", Kind::DIR_SWITCH}, {"undef", Kind::DIR_UNDEF},
+    {"version", Kind::DIR_VERSION}, {"warning", Kind::DIR_WARNING}, {"while", Kind::DIR_WHILE},
+};
+
+const WordToken* Find(std::span<const WordToken> table, std::string_view word) {
+    for (const WordToken& entry : table)
+        if (entry.word == word) return &entry;
+    return nullptr;
+}
+
+// Directives that open a body closed by #end.
+bool OpensBlock(Kind kind) {
+    return kind == Kind::DIR_IF || kind == Kind::DIR_IFDEF || kind == Kind::DIR_IFNDEF ||
+           kind == Kind::DIR_WHILE || kind == Kind::DIR_FOR || kind == Kind::DIR_SWITCH ||
+           kind == Kind::DIR_MACRO;
+}
+
+}  // namespace
+
+Lexer::Lexer(const support::SourceManager& sources, support::FileId file,
+             support::Diagnostics& diags, const ParseLimits& limits)
+    : file(file), diags(diags), limits(limits) {
+    std::string_view text = sources.Text(file);
+    // The sentinel contract: the view comes from a std::string, so text.data()[size] == '\0'.
+    base = reinterpret_cast<Cursor>(text.data());
+    cursor = base;
+    limit = base + text.size();
+    if (text.size() >= std::numeric_limits<std::uint32_t>::max()) {
+        diags.Error({file, 0, 0}, "file too large (4 GiB or more)");
+        done = endedByError = true;
+    } else if (LooksBinary()) {
+        diags.Error({file, 0, 1}, "this does not look like a scene file (binary data)");
+        done = endedByError = true;
+    }
+}
+
+// A file whose first kilobytes are mostly bytes no scene contains would produce one stray-byte
+// error after another; one error saying what it is serves better.
+bool Lexer::LooksBinary() const {
+    std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(limit - base), 4096);
+    std::size_t bad = 0;
+    for (std::size_t i = 0; i < n;) {
+        unsigned char c = base[i];
+        if (c == 0 || (c < 0x20 && !IsSpace(c)) || c == 0x7F) {
+            ++bad;
+            ++i;
+        } else if (c >= 0x80) {
+            std::size_t length = Utf8Length(base + i, n - i);
+            if (length == 0) ++bad;
+            i += std::max<std::size_t>(length, 1);
+        } else {
+            ++i;
+        }
+    }
+    return bad >= 8 && bad * 10 > n;
+}
+
+Token Lexer::EndOfFile() {
+    done = true;
+    return BisonParser::make_END_OF_FILE({Offset(limit), Offset(limit)});
+}
+
+bool Lexer::Push(char kind, Cursor start, std::string name) {
+    if (open.size() >= static_cast<std::size_t>(std::max(limits.maxNesting, 1))) {
+        diags.Error(Range(start, cursor),
+                    "nesting too deep: more than " + std::to_string(limits.maxNesting) +
+                        " blocks, parentheses, brackets and directives are open here");
+        endedByError = true;
+        return false;
+    }
+    open.push_back({kind, Range(start, cursor), std::move(name)});
+    return true;
+}
+
+// Closes the innermost bracket of this kind, dropping any unclosed ones opened inside it
+// (`sphere { foo( }`): the lexical stack then stays in step with what the user meant.
+void Lexer::Pop(char kind) {
+    for (std::size_t i = open.size(); i-- > 0;) {
+        if (open[i].kind == kind) {
+            open.resize(i);
+            return;
+        }
+    }
+}
+
+void Lexer::SkipLineComment() {
+    while (cursor < limit && *cursor != '\n') ++cursor;
+}
+
+// POV-Ray nests block comments: each "/*" needs its own "*/".
+bool Lexer::SkipBlockComment(Cursor start) {
+    int depth = 1;
+    while (cursor < limit) {
+        if (cursor + 1 < limit && cursor[0] == '/' && cursor[1] == '*') {
+            ++depth;
+            cursor += 2;
+        } else if (cursor + 1 < limit && cursor[0] == '*' && cursor[1] == '/') {
+            cursor += 2;
+            if (--depth == 0) return true;
+        } else {
+            ++cursor;
+        }
+    }
+    diags.Error(Range(start, start + 2), "unterminated comment");
+    endedByError = true;
+    return false;
+}
+
+// One error for a whole run of bytes that cannot start a token.
+void Lexer::StrayRun(Cursor start) {
+    while (cursor < limit && !IsSourceByte(*cursor)) ++cursor;
+    bool utf8 = true;
+    bool control = false;
+    bool hasNul = false;
+    std::size_t characters = 0;
+    for (Cursor p = start; p < cursor;) {
+        std::size_t length = Utf8Length(p, static_cast<std::size_t>(cursor - p));
+        if (*p == 0) hasNul = true;
+        if (length == 0) utf8 = false;
+        if (*p < 0x20 || *p == 0x7F) control = true;
+        p += std::max<std::size_t>(length, 1);
+        ++characters;
+    }
+    std::string message;
+    if (hasNul) {
+        message = "unexpected NUL byte in the source";
+    } else if (!utf8) {
+        message = "invalid UTF-8 in the source (stray bytes)";
+    } else if (control) {
+        message = "unexpected control character in the source";
+    } else if (characters == 1) {
+        message = "unexpected character '" + std::string(start, cursor) + "'";
+    } else {
+        std::size_t shown = std::min<std::size_t>(static_cast<std::size_t>(cursor - start), 40);
+        message = "unexpected characters '" + std::string(start, start + shown) + "'";
+    }
+    diags.Error(Range(start, cursor), message);
+}
+
+Token Lexer::LexNumber(Cursor start) {
+    const char* first = reinterpret_cast<const char*>(start);
+    const char* last = reinterpret_cast<const char*>(cursor);
+    double value = 0.0;
+    auto [end, error] = std::from_chars(first, last, value);
+    if (error == std::errc::result_out_of_range) {
+        // from_chars reports underflow and overflow alike; only overflow loses the value
+        // (a tiny number is as good as 0). Decide by the decimal exponent.
+        std::string_view text(first, static_cast<std::size_t>(last - first));
+        std::size_t e = text.find_first_of("eE");
+        long exponent = 0;
+        if (e != std::string_view::npos) {
+            std::string_view digits = text.substr(e + 1);
+            bool negative = !digits.empty() && digits[0] == '-';
+            if (!digits.empty() && (digits[0] == '-' || digits[0] == '+')) digits.remove_prefix(1);
+            for (char c : digits) exponent = std::min(exponent * 10 + (c - '0'), 100000L);
+            if (negative) exponent = -exponent;
+        }
+        std::string_view mantissa = text.substr(0, e);
+        std::size_t point = mantissa.find('.');
+        std::string_view integer = mantissa.substr(0, point);
+        std::size_t leading = integer.find_first_not_of('0');
+        long integerDigits =
+            leading == std::string_view::npos ? 0 : static_cast<long>(integer.size() - leading);
+        value = 0.0;
+        if (integerDigits + exponent > 0) {
+            diags.Error(Range(start, cursor),
+                        "number '" + std::string(text) + "' is too large for a double");
+        }
+    } else if (error != std::errc() || end != last) {
+        diags.Error(Range(start, cursor), "malformed number");
+        value = 0.0;
+    }
+    return BisonParser::make_NUMBER(value, Loc(start));
+}
+
+Token Lexer::LexString(Cursor start) {
+    std::string value;
+    Cursor badRun = nullptr;  // start of a run of invalid bytes being skipped
+    auto flushBad = [&](Cursor at) {
+        if (!badRun) return;
+        diags.Error(Range(badRun, at), "invalid bytes in string (not UTF-8 text)");
+        badRun = nullptr;
+    };
+    while (true) {
+        if (cursor >= limit || *cursor == '\n') {
+            flushBad(cursor);
+            diags.Error(Range(start, cursor), "unterminated string");
+            return BisonParser::make_STRING(std::move(value), Loc(start));
+        }
+        unsigned char c = *cursor;
+        if (c == '"') {
+            flushBad(cursor);
+            ++cursor;
+            return BisonParser::make_STRING(std::move(value), Loc(start));
+        }
+        if (c == '\\') {
+            flushBad(cursor);
+            if (cursor + 1 >= limit || cursor[1] == '\n') {
+                ++cursor;
+                continue;  // reported as unterminated on the next round
+            }
+            unsigned char e = cursor[1];
+            char resolved = 0;
+            switch (e) {
+                case 'n': resolved = '\n'; break;
+                case 't': resolved = '\t'; break;
+                case 'r': resolved = '\r'; break;
+                case 'a': resolved = '\a'; break;
+                case 'b': resolved = '\b'; break;
+                case 'f': resolved = '\f'; break;
+                case 'v': resolved = '\v'; break;
+                case '\\': resolved = '\\'; break;
+                case '"': resolved = '"'; break;
+                case '\'': resolved = '\''; break;
+                default: break;
+            }
+            if (resolved) {
+                value += resolved;
+                cursor += 2;
+                continue;
+            }
+            std::size_t length = Utf8Length(cursor + 1, static_cast<std::size_t>(limit - cursor - 1));
+            if (length == 0 || cursor[1] < 0x20) {
+                // Not text: leave the byte to the invalid-run check below.
+                value += '\\';
+                ++cursor;
+                continue;
+            }
+            diags.Warning(Range(cursor, cursor + 1 + length),
+                          "unknown escape sequence '\\" +
+                              std::string(cursor + 1, cursor + 1 + length) +
+                              "' (kept as written)");
+            // Kept as written so that Windows paths such as "C:\scenes" survive.
+            value.append(cursor, cursor + 1 + length);
+            cursor += 1 + length;
+            continue;
+        }
+        std::size_t length = Utf8Length(cursor, static_cast<std::size_t>(limit - cursor));
+        if (length == 0 || (c < 0x20 && c != '\t' && c != '\r') || c == 0x7F) {
+            if (!badRun) badRun = cursor;
+            ++cursor;
+            continue;
+        }
+        flushBad(cursor);
+        value.append(cursor, cursor + length);
+        cursor += length;
+    }
+}
+
+Token Lexer::LexWord(Cursor start) {
+    std::string word(start, cursor);
+    Location loc = Loc(start);
+    lastWord = word;
+    if (const WordToken* colour = Find(kColourWords, word)) return Token(colour->kind, loc);
+    if (word == "array") return BisonParser::make_ARRAY(loc);
+    if (IsReservedKeyword(word)) return BisonParser::make_KEYWORD(std::move(word), loc);
+    return BisonParser::make_IDENT(std::move(word), loc);
+}
+
+// `#word` or `# word`. An unknown directive is reported; if it is close to a real one it is
+// read as that one, so that `#delcare X = 1;` does not cascade into errors about `X = 1`.
+std::optional<Token> Lexer::LexDirective(Cursor start) {
+    Cursor wordStart = start + 1;
+    while (*wordStart == ' ' || *wordStart == '\t') ++wordStart;
+    std::string word(wordStart, cursor);
+    const WordToken* entry = Find(kDirectiveTokens, word);
+    if (!entry) {
+        std::vector<std::string_view> candidates(DirectiveWords().begin(), DirectiveWords().end());
+        std::string suggestion = support::ClosestMatch(word, candidates);
+        std::string message = "unknown directive '#" + word + "'";
+        if (!suggestion.empty()) message += "; did you mean '#" + suggestion + "'?";
+        diags.Error(Range(start, cursor), message);
+        if (suggestion.empty()) return std::nullopt;
+        entry = Find(kDirectiveTokens, suggestion);
+    }
+    if (OpensBlock(entry->kind)) {
+        if (!Push('#', start, std::string(entry->word))) return EndOfFile();
+    } else if (entry->kind == Kind::DIR_END) {
+        Pop('#');
+    }
+    lastWord.clear();
+    return Token(entry->kind, Loc(start));
+}
+
+Token Lexer::Next() {
+    if (done) return BisonParser::make_END_OF_FILE({Offset(limit), Offset(limit)});
+    // Words are remembered for one token only, to name the block a '{' opens.
+    std::string previousWord = std::move(lastWord);
+    lastWord.clear();
+    for (;;) {
+        if (diags.ShouldStop()) {
+            endedByError = true;
+            return EndOfFile();
+        }
+        Cursor start = cursor;
+        /*!re2c
+            re2c:define:YYCTYPE = "unsigned char";
+            re2c:define:YYCURSOR = "cursor";
+            re2c:define:YYMARKER = "marker";
+            re2c:yyfill:enable = 0;
+            re2c:indent:top = 2;
+
+            digits = [0-9]+;
+            exponent = [eE] [+-]? digits;
+            number = digits ("." [0-9]*)? exponent? | "." digits exponent?;
+            word = [A-Za-z_][A-Za-z0-9_]*;
+
+            "\x00" {
+                if (start == limit) return EndOfFile();
+                StrayRun(start);
+                continue;
+            }
+            [ \t\n\r\v\f]+ { continue; }
+            "//" { SkipLineComment(); continue; }
+            "/*" {
+                if (!SkipBlockComment(start)) return EndOfFile();
+                continue;
+            }
+            number { return LexNumber(start); }
+            "\"" { return LexString(start); }
+            "#" [ \t]* word {
+                std::optional<Token> directive = LexDirective(start);
+                if (directive) return std::move(*directive);
+                continue;
+            }
+            "#" {
+                diags.Error(Range(start, cursor), "expected a directive name after '#'");
+                continue;
+            }
+            word { return LexWord(start); }
+
+            "{" {
+                if (!Push('{', start, previousWord)) return EndOfFile();
+                return BisonParser::make_LBRACE(Loc(start));
+            }
+            "}" { Pop('{'); return BisonParser::make_RBRACE(Loc(start)); }
+            "(" {
+                if (!Push('(', start, previousWord)) return EndOfFile();
+                return BisonParser::make_LPAREN(Loc(start));
+            }
+            ")" { Pop('('); return BisonParser::make_RPAREN(Loc(start)); }
+            "[" {
+                if (!Push('[', start, previousWord)) return EndOfFile();
+                return BisonParser::make_LBRACKET(Loc(start));
+            }
+            "]" { Pop('['); return BisonParser::make_RBRACKET(Loc(start)); }
+            "<=" { return BisonParser::make_LE(Loc(start)); }
+            ">=" { return BisonParser::make_GE(Loc(start)); }
+            "!=" { return BisonParser::make_NE(Loc(start)); }
+            "<" { return BisonParser::make_LT(Loc(start)); }
+            ">" { return BisonParser::make_GT(Loc(start)); }
+            "," { return BisonParser::make_COMMA(Loc(start)); }
+            ";" { return BisonParser::make_SEMI(Loc(start)); }
+            "." { return BisonParser::make_DOT(Loc(start)); }
+            "?" { return BisonParser::make_QUESTION(Loc(start)); }
+            ":" { return BisonParser::make_COLON(Loc(start)); }
+            "+" { return BisonParser::make_PLUS(Loc(start)); }
+            "-" { return BisonParser::make_MINUS(Loc(start)); }
+            "*" { return BisonParser::make_STAR(Loc(start)); }
+            "/" { return BisonParser::make_SLASH(Loc(start)); }
+            "=" { return BisonParser::make_EQ(Loc(start)); }
+            "!" { return BisonParser::make_NOT(Loc(start)); }
+            "&" { return BisonParser::make_AND(Loc(start)); }
+            "|" { return BisonParser::make_OR(Loc(start)); }
+
+            * { StrayRun(start); continue; }
+        */
+    }
+}
+
+}  // namespace snell::grammar
