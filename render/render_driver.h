@@ -1,14 +1,14 @@
 #pragma once
 
+#include "render/tracer.h"
+
+#include <glm/vec3.hpp>
+
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
-
-#include "render/tracer.h"
 
 /// The render driver: turns a Tracer into an image (pixel loop, anti-aliasing, tiles, threads)
 /// and writes images. Used by `snell render`, `snell compare`, `snell converge` and the tests.
@@ -45,15 +45,28 @@ struct RenderSettings {
     /// Partial render window (POV-Ray +SR/+ER/+SC/+EC), 0-based inclusive pixel rows/cols;
     /// -1 = full image. Pixels outside stay black.
     int startRow = -1, endRow = -1, startCol = -1, endCol = -1;
-    /// Displays gamma for the AA colour difference (POV-Ray compares gamma-adjusted values).
-    double displayGamma = 2.2;
+    /// Gamma for the AA colour difference: POV-Ray compares colours encoded with 1/gamma, its
+    /// Antialias_Gamma option, which defaults to 2.5 in POV-Ray 3.7 (not the display gamma).
+    double displayGamma = 2.5;
+    /// Tile edge in pixels. POV-Ray 3.7 renders 32x32 blocks and its +AM1/+AM2 results depend on
+    /// the block grid (block edges compare against freshly traced neighbours), so 32 matches it.
+    int tileSize = 32;
+    /// Keep the number of camera samples taken for each pixel in RenderResult::sampleCounts.
+    bool keepSampleCounts = false;
 };
 
 struct RenderResult {
     Image image;
     RayStats stats;
     double traceSeconds = 0.0;
-    bool interrupted = false;  ///< cancelled: image holds the finished tiles, rest black
+    bool interrupted = false;   ///< cancelled: image holds the finished tiles, rest black
+    std::uint64_t samples = 0;  ///< camera samples traced (tile frames included)
+    std::uint64_t supersampledPixels = 0;  ///< pixels that got more than their first sample
+    int threadsUsed = 0;
+    std::size_t tilesDone = 0;
+    std::size_t tilesTotal = 0;
+    /// Samples per pixel (row-major), filled when RenderSettings::keepSampleCounts is set.
+    std::vector<std::uint32_t> sampleCounts;
 };
 
 /// Called from the rendering threads with the fraction done (0..1); must be thread-safe.

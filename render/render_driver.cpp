@@ -1,0 +1,404 @@
+#include "render/render_driver.h"
+
+#include "render/sampler.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace snell::render {
+
+namespace {
+
+/// Inclusive pixel rectangle, like POV-Ray's render blocks.
+struct Rect {
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+    int Width() const { return x1 - x0 + 1; }
+    int Height() const { return y1 - y0 + 1; }
+};
+
+/// What one tile produced besides its pixels; merged in tile order so totals do not depend on
+/// which thread finished first.
+struct TileResult {
+    RayStats stats;
+    std::uint64_t samples = 0;
+    std::uint64_t supersampled = 0;
+};
+
+// Lattice streams keep the jitter of the different sample grids independent.
+constexpr std::uint64_t kStreamM1 = 0xa1;
+constexpr std::uint64_t kStreamM2 = 0xa2;
+
+/// Renders tiles with one sampling method. Pixel coordinates follow POV-Ray: integer (x, y) is
+/// the centre of pixel (x, y) (POV-Ray adds 0.5 before mapping to the image plane), so image
+/// point u = (x + 0.5) / width, v = (y + 0.5) / height.
+class TileRenderer {
+  public:
+    TileRenderer(const Tracer& tracer, const RenderSettings& settings, RenderResult& result)
+        : tracer(tracer),
+          s(settings),
+          image(result.image),
+          counts(settings.keepSampleCounts ? &result.sampleCounts : nullptr),
+          gamma(settings.displayGamma),
+          invWidth(1.0 / settings.width),
+          invHeight(1.0 / settings.height) {}
+
+    void Render(const Rect& tile, TileResult& out) {
+        result = &out;
+        switch (s.antiAlias) {
+            case AntiAlias::Off:
+                RenderOff(tile);
+                break;
+            case AntiAlias::Stratified:
+                RenderStratified(tile);
+                break;
+            case AntiAlias::Adaptive:
+                if (s.aaMethod == 2)
+                    RenderRecursive(tile);
+                else
+                    RenderGrid(tile);
+                break;
+        }
+        result = nullptr;
+    }
+
+  private:
+    /// One camera sample at POV-Ray pixel position (x, y); `spacing` is the distance to the
+    /// neighbouring sample in pixels (for ray differentials).
+    glm::vec3 Sample(double x, double y, double spacing) {
+        glm::dvec3 c = tracer.TraceCamera((x + 0.5) * invWidth, (y + 0.5) * invHeight,
+                                          spacing * invWidth, spacing * invHeight, result->stats);
+        ++result->samples;
+        if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) {
+            // The core promises finite radiance; if it ever fails, one black sample is better
+            // than a NaN spreading through the AA average. --stats reports the count.
+            ++result->stats.nanSamples;
+            return glm::vec3(0.0f);
+        }
+        return glm::vec3(c);
+    }
+
+    void Count(int x, int y, std::uint32_t n) {
+        if (counts) (*counts)[static_cast<std::size_t>(y) * s.width + x] += n;
+    }
+
+    void RenderOff(const Rect& t) {
+        for (int y = t.y0; y <= t.y1; ++y)
+            for (int x = t.x0; x <= t.x1; ++x) {
+                image.At(x, y) = Sample(x, y, 1.0);
+                Count(x, y, 1);
+            }
+    }
+
+    void RenderStratified(const Rect& t) {
+        int k = StratifiedGridSize(s.samplesPerPixel);
+        double spacing = 1.0 / k;
+        for (int y = t.y0; y <= t.y1; ++y)
+            for (int x = t.x0; x <= t.x1; ++x) {
+                glm::dvec3 sum(0.0);
+                for (int j = 0; j < k; ++j)
+                    for (int i = 0; i < k; ++i) {
+                        glm::dvec2 o = StratifiedOffset(x, y, i, j, k, s.jitter);
+                        sum += glm::dvec3(Sample(x + o.x, y + o.y, spacing));
+                    }
+                image.At(x, y) = glm::vec3(sum / static_cast<double>(k * k));
+                Count(x, y, static_cast<std::uint32_t>(k * k));
+                if (k > 1) ++result->supersampled;
+            }
+    }
+
+    // ---- +AM1: POV-Ray's "non-recursive" method.
+    // Every pixel gets one centre sample. A pixel whose gamma-encoded colour differs from its
+    // left or top neighbour by at least the threshold is supersampled with an R x R jittered
+    // grid, its centre sample included in the average; the neighbour is supersampled too if it
+    // has not been yet. The row above and the column left of the tile are traced afresh and
+    // count as already supersampled, exactly as POV-Ray's blocks do, so results match its
+    // 32x32 block grid and do not depend on which thread renders which tile.
+    void RenderGrid(const Rect& t) {
+        int w = t.Width() + 1;  // one frame column on the left
+        auto at = [&](int x, int y) {
+            return static_cast<std::size_t>(y - t.y0 + 1) * w + (x - t.x0 + 1);
+        };
+        std::vector<glm::vec3> colour(static_cast<std::size_t>(w) * (t.Height() + 1));
+        std::vector<char> done(colour.size(), 0);
+
+        auto supersample = [&](int x, int y) {
+            std::size_t i = at(x, y);
+            colour[i] = SupersampleGrid(x, y, colour[i]);
+            done[i] = 1;
+            ++result->supersampled;
+            if (x >= t.x0 && y >= t.y0)
+                Count(x, y, static_cast<std::uint32_t>(s.aaDepth * s.aaDepth));
+        };
+
+        for (int x = t.x0; x <= t.x1; ++x) {
+            colour[at(x, t.y0 - 1)] = Sample(x, t.y0 - 1, 1.0);
+            done[at(x, t.y0 - 1)] = 1;
+        }
+        for (int y = t.y0; y <= t.y1; ++y) {
+            colour[at(t.x0 - 1, y)] = Sample(t.x0 - 1, y, 1.0);
+            done[at(t.x0 - 1, y)] = 1;
+            for (int x = t.x0; x <= t.x1; ++x) {
+                std::size_t cur = at(x, y), left = at(x - 1, y), top = at(x, y - 1);
+                colour[cur] = Sample(x, y, 1.0);
+                Count(x, y, 1);
+                glm::dvec3 gc = gamma.Encode(colour[cur]);
+                bool leftDiff = ColourDistance(gamma.Encode(colour[left]), gc) >= s.aaThreshold;
+                bool topDiff = ColourDistance(gamma.Encode(colour[top]), gc) >= s.aaThreshold;
+                if (leftDiff && !done[left]) supersample(x - 1, y);
+                if (topDiff && !done[top]) supersample(x, y - 1);
+                if (leftDiff || topDiff) supersample(x, y);
+            }
+        }
+        for (int y = t.y0; y <= t.y1; ++y)
+            for (int x = t.x0; x <= t.x1; ++x) image.At(x, y) = colour[at(x, y)];
+    }
+
+    /// R x R grid at cell centres, each moved by jitter/R times a hash of its lattice point.
+    glm::vec3 SupersampleGrid(int x, int y, const glm::vec3& centre) {
+        int r = s.aaDepth;
+        double step = 1.0 / r;
+        double jitterScale = s.jitter / r;
+        glm::dvec3 sum(centre);
+        for (int j = 0; j < r; ++j)
+            for (int i = 0; i < r; ++i) {
+                double ox = (i + 0.5) * step - 0.5, oy = (j + 0.5) * step - 0.5;
+                if (jitterScale > 0) {
+                    glm::dvec2 jit = Jitter2d(static_cast<std::int64_t>(x) * r + i,
+                                              static_cast<std::int64_t>(y) * r + j, kStreamM1);
+                    ox += jit.x * jitterScale;
+                    oy += jit.y * jitterScale;
+                }
+                sum += glm::dvec3(Sample(x + ox, y + oy, step));
+            }
+        return glm::vec3(sum / static_cast<double>(r * r + 1));
+    }
+
+    // ---- +AM2: POV-Ray's "adaptive recursive" method.
+    // Samples sit on pixel corners (shared by the four pixels around them, never jittered). A
+    // pixel whose four corners all agree within the threshold is their average. Otherwise the
+    // edge midpoints and the centre are traced (jittered by jitter/(2^R+1)) and each quarter is
+    // treated the same way, R-1 levels deep, as POV-Ray 3.7 does: at most (2^(R-1)+1)^2
+    // samples per pixel.
+    void RenderRecursive(const Rect& t) {
+        int w = t.Width() + 1;
+        std::vector<glm::vec3> corner(static_cast<std::size_t>(w) * (t.Height() + 1));
+        for (int y = t.y0; y <= t.y1 + 1; ++y)
+            for (int x = t.x0; x <= t.x1 + 1; ++x)
+                corner[static_cast<std::size_t>(y - t.y0) * w + (x - t.x0)] =
+                    Sample(x - 0.5, y - 0.5, 1.0);
+
+        int sub = 1 << s.aaDepth;
+        Subdivision buf(sub + 1, s.jitter / (sub + 1));
+        for (int y = t.y0; y <= t.y1; ++y)
+            for (int x = t.x0; x <= t.x1; ++x) {
+                auto c = [&](int dx, int dy) {
+                    return corner[static_cast<std::size_t>(y - t.y0 + dy) * w + (x - t.x0 + dx)];
+                };
+                buf.Begin(x, y, sub);
+                buf.Set(0, 0, c(0, 0));
+                buf.Set(0, sub, c(0, 1));
+                buf.Set(sub, 0, c(1, 0));
+                buf.Set(sub, sub, c(1, 1));
+                std::uint64_t before = result->samples;
+                image.At(x, y) = Subdivide(buf, x, y, 0.5, 0, 0, sub, s.aaDepth - 1);
+                std::uint64_t extra = result->samples - before;
+                if (extra > 0) ++result->supersampled;
+                // The four shared corners are attributed one to each pixel.
+                Count(x, y, static_cast<std::uint32_t>(1 + extra));
+            }
+    }
+
+    /// The (2^R+1)^2 sample buffer of one pixel. A generation stamp replaces clearing, which
+    /// would cost 263k writes per pixel at R = 9.
+    struct Subdivision {
+        Subdivision(int size, double jitterScale)
+            : size(size),
+              jitterScale(jitterScale),
+              colour(static_cast<std::size_t>(size) * size),
+              stamp(colour.size(), 0) {}
+        void Begin(int px, int py, int sub) {
+            ++generation;
+            originX = static_cast<std::int64_t>(px) * sub;
+            originY = static_cast<std::int64_t>(py) * sub;
+        }
+        bool Has(int bx, int by) const { return stamp[Index(bx, by)] == generation; }
+        void Set(int bx, int by, const glm::vec3& c) {
+            colour[Index(bx, by)] = c;
+            stamp[Index(bx, by)] = generation;
+        }
+        const glm::vec3& Get(int bx, int by) const { return colour[Index(bx, by)]; }
+        std::size_t Index(int bx, int by) const { return static_cast<std::size_t>(by) * size + bx; }
+
+        int size;
+        double jitterScale;
+        std::vector<glm::vec3> colour;
+        std::vector<std::uint32_t> stamp;
+        std::uint32_t generation = 0;
+        std::int64_t originX = 0, originY = 0;  ///< lattice coordinates of the pixel's corner
+    };
+
+    /// Traces buffer point (bx, by) at pixel position (x, y) unless it is already known. The
+    /// jitter is a function of the global lattice point, so an edge midpoint shared by two
+    /// pixels is the same ray in both.
+    void Fill(Subdivision& buf, int bx, int by, double x, double y, double spacing) {
+        if (buf.Has(bx, by)) return;
+        if (buf.jitterScale > 0) {
+            glm::dvec2 jit = Jitter2d(buf.originX + bx, buf.originY + by, kStreamM2);
+            x += jit.x * buf.jitterScale;
+            y += jit.y * buf.jitterScale;
+        }
+        buf.Set(bx, by, Sample(x, y, spacing));
+    }
+
+    glm::vec3 Subdivide(Subdivision& buf, double x, double y, double d, int bx, int by, int step,
+                        int level) {
+        const glm::vec3& c00 = buf.Get(bx, by);
+        const glm::vec3& c02 = buf.Get(bx, by + step);
+        const glm::vec3& c20 = buf.Get(bx + step, by);
+        const glm::vec3& c22 = buf.Get(bx + step, by + step);
+        bool split = false;
+        if (level > 0) {
+            glm::dvec3 g[4] = {gamma.Encode(c00), gamma.Encode(c02), gamma.Encode(c20),
+                               gamma.Encode(c22)};
+            for (int a = 0; a < 4 && !split; ++a)
+                for (int b = a + 1; b < 4 && !split; ++b)
+                    split = ColourDistance(g[a], g[b]) >= s.aaThreshold;
+        }
+        if (!split) return (c00 + c02 + c20 + c22) * 0.25f;
+
+        int half = step / 2;
+        double d2 = d * 0.5;
+        Fill(buf, bx, by + half, x - d, y, d);
+        Fill(buf, bx + half, by, x, y - d, d);
+        Fill(buf, bx + step, by + half, x + d, y, d);
+        Fill(buf, bx + half, by + step, x, y + d, d);
+        Fill(buf, bx + half, by + half, x, y, d);
+        glm::vec3 q00 = Subdivide(buf, x - d2, y - d2, d2, bx, by, half, level - 1);
+        glm::vec3 q01 = Subdivide(buf, x - d2, y + d2, d2, bx, by + half, half, level - 1);
+        glm::vec3 q10 = Subdivide(buf, x + d2, y - d2, d2, bx + half, by, half, level - 1);
+        glm::vec3 q11 = Subdivide(buf, x + d2, y + d2, d2, bx + half, by + half, half, level - 1);
+        return (q00 + q01 + q10 + q11) * 0.25f;
+    }
+
+    const Tracer& tracer;
+    const RenderSettings& s;
+    Image& image;
+    std::vector<std::uint32_t>* counts;
+    AaGamma gamma;
+    double invWidth, invHeight;
+    TileResult* result = nullptr;
+};
+
+/// Settings with every value in the range the samplers assume (POV-Ray clips the same way).
+RenderSettings Sanitize(RenderSettings s) {
+    s.width = std::max(1, s.width);
+    s.height = std::max(1, s.height);
+    s.aaDepth = std::clamp(s.aaDepth, 1, 9);
+    s.aaMethod = s.aaMethod == 2 ? 2 : 1;
+    s.aaThreshold = std::clamp(s.aaThreshold, 0.0, 1.0);
+    s.jitter = std::clamp(s.jitter, 0.0, 1.0);
+    s.samplesPerPixel = std::max(1, s.samplesPerPixel);
+    s.tileSize = std::clamp(s.tileSize, 1, 4096);
+    return s;
+}
+
+Rect Window(const RenderSettings& s) {
+    auto pick = [](int v, int fallback, int hi) { return v < 0 ? fallback : std::min(v, hi); };
+    Rect r;
+    r.x0 = pick(s.startCol, 0, s.width - 1);
+    r.x1 = pick(s.endCol, s.width - 1, s.width - 1);
+    r.y0 = pick(s.startRow, 0, s.height - 1);
+    r.y1 = pick(s.endRow, s.height - 1, s.height - 1);
+    return r;
+}
+
+/// Tiles in row-major order, aligned at the window's corner as POV-Ray aligns its blocks.
+std::vector<Rect> Tiles(const Rect& window, int size) {
+    std::vector<Rect> tiles;
+    for (int y = window.y0; y <= window.y1; y += size)
+        for (int x = window.x0; x <= window.x1; x += size)
+            tiles.push_back(
+                {x, y, std::min(x + size - 1, window.x1), std::min(y + size - 1, window.y1)});
+    return tiles;
+}
+
+}  // namespace
+
+RenderResult RenderImage(const Tracer& tracer, const RenderSettings& requested,
+                         const std::atomic<bool>* cancel, const ProgressCallback& progress) {
+    const RenderSettings settings = Sanitize(requested);
+    RenderResult result;
+    result.image.width = settings.width;
+    result.image.height = settings.height;
+    result.image.pixels.assign(static_cast<std::size_t>(settings.width) * settings.height,
+                               glm::vec3(0.0f));
+    if (settings.keepSampleCounts) result.sampleCounts.assign(result.image.pixels.size(), 0);
+
+    Rect window = Window(settings);
+    std::vector<Rect> tiles = window.Width() > 0 && window.Height() > 0
+                                  ? Tiles(window, settings.tileSize)
+                                  : std::vector<Rect>{};
+    std::vector<TileResult> tileResults(tiles.size());
+    std::vector<char> tileDone(tiles.size(), 0);
+    result.tilesTotal = tiles.size();
+
+    int threads = settings.threads > 0 ? settings.threads
+                                       : static_cast<int>(std::thread::hardware_concurrency());
+    threads = std::clamp(threads, 1, std::max<int>(1, static_cast<int>(tiles.size())));
+    result.threadsUsed = threads;
+
+    std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> finished{0};
+    std::atomic<bool> failed{false};
+    std::exception_ptr error;
+    std::mutex errorMutex;
+
+    auto worker = [&] {
+        TileRenderer renderer(tracer, settings, result);
+        try {
+            for (;;) {
+                if (failed.load(std::memory_order_relaxed)) return;
+                if (cancel && cancel->load(std::memory_order_relaxed)) return;
+                std::size_t i = next.fetch_add(1);
+                if (i >= tiles.size()) return;
+                renderer.Render(tiles[i], tileResults[i]);
+                tileDone[i] = 1;
+                std::size_t n = finished.fetch_add(1) + 1;
+                if (progress) progress(static_cast<double>(n) / tiles.size());
+            }
+        } catch (...) {
+            std::lock_guard<std::mutex> lock(errorMutex);
+            if (!error) error = std::current_exception();
+            failed = true;
+        }
+    };
+
+    auto start = std::chrono::steady_clock::now();
+    if (threads == 1) {
+        worker();
+    } else {
+        std::vector<std::thread> pool;
+        pool.reserve(threads);
+        for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+        for (std::thread& t : pool) t.join();
+    }
+    result.traceSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (error) std::rethrow_exception(error);
+
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+        if (!tileDone[i]) continue;
+        ++result.tilesDone;
+        result.stats.Merge(tileResults[i].stats);
+        result.samples += tileResults[i].samples;
+        result.supersampledPixels += tileResults[i].supersampled;
+    }
+    result.interrupted = result.tilesDone < result.tilesTotal;
+    return result;
+}
+
+}  // namespace snell::render
