@@ -10,6 +10,7 @@ target_compile_definitions(snell_app PRIVATE SNELL_STDLIB_DIR="${SNELL_STDLIB_DI
 target_link_libraries(snell_app PUBLIC snell_interpreter snell_grammar snell_scene snell_support
     CLI11::CLI11 PRIVATE snell_options)
 include(${CMAKE_CURRENT_SOURCE_DIR}/render_sources.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/compare_sources.cmake OPTIONAL)
 
 add_executable(snell main.cpp)
 target_link_libraries(snell PRIVATE snell_app snell_options)

@@ -1,0 +1,522 @@
+#include "app/pov_export.h"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+
+namespace snell::app {
+
+namespace {
+
+void AppendNumber(std::string& out, double value) {
+    // Scene data is finite (the interpreter diagnoses the rest); if something slipped through,
+    // POV-Ray would stop at "inf", so write a large finite stand-in instead.
+    if (!std::isfinite(value)) value = std::isnan(value) ? 0.0 : std::copysign(1e300, value);
+    if (value == 0) value = 0;  // "-0" parses, but reads as noise in a scene file
+    char buf[32];
+    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value);
+    out.append(buf, ec == std::errc() ? end : buf);
+}
+
+void AppendVector(std::string& out, const glm::dvec3& v) {
+    out += '<';
+    AppendNumber(out, v.x);
+    out += ", ";
+    AppendNumber(out, v.y);
+    out += ", ";
+    AppendNumber(out, v.z);
+    out += '>';
+}
+
+void AppendMatrix(std::string& out, const glm::dmat4& m) {
+    out += "matrix <";
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r) {
+            if (c || r) out += ", ";
+            AppendNumber(out, m[c][r]);
+        }
+    out += '>';
+}
+
+void AppendColour(std::string& out, const scene::Colour& c) {
+    if (c.filter == 0 && c.transmit == 0) {
+        out += "rgb ";
+        AppendVector(out, c.rgb);
+        return;
+    }
+    out += "rgbft <";
+    const double values[] = {c.rgb.x, c.rgb.y, c.rgb.z, c.filter, c.transmit};
+    for (int i = 0; i < 5; ++i) {
+        if (i) out += ", ";
+        AppendNumber(out, values[i]);
+    }
+    out += '>';
+}
+
+void AppendRgb(std::string& out, const glm::dvec3& c) {
+    out += "rgb ";
+    AppendVector(out, c);
+}
+
+const char* CsgKeyword(scene::CsgOp op) {
+    switch (op) {
+        case scene::CsgOp::Union: return "union";
+        case scene::CsgOp::Merge: return "merge";
+        case scene::CsgOp::Intersection: return "intersection";
+        case scene::CsgOp::Difference: return "difference";
+    }
+    return "union";
+}
+
+/// Writes one scene; keeps the names of shared textures and the warnings met on the way.
+class PovWriter {
+public:
+    explicit PovWriter(const scene::Scene& scene) : scene(scene) {}
+
+    PovExport Run(const PovExportOptions& options) {
+        out.reserve(64 + scene.CountObjects() * 64);
+        out += "// POV-Ray 3.7 scene exported by snell export-pov";
+        if (!options.sourceName.empty()) out += " from " + options.sourceName;
+        out += "\n// Flattened: macros, loops and includes are evaluated; transforms are matrices.\n";
+        if (!scene.features.extensions.empty()) {
+            out += "// snell extensions in the source:";
+            for (const std::string& e : scene.features.extensions) out += " " + e;
+            out += "\n";
+        }
+        out += "#version 3.7;\n\n";
+        WriteGlobals();
+        WriteCamera();
+        for (const scene::Light& light : scene.lights) WriteLight(light);
+        if (scene.background != scene::Colour{}) {
+            out += "background { ";
+            AppendColour(out, scene.background);
+            out += " }\n";
+        }
+        out += '\n';
+        DeclareSharedTextures();
+        for (const scene::Object& object : scene.objects) WriteObject(object, 0);
+        return PovExport{std::move(out), std::move(warnings)};
+    }
+
+private:
+    void Warn(std::string message) {
+        if (warned.insert(message).second) warnings.push_back(std::move(message));
+    }
+
+    void Indent(int depth) { out.append(static_cast<std::size_t>(depth) * 2, ' '); }
+
+    void WriteGlobals() {
+        const scene::GlobalSettings& g = scene.globals;
+        out += "global_settings {\n";
+        if (g.assumedGammaSet) {
+            out += "  assumed_gamma ";
+            AppendNumber(out, g.assumedGamma);
+            out += '\n';
+        }
+        out += "  max_trace_level " + std::to_string(g.maxTraceLevel) + "\n  adc_bailout ";
+        AppendNumber(out, g.adcBailout);
+        out += "\n  ambient_light ";
+        AppendRgb(out, g.ambientLight);
+        out += "\n}\n";
+        if (g.rayOffset == scene::RayOffsetMode::Fixed) {
+            out += "// snell: global_settings ray_offset is not exported (POV-Ray has its own "
+                   "fixed epsilons)\n";
+            Warn("global_settings ray_offset has no POV-Ray equivalent (POV-Ray uses its own "
+                 "fixed epsilons); not exported");
+        }
+        if (g.textureFilter != scene::TextureFilter::Default) {
+            out += "// snell: global_settings texture_filter is not exported (POV-Ray "
+                   "point-samples textures)\n";
+            Warn("global_settings texture_filter has no POV-Ray equivalent (POV-Ray "
+                 "point-samples textures); not exported");
+        }
+    }
+
+    void WriteCamera() {
+        if (!scene.hasCamera) return;
+        // The scene holds the final vectors (look_at, angle and sky already applied). Without
+        // look_at or angle POV-Ray uses location/direction/right/up exactly as written, so a
+        // left- or right-handed basis survives as the sign of `right`.
+        const scene::Camera& c = scene.camera;
+        out += "camera {\n  perspective\n  location ";
+        AppendVector(out, c.location);
+        out += "\n  direction ";
+        AppendVector(out, c.direction);
+        out += "\n  right ";
+        AppendVector(out, c.right);
+        out += "\n  up ";
+        AppendVector(out, c.up);
+        out += "\n}\n";
+    }
+
+    void WriteLight(const scene::Light& light) {
+        out += "light_source { ";
+        AppendVector(out, light.position);
+        out += ", ";
+        AppendRgb(out, light.colour);
+        if (light.shadowless) out += " shadowless";
+        out += " }\n";
+    }
+
+    // ------------------------------------------------------------------------- textures
+
+    void CountTextures(const std::vector<scene::Object>& objects,
+                       std::vector<const scene::Texture*>& order) {
+        for (const scene::Object& o : objects) {
+            if (o.texture) {
+                if (textureUses[o.texture.get()]++ == 0) order.push_back(o.texture.get());
+            }
+            if (const scene::Csg* csg = o.AsCsg()) CountTextures(csg->children, order);
+        }
+    }
+
+    /// Textures used more than once get a #declare, named in first-use order (deterministic).
+    void DeclareSharedTextures() {
+        std::vector<const scene::Texture*> order;
+        CountTextures(scene.objects, order);
+        int next = 1;
+        for (const scene::Texture* t : order) {
+            if (textureUses[t] < 2) continue;
+            std::string name = "SnellTexture" + std::to_string(next++);
+            out += "#declare " + name + " = ";
+            WriteTextureBody(*t, 0, {});
+            out += ";\n";
+            textureNames.emplace(t, std::move(name));
+        }
+        if (next > 1) out += '\n';
+    }
+
+    void WritePigment(const scene::Pigment& p) {
+        out += "pigment { ";
+        switch (p.kind) {
+            case scene::PigmentKind::Solid: AppendColour(out, p.colour); break;
+            case scene::PigmentKind::Checker:
+                out += "checker ";
+                AppendColour(out, p.checker[0]);
+                out += ", ";
+                AppendColour(out, p.checker[1]);
+                break;
+            case scene::PigmentKind::ImageMap: WriteImageMap(p.image.get()); break;
+        }
+        if (!p.textureFromPigment.IsIdentity()) {
+            out += ' ';
+            AppendMatrix(out, p.textureFromPigment.Matrix());
+        }
+        out += " }";
+    }
+
+    void WriteImageMap(const scene::ImageMap* image) {
+        if (!image) {
+            out += "rgb <0, 0, 0>";
+            return;
+        }
+        // POV-Ray runs in another folder than the scene; the resolved absolute path finds
+        // the same file snell used.
+        std::string path = image->resolvedPath.empty() ? image->path : image->resolvedPath;
+        std::error_code ec;
+        if (!image->resolvedPath.empty()) {
+            std::filesystem::path abs = std::filesystem::absolute(path, ec);
+            if (!ec) path = abs.lexically_normal().string();
+        }
+        out += "image_map { " + (image->format.empty() ? std::string("png") : image->format);
+        out += " \"";
+        for (char ch : path) {
+            if (ch == '"' || ch == '\\') out += '\\';
+            out += ch;
+        }
+        out += "\" map_type " + std::to_string(image->mapType) + " interpolate " +
+               std::to_string(image->interpolate);
+        if (image->once) out += " once";
+        if (image->filterAll != 0) {
+            out += " filter all ";
+            AppendNumber(out, image->filterAll);
+        }
+        if (image->transmitAll != 0) {
+            out += " transmit all ";
+            AppendNumber(out, image->transmitAll);
+        }
+        out += " }";
+    }
+
+    void WriteReflection(const scene::Reflection& r, scene::FresnelMode mode) {
+        const scene::Reflection none;
+        if (r.min == none.min && r.max == none.max && !r.fresnel) return;
+        out += " reflection { ";
+        // Two colours always when fresnel is on: POV-Ray's one-colour fresnel form sets min 0.
+        if (r.min == r.max && !r.fresnel) {
+            AppendRgb(out, r.max);
+        } else {
+            AppendRgb(out, r.min);
+            out += ", ";
+            AppendRgb(out, r.max);
+        }
+        if (r.fresnel) out += " fresnel on";
+        if (r.falloff != none.falloff) {
+            out += " falloff ";
+            AppendNumber(out, r.falloff);
+        }
+        if (r.exponent != none.exponent) {
+            out += " exponent ";
+            AppendNumber(out, r.exponent);
+        }
+        if (r.metallic != none.metallic) {
+            out += " metallic ";
+            AppendNumber(out, r.metallic);
+        }
+        out += " }";
+        if (r.fresnel && mode == scene::FresnelMode::Schlick)
+            Warn("fresnel schlick has no POV-Ray equivalent; exported as POV-Ray's exact "
+                 "fresnel");
+        if (r.fresnel && mode == scene::FresnelMode::Polarized)
+            Warn("fresnel polarized has no POV-Ray equivalent; exported as POV-Ray's exact "
+                 "(unpolarized) fresnel");
+    }
+
+    void WriteFinish(const scene::Finish& f) {
+        const scene::Finish d;
+        std::size_t start = out.size();
+        out += "finish {";
+        auto number = [&](const char* key, double value, double def) {
+            if (value == def) return;
+            out += ' ';
+            out += key;
+            out += ' ';
+            AppendNumber(out, value);
+        };
+        if (f.ambient != d.ambient) {
+            out += " ambient ";
+            AppendRgb(out, f.ambient);
+        }
+        if (f.emission != d.emission) {
+            out += " emission ";
+            AppendRgb(out, f.emission);
+        }
+        number("diffuse", f.diffuse, d.diffuse);
+        number("brilliance", f.brilliance, d.brilliance);
+        number("phong", f.phong, d.phong);
+        number("phong_size", f.phongSize, d.phongSize);
+        number("specular", f.specular, d.specular);
+        number("roughness", f.roughness, d.roughness);
+        number("metallic", f.metallic, d.metallic);
+        WriteReflection(f.reflection, f.fresnelMode);
+        if (f.conserveEnergy) out += " conserve_energy";
+        if (out.size() == start + 8) {
+            out.resize(start);  // all defaults: POV-Ray's own defaults are the same
+            return;
+        }
+        out += " }";
+    }
+
+    /// `texture { pigment {...} finish {...} matrix <...> }`: the texture's own transform,
+    /// then `placement` (where the object puts it), as one matrix.
+    void WriteTextureBody(const scene::Texture& t, int depth, const scene::Transform& placement) {
+        out += "texture {\n";
+        Indent(depth + 1);
+        WritePigment(t.pigment);
+        out += '\n';
+        std::size_t before = out.size();
+        Indent(depth + 1);
+        std::size_t afterIndent = out.size();
+        WriteFinish(t.finish);
+        if (out.size() == afterIndent)
+            out.resize(before);
+        else
+            out += '\n';
+        scene::Transform placed = placement * t.objectFromTexture;
+        if (!placed.IsIdentity()) {
+            Indent(depth + 1);
+            AppendMatrix(out, placed.Matrix());
+            out += '\n';
+        }
+        if (t.hasNormal)
+            Warn("normal { } blocks are not kept in the scene data (snell does not render "
+                 "them yet); not exported");
+        Indent(depth);
+        out += '}';
+    }
+
+    void WriteTexture(const scene::Object& o, int depth) {
+        Indent(depth);
+        auto named = textureNames.find(o.texture.get());
+        if (named == textureNames.end()) {
+            WriteTextureBody(*o.texture, depth, o.objectFromTexture);
+            out += '\n';
+            return;
+        }
+        out += "texture { " + named->second;
+        if (!o.objectFromTexture.IsIdentity()) {
+            out += ' ';
+            AppendMatrix(out, o.objectFromTexture.Matrix());
+        }
+        out += " }\n";
+    }
+
+    void WriteInterior(const scene::Interior& i, int depth) {
+        const scene::Interior d;
+        Indent(depth);
+        out += "interior { ior ";
+        AppendNumber(out, i.ior);
+        if (i.dispersion != d.dispersion) {
+            out += " dispersion ";
+            AppendNumber(out, i.dispersion);
+        }
+        if (i.fadeDistance != d.fadeDistance || i.fadePower != d.fadePower) {
+            out += " fade_distance ";
+            AppendNumber(out, i.fadeDistance);
+            out += " fade_power ";
+            AppendNumber(out, i.fadePower);
+        }
+        out += " }\n";
+    }
+
+    // ------------------------------------------------------------------------- objects
+
+    /// The shape's own parameters, e.g. `sphere { <0, 1, 0>, 2`, without the closing brace.
+    void WriteShapeHead(const scene::Object& o) {
+        struct Visitor {
+            std::string& out;
+            void operator()(const scene::Sphere& s) {
+                out += "sphere { ";
+                AppendVector(out, s.center);
+                out += ", ";
+                AppendNumber(out, s.radius);
+            }
+            void operator()(const scene::Plane& p) {
+                // Unit normal, so POV-Ray's reading of the distance cannot differ from ours
+                // (the scene's plane is dot(p, normal) = distance).
+                double len = glm::length(p.normal);
+                glm::dvec3 n = p.normal;
+                double d = p.distance;
+                if (len > 0 && len != 1) {
+                    n /= len;
+                    d /= len;
+                }
+                out += "plane { ";
+                AppendVector(out, n);
+                out += ", ";
+                AppendNumber(out, d);
+            }
+            void operator()(const scene::Box& b) {
+                out += "box { ";
+                AppendVector(out, b.corner1);
+                out += ", ";
+                AppendVector(out, b.corner2);
+            }
+            void operator()(const scene::Cylinder& c) {
+                out += "cylinder { ";
+                AppendVector(out, c.base);
+                out += ", ";
+                AppendVector(out, c.cap);
+                out += ", ";
+                AppendNumber(out, c.radius);
+                if (c.open) out += " open";
+            }
+            void operator()(const scene::Cone& c) {
+                out += "cone { ";
+                AppendVector(out, c.base);
+                out += ", ";
+                AppendNumber(out, c.baseRadius);
+                out += ", ";
+                AppendVector(out, c.cap);
+                out += ", ";
+                AppendNumber(out, c.capRadius);
+                if (c.open) out += " open";
+            }
+            void operator()(const scene::Disc& d) {
+                out += "disc { ";
+                AppendVector(out, d.center);
+                out += ", ";
+                AppendVector(out, d.normal);
+                out += ", ";
+                AppendNumber(out, d.radius);
+                if (d.holeRadius != 0) {
+                    out += ", ";
+                    AppendNumber(out, d.holeRadius);
+                }
+            }
+            void operator()(const scene::Torus& t) {
+                out += "torus { ";
+                AppendNumber(out, t.major);
+                out += ", ";
+                AppendNumber(out, t.minor);
+                if (t.sturm) out += " sturm";
+            }
+            void operator()(const scene::Csg& c) { out += CsgKeyword(c.op) + std::string(" {"); }
+        };
+        std::visit(Visitor{out}, o.shape);
+    }
+
+    void WriteFlags(const scene::Object& o) {
+        if (o.inverse) out += " inverse";
+        if (o.noShadow) out += " no_shadow";
+        if (o.hollow) out += " hollow";
+    }
+
+    void WriteObject(const scene::Object& o, int depth) {
+        Indent(depth);
+        WriteShapeHead(o);
+        const scene::Csg* csg = o.AsCsg();
+        bool simple = !csg && !o.texture && !o.interior;
+        if (simple) {
+            // One line per plain primitive keeps 600k-sphere scenes compact.
+            if (!o.parentFromObject.IsIdentity()) {
+                out += ' ';
+                AppendMatrix(out, o.parentFromObject.Matrix());
+            }
+            WriteFlags(o);
+            out += " }\n";
+            return;
+        }
+        out += '\n';
+        if (csg)
+            for (const scene::Object& child : csg->children) WriteObject(child, depth + 1);
+        // Texture and interior before the transform: the transform then moves the texture
+        // with the object, which is what objectFromTexture is relative to.
+        if (o.texture) WriteTexture(o, depth + 1);
+        if (o.interior) WriteInterior(*o.interior, depth + 1);
+        if (!o.parentFromObject.IsIdentity()) {
+            Indent(depth + 1);
+            AppendMatrix(out, o.parentFromObject.Matrix());
+            out += '\n';
+        }
+        if (o.inverse || o.noShadow || o.hollow) {
+            Indent(depth);
+            WriteFlags(o);
+            out += '\n';
+        }
+        Indent(depth);
+        out += "}\n";
+    }
+
+    const scene::Scene& scene;
+    std::string out;
+    std::vector<std::string> warnings;
+    std::set<std::string> warned;
+    std::unordered_map<const scene::Texture*, int> textureUses;
+    std::unordered_map<const scene::Texture*, std::string> textureNames;
+};
+
+}  // namespace
+
+PovExport ExportPov(const scene::Scene& scene, const PovExportOptions& options) {
+    return PovWriter(scene).Run(options);
+}
+
+std::string FormatPovNumber(double value) {
+    std::string s;
+    AppendNumber(s, value);
+    return s;
+}
+
+std::string FormatPovMatrix(const scene::Transform& transform) {
+    std::string s;
+    AppendMatrix(s, transform.Matrix());
+    return s;
+}
+
+}  // namespace snell::app
