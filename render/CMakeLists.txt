@@ -1,1 +1,33 @@
-# owned by the render stage
+# The ray-tracing core (shapes, CSG, BVH, Whitted integrator) behind render::Tracer; the render
+# driver adds its film/sampler/output sources to this library below.
+add_library(snell_render STATIC
+    affine.cpp
+    bvh.cpp
+    camera.cpp
+    csg.cpp
+    integrator.cpp
+    material.cpp
+    polynomial.cpp
+    scene_build.cpp
+    shading.cpp
+    shape.cpp
+    tracer.cpp
+    shapes/box.cpp
+    shapes/cone.cpp
+    shapes/cylinder.cpp
+    shapes/disc.cpp
+    shapes/plane.cpp
+    shapes/sphere.cpp
+    shapes/torus.cpp
+)
+target_include_directories(snell_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(snell_render
+    PUBLIC snell_scene snell_support glm::glm Threads::Threads
+    PRIVATE snell_options)
+
+# The render driver's sources (film, sampler, image output) are listed by their owner.
+include(${CMAKE_CURRENT_SOURCE_DIR}/render_driver.cmake OPTIONAL)
+# Texture filtering (issue 4), a library of its own.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/texture/CMakeLists.txt)
+    add_subdirectory(texture)
+endif()

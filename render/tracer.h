@@ -20,6 +20,7 @@ struct RayStats {
     std::uint64_t shadowRays = 0;
     std::uint64_t reflectedRays = 0;
     std::uint64_t refractedRays = 0;
+    std::uint64_t transmittedRays = 0;  ///< straight through an ior-1 interface (no refraction)
     std::uint64_t intersectionTests = 0;  ///< ray-primitive tests (not BVH node visits)
     std::uint64_t bvhNodeVisits = 0;
     std::uint64_t totalInternalReflections = 0;
@@ -83,6 +84,8 @@ public:
     virtual const FeatureReport& Features() const = 0;
     /// Seconds spent in Build().
     virtual double BuildSeconds() const = 0;
+    /// Bytes held by the built scene (shapes, materials, BVH), for --stats and benchmarks.
+    virtual std::size_t MemoryBytes() const = 0;
 };
 
 }  // namespace snell::render

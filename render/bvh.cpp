@@ -1,0 +1,263 @@
+#include "render/bvh.h"
+
+#include <algorithm>
+#include <array>
+
+namespace snell::render {
+
+namespace {
+
+constexpr int kBuckets = 12;
+constexpr std::size_t kMaxLeaf = 4;
+constexpr int kMaxDepth = 60;
+
+dvec3 SafeReciprocal(const dvec3& d) { return {1.0 / d.x, 1.0 / d.y, 1.0 / d.z}; }
+
+}  // namespace
+
+bool IntersectBounds(const Bounds3& b, const Ray& ray, const dvec3& invDir, double tMax) {
+    double t0 = 0, t1 = tMax;
+    for (int i = 0; i < 3; ++i) {
+        double tNear = (b.min[i] - ray.o[i]) * invDir[i];
+        double tFar = (b.max[i] - ray.o[i]) * invDir[i];
+        if (tNear > tFar) std::swap(tNear, tFar);
+        tFar *= 1 + 2 * Gamma(3);
+        // Written so that NaN (0 * inf: origin on a slab plane, direction parallel to it)
+        // never rejects.
+        t0 = tNear > t0 ? tNear : t0;
+        t1 = tFar < t1 ? tFar : t1;
+        if (t0 > t1) return false;
+    }
+    return true;
+}
+
+void Bvh::Build(std::vector<const Primitive*> prims) {
+    nodes.clear();
+    ordered.clear();
+    if (prims.empty()) return;
+    std::vector<Item> items(prims.size());
+    for (std::size_t i = 0; i < prims.size(); ++i)
+        items[i] = Item{prims[i]->Bounds(), static_cast<std::uint32_t>(i)};
+    nodes.reserve(2 * prims.size() / kMaxLeaf + 1);
+    ordered.reserve(prims.size());
+    BuildRange(items, 0, items.size(), 0, prims);
+    nodes.shrink_to_fit();
+}
+
+std::uint32_t Bvh::BuildRange(std::vector<Item>& items, std::size_t begin, std::size_t end,
+                              int depth, const std::vector<const Primitive*>& input) {
+    std::uint32_t nodeIndex = static_cast<std::uint32_t>(nodes.size());
+    nodes.emplace_back();
+    Bounds3 bounds, centroids;
+    for (std::size_t i = begin; i < end; ++i) {
+        bounds.Extend(items[i].bounds);
+        centroids.Extend(items[i].bounds.Centroid());
+    }
+    std::size_t count = end - begin;
+    auto makeLeaf = [&]() {
+        Node& node = nodes[nodeIndex];
+        node.bounds = bounds;
+        node.offset = static_cast<std::uint32_t>(ordered.size());
+        node.count = static_cast<std::uint16_t>(count);
+        for (std::size_t i = begin; i < end; ++i) ordered.push_back(input[items[i].index]);
+        return nodeIndex;
+    };
+    if (count <= 1) return makeLeaf();
+
+    int axis = centroids.MaxExtentAxis();
+    double cmin = centroids.min[axis], cmax = centroids.max[axis];
+    std::size_t mid = begin + count / 2;
+    if (!(cmax > cmin)) {
+        // All centroids coincide: no split helps, but leaves must stay small.
+        if (count <= kMaxLeaf) return makeLeaf();
+    } else if (depth >= kMaxDepth) {
+        std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
+                         [axis](const Item& a, const Item& b) {
+                             return a.bounds.Centroid()[axis] < b.bounds.Centroid()[axis];
+                         });
+    } else {
+        struct Bucket {
+            std::size_t count = 0;
+            Bounds3 bounds;
+        };
+        std::array<Bucket, kBuckets> buckets;
+        double scale = kBuckets / (cmax - cmin);
+        auto bucketOf = [&](const Item& it) {
+            int b = static_cast<int>((it.bounds.Centroid()[axis] - cmin) * scale);
+            return std::clamp(b, 0, kBuckets - 1);
+        };
+        for (std::size_t i = begin; i < end; ++i) {
+            Bucket& b = buckets[bucketOf(items[i])];
+            ++b.count;
+            b.bounds.Extend(items[i].bounds);
+        }
+        // Sweep from both sides to get the SAH cost of each of the kBuckets-1 splits.
+        std::array<double, kBuckets - 1> costs{};
+        Bounds3 below;
+        std::size_t countBelow = 0;
+        for (int i = 0; i < kBuckets - 1; ++i) {
+            below.Extend(buckets[i].bounds);
+            countBelow += buckets[i].count;
+            costs[i] = countBelow * below.HalfArea();
+        }
+        Bounds3 above;
+        std::size_t countAbove = 0;
+        for (int i = kBuckets - 1; i >= 1; --i) {
+            above.Extend(buckets[i].bounds);
+            countAbove += buckets[i].count;
+            costs[i - 1] += countAbove * above.HalfArea();
+        }
+        int best = 0;
+        for (int i = 1; i < kBuckets - 1; ++i)
+            if (costs[i] < costs[best]) best = i;
+        double area = bounds.HalfArea();
+        double leafCost = static_cast<double>(count);
+        double splitCost = 0.5 + (area > 0 ? costs[best] / area : 0.0);
+        if (count <= kMaxLeaf && leafCost <= splitCost) return makeLeaf();
+        auto it = std::partition(items.begin() + begin, items.begin() + end,
+                                 [&](const Item& item) { return bucketOf(item) <= best; });
+        mid = static_cast<std::size_t>(it - items.begin());
+        if (mid == begin || mid == end) mid = begin + count / 2;
+    }
+    if (mid == begin || mid == end) {
+        mid = begin + count / 2;
+        std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
+                         [axis](const Item& a, const Item& b) {
+                             return a.bounds.Centroid()[axis] < b.bounds.Centroid()[axis];
+                         });
+    }
+    BuildRange(items, begin, mid, depth + 1, input);
+    std::uint32_t second = BuildRange(items, mid, end, depth + 1, input);
+    Node& node = nodes[nodeIndex];
+    node.bounds = bounds;
+    node.offset = second;
+    node.count = 0;
+    node.axis = static_cast<std::uint8_t>(axis);
+    return nodeIndex;
+}
+
+std::size_t Bvh::MemoryBytes() const {
+    return nodes.capacity() * sizeof(Node) + ordered.capacity() * sizeof(const Primitive*);
+}
+
+bool Bvh::Intersect(const Ray& ray, Hit* hit, bool shadowQuery, RayStats& stats) const {
+    if (nodes.empty()) return false;
+    dvec3 invDir = SafeReciprocal(ray.d);
+    bool dirNeg[3] = {invDir.x < 0, invDir.y < 0, invDir.z < 0};
+    std::uint32_t stack[128];  // depth <= kMaxDepth + log2(n) (median splits)
+    int top = 0;
+    std::uint32_t current = 0;
+    bool found = false;
+    while (true) {
+        const Node& node = nodes[current];
+        ++stats.bvhNodeVisits;
+        if (IntersectBounds(node.bounds, ray, invDir, hit->t)) {
+            if (node.count > 0) {
+                for (std::uint32_t i = 0; i < node.count; ++i) {
+                    ++stats.intersectionTests;
+                    if (ordered[node.offset + i]->Intersect(ray, hit, shadowQuery)) found = true;
+                }
+                if (top == 0) break;
+                current = stack[--top];
+            } else if (dirNeg[node.axis]) {
+                stack[top++] = current + 1;
+                current = node.offset;
+            } else {
+                stack[top++] = node.offset;
+                current = current + 1;
+            }
+        } else {
+            if (top == 0) break;
+            current = stack[--top];
+        }
+    }
+    return found;
+}
+
+bool Bvh::IntersectP(const Ray& ray, RayStats& stats) const {
+    if (nodes.empty()) return false;
+    dvec3 invDir = SafeReciprocal(ray.d);
+    bool dirNeg[3] = {invDir.x < 0, invDir.y < 0, invDir.z < 0};
+    std::uint32_t stack[128];  // depth <= kMaxDepth + log2(n) (median splits)
+    int top = 0;
+    std::uint32_t current = 0;
+    while (true) {
+        const Node& node = nodes[current];
+        ++stats.bvhNodeVisits;
+        if (IntersectBounds(node.bounds, ray, invDir, ray.tMax)) {
+            if (node.count > 0) {
+                for (std::uint32_t i = 0; i < node.count; ++i) {
+                    ++stats.intersectionTests;
+                    if (ordered[node.offset + i]->IntersectP(ray)) return true;
+                }
+                if (top == 0) break;
+                current = stack[--top];
+            } else if (dirNeg[node.axis]) {
+                stack[top++] = current + 1;
+                current = node.offset;
+            } else {
+                stack[top++] = node.offset;
+                current = current + 1;
+            }
+        } else {
+            if (top == 0) break;
+            current = stack[--top];
+        }
+    }
+    return false;
+}
+
+// ------------------------------------------------------------------------------- aggregate
+
+void Aggregate::Build(const std::vector<const Primitive*>& prims, std::size_t bvhThreshold) {
+    all = prims;
+    std::vector<const Primitive*> finite;
+    unbounded.clear();
+    bounded.clear();
+    for (const Primitive* p : prims) {
+        Bounds3 b = p->Bounds();
+        if (b.IsEmpty()) continue;  // an empty CSG intersection: nothing to hit
+        if (b.IsFinite())
+            finite.push_back(p);
+        else
+            unbounded.push_back(p);
+    }
+    boundedCount = finite.size();
+    useBvh = finite.size() > bvhThreshold;
+    if (useBvh)
+        bvh.Build(std::move(finite));
+    else
+        bounded = std::move(finite);
+}
+
+bool Aggregate::Intersect(const Ray& ray, Hit* hit, bool shadowQuery, RayStats& stats) const {
+    bool found = false;
+    if (useBvh) {
+        found = bvh.Intersect(ray, hit, shadowQuery, stats);
+    } else {
+        for (const Primitive* p : bounded) {
+            ++stats.intersectionTests;
+            if (p->Intersect(ray, hit, shadowQuery)) found = true;
+        }
+    }
+    for (const Primitive* p : unbounded) {
+        ++stats.intersectionTests;
+        if (p->Intersect(ray, hit, shadowQuery)) found = true;
+    }
+    return found;
+}
+
+bool Aggregate::IntersectP(const Ray& ray, RayStats& stats) const {
+    for (const Primitive* p : unbounded) {
+        ++stats.intersectionTests;
+        if (p->IntersectP(ray)) return true;
+    }
+    if (useBvh) return bvh.IntersectP(ray, stats);
+    for (const Primitive* p : bounded) {
+        ++stats.intersectionTests;
+        if (p->IntersectP(ray)) return true;
+    }
+    return false;
+}
+
+}  // namespace snell::render

@@ -1,0 +1,73 @@
+#pragma once
+
+#include "render/shape.h"
+#include "render/tracer.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace snell::render {
+
+/// A bounding volume hierarchy over bounded primitives: binned SAH build (pbrt-v4's
+/// BVHAggregate with 12 buckets), flattened depth-first into 48+8-byte nodes, traversed
+/// front to back with a fixed stack.
+class Bvh {
+  public:
+    /// Builds over `prims` (all with finite bounds). Leaves hold at most 4 primitives.
+    void Build(std::vector<const Primitive*> prims);
+    bool Intersect(const Ray& ray, Hit* hit, bool shadowQuery, RayStats& stats) const;
+    bool IntersectP(const Ray& ray, RayStats& stats) const;
+
+    std::size_t NodeCount() const { return nodes.size(); }
+    std::size_t MemoryBytes() const;
+    Bounds3 RootBounds() const { return nodes.empty() ? Bounds3() : nodes[0].bounds; }
+
+  private:
+    struct Node {
+        Bounds3 bounds;
+        std::uint32_t offset = 0;  ///< first primitive (leaf) or second child (interior)
+        std::uint16_t count = 0;   ///< primitives in a leaf; 0 for interior nodes
+        std::uint8_t axis = 0;     ///< split axis of an interior node
+    };
+    struct Item {
+        Bounds3 bounds;
+        std::uint32_t index;
+    };
+    std::uint32_t BuildRange(std::vector<Item>& items, std::size_t begin, std::size_t end,
+                             int depth, const std::vector<const Primitive*>& input);
+
+    std::vector<Node> nodes;
+    std::vector<const Primitive*> ordered;
+};
+
+/// The scene's top-level primitives: a BVH over bounded ones (or a plain list when there are
+/// too few to pay for one) and a short list of unbounded ones (planes, inverse shapes).
+class Aggregate {
+  public:
+    /// Sorts `prims` into bounded and unbounded; builds a BVH if more than `bvhThreshold`
+    /// are bounded.
+    void Build(const std::vector<const Primitive*>& prims, std::size_t bvhThreshold = 2);
+    bool Intersect(const Ray& ray, Hit* hit, bool shadowQuery, RayStats& stats) const;
+    bool IntersectP(const Ray& ray, RayStats& stats) const;
+
+    bool HasBvh() const { return useBvh; }
+    const Bvh& GetBvh() const { return bvh; }
+    std::size_t BoundedCount() const { return boundedCount; }
+    std::size_t UnboundedCount() const { return unbounded.size(); }
+    /// All top-level primitives (for Inside() tests of the camera's interior stack).
+    const std::vector<const Primitive*>& All() const { return all; }
+
+  private:
+    Bvh bvh;
+    bool useBvh = false;
+    std::size_t boundedCount = 0;
+    std::vector<const Primitive*> bounded;  ///< only when no BVH was built
+    std::vector<const Primitive*> unbounded;
+    std::vector<const Primitive*> all;
+};
+
+/// Slab test of a box against a ray segment (0, tMax) with precomputed reciprocal directions;
+/// NaN-safe for zero direction components (NaN comparisons never reject).
+bool IntersectBounds(const Bounds3& b, const Ray& ray, const dvec3& invDir, double tMax);
+
+}  // namespace snell::render

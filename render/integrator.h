@@ -1,0 +1,42 @@
+#pragma once
+
+#include "render/render_scene.h"
+#include "render/tracer.h"
+
+namespace snell::render {
+
+/// POV-Ray 3.7's recursive (Whitted) ray tree over a RenderScene: TraceRay, the lighted
+/// texture (ambient, diffuse, phong, specular with shadow rays), reflection and refraction
+/// with the interior stack, max_trace_level and adc_bailout, with POV-Ray's formulas and
+/// snell's robust ray spawning. Stateless: every call is a pure function of its arguments.
+class WhittedIntegrator {
+  public:
+    explicit WhittedIntegrator(const RenderScene& scene) : scene(scene) {}
+
+    /// Radiance along `ray` (unit direction) at trace level `level` (rays already traced
+    /// above this one) with ray weight `weight` (POV-Ray's adc_bailout weight). A continued
+    /// ray (transmission through ior 1) does not use a trace level.
+    dvec3 Li(const RayDifferential& ray, double weight, int level, bool continued,
+             const InteriorStack& interiors, RayStats& stats) const;
+
+    /// The light arriving at `si` from a point light along unit `l` (distance `dist`), after
+    /// shadow rays: 0 when blocked, filtered by transparent occluders.
+    dvec3 LightThrough(const SurfaceInteraction& si, const dvec3& l, double dist,
+                       const dvec3& colour, RayStats& stats) const;
+
+  private:
+    dvec3 Shade(const RayDifferential& ray, const SurfaceInteraction& si, double weight, int level,
+                const InteriorStack& interiors, RayStats& stats) const;
+    dvec3 Reflect(const RayDifferential& ray, const SurfaceInteraction& si, const dvec3& n,
+                  double weight, int level, const InteriorStack& interiors, RayStats& stats) const;
+    /// Returns the transmitted colour; *tir is set when total internal reflection replaced it.
+    dvec3 Refract(const RayDifferential& ray, const SurfaceInteraction& si, const dvec3& n,
+                  double weight, int level, const InteriorStack& interiors, bool* tir,
+                  RayStats& stats) const;
+    /// POV-Ray's ComputeRelativeIOR for Fresnel reflection.
+    double RelativeIor(const InteriorStack& interiors, std::uint32_t id, double ior) const;
+
+    const RenderScene& scene;
+};
+
+}  // namespace snell::render

@@ -1,0 +1,18 @@
+#pragma once
+
+namespace snell::render {
+
+/// All real roots of the polynomial c[0] + c[1] x + ... + c[degree] x^degree in [lo, hi],
+/// sorted, by recursive isolation: the roots of the derivative split [lo, hi] into intervals
+/// where the polynomial is monotone, and each sign change is then bracketed and refined by
+/// safeguarded Newton-bisection in double. Finds every simple root whose sign change survives
+/// rounding (unlike closed-form quartic formulas, which lose roots of grazing rays). Degree
+/// at most 4; returns the number of roots written to `roots` (at most `degree`). Each root's
+/// bracket is written to brackets[2i], brackets[2i+1] when `brackets` is not null.
+int RealRoots(const double* c, int degree, double lo, double hi, double* roots,
+              double* brackets = nullptr);
+
+/// Horner evaluation of c[0] + ... + c[degree] x^degree.
+double EvaluatePolynomial(const double* c, int degree, double x);
+
+}  // namespace snell::render

@@ -1,0 +1,101 @@
+#pragma once
+
+#include "render/affine.h"
+#include "render/bvh.h"
+#include "render/csg.h"
+#include "render/interaction.h"
+#include "render/material.h"
+#include "render/shapes/box.h"
+#include "render/shapes/cone.h"
+#include "render/shapes/cylinder.h"
+#include "render/shapes/disc.h"
+#include "render/shapes/plane.h"
+#include "render/shapes/sphere.h"
+#include "render/shapes/torus.h"
+#include "render/tracer.h"
+#include "scene/scene.h"
+#include "support/diagnostics.h"
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <vector>
+
+namespace snell::render {
+
+/// One interior a ray is inside: which object's interior (POV-Ray compares interiors by
+/// identity) and its ior.
+struct InteriorEntry {
+    std::uint32_t id = 0;
+    double ior = 1.0;
+};
+
+/// POV-Ray's per-ray list of interiors, only maintained for scenes that refract. A fixed
+/// capacity keeps it on the stack; deeper nesting than that is ignored (never seen in
+/// practice: max_trace_level bounds the depth of the ray tree anyway).
+class InteriorStack {
+  public:
+    static constexpr int kCapacity = 16;
+    bool Empty() const { return count == 0; }
+    int Size() const { return count; }
+    const InteriorEntry& Back() const { return entries[count - 1]; }
+    bool Contains(std::uint32_t id) const;
+    void Push(const InteriorEntry& e);
+    /// Removes the most recent entry with this id; false if absent.
+    bool Remove(std::uint32_t id);
+
+  private:
+    InteriorEntry entries[kCapacity];
+    int count = 0;
+};
+
+struct RenderLight {
+    dvec3 position{0.0};
+    dvec3 colour{1.0};
+    bool shadowless = false;
+};
+
+/// Everything the core traces: owns the render-side shapes (stored by type in deques so
+/// addresses stay stable and 600k spheres cost no per-object allocation), the materials, the
+/// aggregate, and the scene-wide settings the integrator reads.
+struct RenderScene {
+    std::deque<Sphere> spheres;
+    std::deque<Plane> planes;
+    std::deque<Box> boxes;
+    std::deque<Cylinder> cylinders;
+    std::deque<Cone> cones;
+    std::deque<Disc> discs;
+    std::deque<Torus> tori;
+    std::deque<CsgNode> csgNodes;
+    std::deque<Affine> affines;
+    std::vector<Material> materials;
+    /// Interior records by id (index = InteriorEntry::id).
+    std::vector<double> interiorIor;
+    Aggregate aggregate;
+
+    scene::Camera camera;
+    std::vector<RenderLight> lights;
+    dvec3 background{0.0};
+    int maxTraceLevel = 5;
+    double adcBailout = 1.0 / 255.0;
+    dvec3 ambientLight{1.0};
+    double languageVersion = 3.7;
+    RayOffset offset;
+
+    bool shadows = false;             ///< some light casts shadows on something
+    bool transparentShadows = false;  ///< some occluder lets light through (closest-hit loop)
+    bool transparency = false;
+    bool interiorStack = false;  ///< refraction: rays track the interiors they are in
+    bool differentials = false;
+    InteriorStack cameraInteriors;
+    FeatureReport features;
+
+    std::size_t MemoryBytes() const;
+};
+
+/// Builds the render-side scene. Returns null (with diagnostics) if it cannot be rendered.
+std::unique_ptr<RenderScene> BuildRenderScene(const scene::Scene& scene,
+                                              const TraceOptions& options,
+                                              support::Diagnostics& diags);
+
+}  // namespace snell::render

@@ -1,0 +1,458 @@
+// Builds the render-side scene from scene::Scene: flattens unions into the aggregate,
+// resolves inherited textures and interiors, folds transforms into shape parameters where
+// that is exact enough (similarities for spheres, axis-aligned maps for boxes, all planes),
+// deduplicates materials by content, and decides which subsystems the scene needs.
+
+#include "render/render_scene.h"
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <cstring>
+#include <string>
+#include <unordered_map>
+
+namespace snell::render {
+
+bool InteriorStack::Contains(std::uint32_t id) const {
+    for (int i = 0; i < count; ++i)
+        if (entries[i].id == id) return true;
+    return false;
+}
+
+void InteriorStack::Push(const InteriorEntry& e) {
+    if (count < kCapacity) entries[count++] = e;
+}
+
+bool InteriorStack::Remove(std::uint32_t id) {
+    for (int i = count - 1; i >= 0; --i) {
+        if (entries[i].id != id) continue;
+        for (int j = i; j + 1 < count; ++j) entries[j] = entries[j + 1];
+        --count;
+        return true;
+    }
+    return false;
+}
+
+std::size_t RenderScene::MemoryBytes() const {
+    std::size_t bytes = sizeof(*this);
+    bytes += spheres.size() * sizeof(Sphere) + planes.size() * sizeof(Plane) +
+             boxes.size() * sizeof(Box) + cylinders.size() * sizeof(Cylinder) +
+             cones.size() * sizeof(Cone) + discs.size() * sizeof(Disc) +
+             tori.size() * sizeof(Torus) + affines.size() * sizeof(Affine);
+    for (const CsgNode& c : csgNodes)
+        bytes += sizeof(CsgNode) + c.ChildCount() * (sizeof(void*) + sizeof(Bounds3) + 1);
+    bytes += materials.capacity() * sizeof(Material) + interiorIor.capacity() * sizeof(double);
+    bytes += aggregate.GetBvh().MemoryBytes() + aggregate.All().capacity() * sizeof(void*);
+    return bytes;
+}
+
+namespace {
+
+using scene::Object;
+using scene::Transform;
+
+/// Appends the raw bytes of values to a key string (materials are deduplicated by content:
+/// interpreters may give each of 600k spheres its own copy of one declared texture).
+class KeyWriter {
+  public:
+    void Add(double v) { Append(&v, sizeof v); }
+    void Add(const glm::dvec3& v) {
+        Add(v.x);
+        Add(v.y);
+        Add(v.z);
+    }
+    void Add(const scene::Colour& c) {
+        Add(c.rgb);
+        Add(c.filter);
+        Add(c.transmit);
+    }
+    void Add(const Transform& t) {
+        if (t.IsIdentity()) {
+            Add(1.0);
+            return;
+        }
+        const glm::dmat4& m = t.Matrix();
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 3; ++r) Add(m[c][r]);
+    }
+    void AddPointer(const void* p) { Append(&p, sizeof p); }
+    std::string Take() { return std::move(key); }
+
+  private:
+    void Append(const void* p, std::size_t n) { key.append(static_cast<const char*>(p), n); }
+    std::string key;
+};
+
+struct Context {
+    std::shared_ptr<const scene::Texture> texture;
+    Transform worldFromTexture;
+    std::shared_ptr<const scene::Interior> interior;
+    std::uint32_t interiorId = 0;
+    bool noShadow = false;
+};
+
+bool TextureTransparent(const scene::Texture& t) {
+    auto clear = [](const scene::Colour& c) { return c.filter != 0 || c.transmit != 0; };
+    switch (t.pigment.kind) {
+        case scene::PigmentKind::Solid:
+            return clear(t.pigment.colour);
+        case scene::PigmentKind::Checker:
+            return clear(t.pigment.checker[0]) || clear(t.pigment.checker[1]);
+        case scene::PigmentKind::ImageMap:
+            return true;
+    }
+    return false;
+}
+
+bool AnyTransparent(const std::vector<Object>& objects) {
+    for (const Object& o : objects) {
+        if (o.texture && TextureTransparent(*o.texture)) return true;
+        if (const scene::Csg* csg = o.AsCsg())
+            if (AnyTransparent(csg->children)) return true;
+    }
+    return false;
+}
+
+/// glm matrix of the local frame x' = origin + a u + b v + c w (and its inverse).
+void FrameMatrices(const dvec3& origin, const dvec3& u, const dvec3& v, const dvec3& w,
+                   glm::dmat4* m, glm::dmat4* inv) {
+    *m = glm::dmat4(1.0);
+    (*m)[0] = glm::dvec4(u, 0);
+    (*m)[1] = glm::dvec4(v, 0);
+    (*m)[2] = glm::dvec4(w, 0);
+    (*m)[3] = glm::dvec4(origin, 1);
+    // Orthonormal frame: the inverse is the transpose with the rotated translation.
+    glm::dmat4 r(1.0);
+    r[0] = glm::dvec4(u.x, v.x, w.x, 0);
+    r[1] = glm::dvec4(u.y, v.y, w.y, 0);
+    r[2] = glm::dvec4(u.z, v.z, w.z, 0);
+    r[3] = glm::dvec4(-glm::dot(u, origin), -glm::dot(v, origin), -glm::dot(w, origin), 1);
+    *inv = r;
+}
+
+class Builder {
+  public:
+    Builder(const scene::Scene& scene, const TraceOptions& options, support::Diagnostics& diags,
+            RenderScene& out)
+        : in(scene), options(options), diags(diags), out(out) {}
+
+    bool Run();
+
+  private:
+    /// Adds the primitives of `o` to prims (with their interior ids). Unions are flattened
+    /// only outside CSG nodes: inside one, a union is a member whose solid matters.
+    void Visit(const Object& o, const Transform& worldFromParent, Context ctx, bool inCsg,
+               std::vector<const Primitive*>* prims, std::vector<std::uint32_t>* ids);
+    Shape* MakeShape(const Object& o, const Transform& worldFromObject);
+    const Affine* StoreAffine(const glm::dmat4& m, const glm::dmat4& inv);
+    const Affine* LocalFrame(const Transform& worldFromObject, const dvec3& origin,
+                             const dvec3& axis);
+    std::uint32_t MaterialFor(const Context& ctx);
+    std::uint32_t NewInterior(double ior);
+
+    const scene::Scene& in;
+    const TraceOptions& options;
+    support::Diagnostics& diags;
+    RenderScene& out;
+    bool needInteriorIds = false;
+    std::unordered_map<std::string, std::uint32_t> materialIndex;
+    // One-entry cache: consecutive leaves usually share their texture object.
+    const scene::Texture* lastTexture = nullptr;
+    const scene::Interior* lastInterior = nullptr;
+    std::uint32_t lastMaterial = 0;
+    bool lastCacheable = false;
+    bool anyShadowCaster = false;
+};
+
+std::uint32_t Builder::NewInterior(double ior) {
+    if (!needInteriorIds) return 0;
+    out.interiorIor.push_back(ior);
+    return static_cast<std::uint32_t>(out.interiorIor.size() - 1);
+}
+
+const Affine* Builder::StoreAffine(const glm::dmat4& m, const glm::dmat4& inv) {
+    out.affines.emplace_back(m, inv);
+    return &out.affines.back();
+}
+
+const Affine* Builder::LocalFrame(const Transform& worldFromObject, const dvec3& origin,
+                                  const dvec3& axis) {
+    dvec3 w = axis, u, v;
+    OrthonormalBasis(w, &u, &v);
+    glm::dmat4 m, inv;
+    FrameMatrices(origin, u, v, w, &m, &inv);
+    return StoreAffine(worldFromObject.Matrix() * m, inv * worldFromObject.Inverse());
+}
+
+std::uint32_t Builder::MaterialFor(const Context& ctx) {
+    const scene::Texture* tex = ctx.texture.get();
+    bool pattern = tex->pigment.kind != scene::PigmentKind::Solid;
+    // Solid pigments do not depend on where the texture sits, so their leaves can share.
+    if (lastCacheable && !pattern && tex == lastTexture && ctx.interior.get() == lastInterior)
+        return lastMaterial;
+    KeyWriter key;
+    const scene::Pigment& pig = tex->pigment;
+    key.Add(static_cast<double>(pig.kind));
+    key.Add(pig.colour);
+    key.Add(pig.checker[0]);
+    key.Add(pig.checker[1]);
+    key.AddPointer(pig.image.get());
+    const scene::Finish& f = tex->finish;
+    key.Add(f.ambient);
+    key.Add(f.emission);
+    for (double v : {f.diffuse, f.brilliance, f.phong, f.phongSize, f.specular, f.roughness,
+                     f.metallic, f.reflection.falloff, f.reflection.exponent, f.reflection.metallic,
+                     f.reflection.fresnel ? 1.0 : 0.0, f.conserveEnergy ? 1.0 : 0.0,
+                     static_cast<double>(f.fresnelMode)})
+        key.Add(v);
+    key.Add(f.reflection.min);
+    key.Add(f.reflection.max);
+    key.Add(ctx.interior ? ctx.interior->ior : 1.0);
+    if (pattern) {
+        key.Add(pig.textureFromPigment);
+        key.Add(tex->objectFromTexture);
+        key.Add(ctx.worldFromTexture);
+    }
+    std::string k = key.Take();
+    auto it = materialIndex.find(k);
+    std::uint32_t index;
+    if (it != materialIndex.end()) {
+        index = it->second;
+    } else {
+        index = static_cast<std::uint32_t>(out.materials.size());
+        out.materials.push_back(MakeMaterial(ctx.texture, ctx.worldFromTexture, ctx.interior));
+        materialIndex.emplace(std::move(k), index);
+    }
+    lastTexture = tex;
+    lastInterior = ctx.interior.get();
+    lastMaterial = index;
+    lastCacheable = !pattern;
+    return index;
+}
+
+Shape* Builder::MakeShape(const Object& o, const Transform& worldFromObject) {
+    const bool identity = worldFromObject.IsIdentity();
+    auto affine = [&]() {
+        return identity ? nullptr
+                        : StoreAffine(worldFromObject.Matrix(), worldFromObject.Inverse());
+    };
+    auto degenerate = [&](const char* what) {
+        diags.Warning(o.range, std::string("degenerate ") + what + " ignored by the renderer");
+        return nullptr;
+    };
+    switch (o.Kind()) {
+        case scene::ShapeKind::Sphere: {
+            const auto& s = std::get<scene::Sphere>(o.shape);
+            if (!(s.radius > 0) || !std::isfinite(s.radius)) return degenerate("sphere");
+            if (identity) return &out.spheres.emplace_back(s.center, s.radius);
+            Affine a(worldFromObject.Matrix(), worldFromObject.Inverse());
+            double scale;
+            if (a.IsSimilarity(&scale))
+                return &out.spheres.emplace_back(a.Point(s.center), s.radius * scale);
+            Shape* sh = &out.spheres.emplace_back(s.center, s.radius);
+            sh->worldFromObject = affine();
+            return sh;
+        }
+        case scene::ShapeKind::Plane: {
+            const auto& p = std::get<scene::Plane>(o.shape);
+            double len = glm::length(p.normal);
+            if (!(len > 0) || !std::isfinite(len)) return degenerate("plane");
+            // POV-Ray normalises the normal; the distance is along the unit normal.
+            dvec3 n = p.normal / len;
+            double d = p.distance;
+            if (!identity) {
+                dvec3 point = worldFromObject.ApplyPoint(n * d);
+                dvec3 nw = worldFromObject.ApplyNormal(n);
+                double lw = glm::length(nw);
+                if (!(lw > 0)) return degenerate("plane");
+                n = nw / lw;
+                d = glm::dot(n, point);
+            }
+            return &out.planes.emplace_back(n, d);
+        }
+        case scene::ShapeKind::Box: {
+            const auto& b = std::get<scene::Box>(o.shape);
+            if (identity) return &out.boxes.emplace_back(b.corner1, b.corner2);
+            Affine a(worldFromObject.Matrix(), worldFromObject.Inverse());
+            if (a.IsAxisAligned())
+                return &out.boxes.emplace_back(a.Point(b.corner1), a.Point(b.corner2));
+            Shape* sh = &out.boxes.emplace_back(b.corner1, b.corner2);
+            sh->worldFromObject = affine();
+            return sh;
+        }
+        case scene::ShapeKind::Cylinder: {
+            const auto& c = std::get<scene::Cylinder>(o.shape);
+            dvec3 axis = c.cap - c.base;
+            double len = glm::length(axis);
+            if (!(len > 0) || !(c.radius > 0)) return degenerate("cylinder");
+            Shape* sh = &out.cylinders.emplace_back(c.radius, len, c.open);
+            sh->worldFromObject = LocalFrame(worldFromObject, c.base, axis / len);
+            return sh;
+        }
+        case scene::ShapeKind::Cone: {
+            const auto& c = std::get<scene::Cone>(o.shape);
+            dvec3 axis = c.cap - c.base;
+            double len = glm::length(axis);
+            if (!(len > 0) || c.baseRadius < 0 || c.capRadius < 0 ||
+                (c.baseRadius == 0 && c.capRadius == 0))
+                return degenerate("cone");
+            Shape* sh = &out.cones.emplace_back(c.baseRadius, c.capRadius, len, c.open);
+            sh->worldFromObject = LocalFrame(worldFromObject, c.base, axis / len);
+            return sh;
+        }
+        case scene::ShapeKind::Disc: {
+            const auto& d = std::get<scene::Disc>(o.shape);
+            double len = glm::length(d.normal);
+            if (!(len > 0) || !(d.radius > 0)) return degenerate("disc");
+            Shape* sh = &out.discs.emplace_back(d.radius, std::max(0.0, d.holeRadius));
+            sh->worldFromObject = LocalFrame(worldFromObject, d.center, d.normal / len);
+            return sh;
+        }
+        case scene::ShapeKind::Torus: {
+            const auto& t = std::get<scene::Torus>(o.shape);
+            if (!(t.minor > 0) || !(t.major >= 0)) return degenerate("torus");
+            Shape* sh = &out.tori.emplace_back(t.major, t.minor);
+            sh->worldFromObject = affine();
+            return sh;
+        }
+        case scene::ShapeKind::Csg:
+            break;
+    }
+    return nullptr;
+}
+
+void Builder::Visit(const Object& o, const Transform& worldFromParent, Context ctx, bool inCsg,
+                    std::vector<const Primitive*>* prims, std::vector<std::uint32_t>* ids) {
+    Transform worldFromObject = worldFromParent * o.parentFromObject;
+    if (!o.parentFromObject.IsIdentity() && !Transform::Invertible(worldFromObject.Matrix())) {
+        diags.Error(o.range, "singular transform (a scale of 0?): the object cannot be rendered");
+        return;
+    }
+    if (o.texture) {
+        ctx.texture = o.texture;
+        ctx.worldFromTexture = worldFromObject * o.objectFromTexture;
+    }
+    if (o.interior) {
+        ctx.interior = o.interior;
+        ctx.interiorId = NewInterior(o.interior->ior);
+    }
+    ctx.noShadow = ctx.noShadow || o.noShadow;
+    if (const scene::Csg* csg = o.AsCsg()) {
+        if (csg->op == scene::CsgOp::Union && !o.inverse && !inCsg) {
+            // A union keeps all its members' surfaces: its members simply join the parent.
+            for (const Object& child : csg->children)
+                Visit(child, worldFromObject, ctx, false, prims, ids);
+            return;
+        }
+        CsgKind kind = CsgKind::Merge;
+        if (csg->op == scene::CsgOp::Intersection) kind = CsgKind::Intersection;
+        if (csg->op == scene::CsgOp::Difference) kind = CsgKind::Difference;
+        std::vector<const Primitive*> kids;
+        std::vector<std::uint32_t> kidIds;
+        for (const Object& child : csg->children) {
+            std::size_t before = kids.size();
+            Visit(child, worldFromObject, ctx, true, &kids, &kidIds);
+            // Without its first member a difference (or an intersection without any member)
+            // is empty; dropping a degenerate member silently would change the meaning.
+            bool dropped = kids.size() == before;
+            if (dropped &&
+                (kind == CsgKind::Intersection || (kind == CsgKind::Difference && before == 0)))
+                return;
+        }
+        if (kids.empty()) return;
+        prims->push_back(&out.csgNodes.emplace_back(kind, std::move(kids), o.inverse));
+        ids->push_back(ctx.interiorId);
+        return;
+    }
+    Shape* shape = MakeShape(o, worldFromObject);
+    if (!shape) return;
+    shape->material = MaterialFor(ctx);
+    shape->interiorId = ctx.interiorId;
+    shape->inverse = o.inverse;
+    shape->noShadow = ctx.noShadow;
+    anyShadowCaster = anyShadowCaster || !ctx.noShadow;
+    prims->push_back(shape);
+    ids->push_back(ctx.interiorId);
+}
+
+bool Builder::Run() {
+    const scene::GlobalSettings& g = in.globals;
+    out.maxTraceLevel = std::clamp(g.maxTraceLevel, 1, 256);
+    out.adcBailout = std::max(0.0, g.adcBailout);
+    out.ambientLight = g.ambientLight;
+    out.languageVersion = in.version;
+    out.background = in.background.rgb;
+    out.camera = in.camera;
+    out.offset.robust = g.rayOffset == scene::RayOffsetMode::Robust;
+    out.offset.epsilon = std::max(0.0, g.rayOffsetEpsilon);
+    for (const scene::Light& l : in.lights)
+        out.lights.push_back(RenderLight{l.position, l.colour, l.shadowless});
+
+    // Interior identities only matter when rays can enter objects.
+    needInteriorIds = AnyTransparent(in.objects);
+    out.interiorIor.push_back(1.0);  // id 0: the shared default when identities do not matter
+
+    std::vector<const Primitive*> prims;
+    std::vector<std::uint32_t> ids;
+    prims.reserve(in.objects.size());
+    for (const Object& o : in.objects) {
+        Context ctx;
+        ctx.texture = scene::DefaultTexture();
+        ctx.interior = scene::DefaultInterior();
+        // Every top-level object has an interior of its own (POV-Ray copies it per object).
+        ctx.interiorId = o.interior ? 0 : NewInterior(1.0);
+        Visit(o, Transform(), ctx, false, &prims, &ids);
+    }
+    if (diags.ErrorCount() > 0 && prims.empty()) return false;
+    out.aggregate.Build(prims);
+
+    FeatureReport& f = out.features;
+    bool castsShadows = false;
+    for (const RenderLight& l : out.lights) castsShadows = castsShadows || !l.shadowless;
+    out.shadows = castsShadows && anyShadowCaster;
+    for (const Material& m : out.materials) {
+        if (!m.opaque) out.transparency = true;
+        if (!m.opaque && m.ior != 1.0) out.interiorStack = true;
+        if (m.reflective) f.reflection = true;
+        if (m.HasPattern()) f.textures = true;
+    }
+    out.transparentShadows = out.shadows && out.transparency;
+    // No pattern is footprint-filtered yet (issue 4), so no ray needs differentials.
+    out.differentials = false;
+    if (!out.interiorStack) out.interiorIor.assign(1, 1.0);
+
+    f.shadowRays = out.shadows;
+    f.transparency = out.transparency;
+    f.refraction = out.interiorStack;
+    f.interiorStack = out.interiorStack;
+    f.bvh = out.aggregate.HasBvh();
+    f.csg = !out.csgNodes.empty();
+    f.differentials = out.differentials;
+    f.boundedPrimitives = out.aggregate.BoundedCount();
+    f.unboundedPrimitives = out.aggregate.UnboundedCount();
+    f.bvhNodes = out.aggregate.GetBvh().NodeCount();
+
+    if (out.interiorStack) {
+        // A camera inside a glass object starts with its interior (POV-Ray tests Inside()).
+        for (std::size_t i = 0; i < prims.size(); ++i) {
+            if (ids[i] >= out.interiorIor.size()) continue;
+            if (prims[i]->Inside(out.camera.location))
+                out.cameraInteriors.Push(InteriorEntry{ids[i], out.interiorIor[ids[i]]});
+        }
+    }
+    (void)options;
+    return true;
+}
+
+}  // namespace
+
+std::unique_ptr<RenderScene> BuildRenderScene(const scene::Scene& scene,
+                                              const TraceOptions& options,
+                                              support::Diagnostics& diags) {
+    auto out = std::make_unique<RenderScene>();
+    Builder builder(scene, options, diags, *out);
+    if (!builder.Run()) return nullptr;
+    return out;
+}
+
+}  // namespace snell::render

@@ -1,0 +1,134 @@
+#include "render/shapes/torus.h"
+
+#include "render/polynomial.h"
+
+#include <array>
+
+namespace snell::render {
+
+double Torus::Distance(const dvec3& p) const {
+    double rho = std::sqrt(p.x * p.x + p.z * p.z);
+    return std::hypot(rho - major, p.y) - minor;
+}
+
+int Torus::Roots(const Ray& r, double* out) const {
+    double dl = glm::length(r.d);
+    if (!(dl > 0) || !std::isfinite(dl)) return 0;
+    dvec3 u = r.d / dl;
+    // Bounding box of the torus in the unit parameter s = t |d|.
+    double outer = major + minor;
+    dvec3 lo(-outer, -minor, -outer), hi(outer, minor, outer);
+    double s0 = -kInfinity, s1 = kInfinity;
+    for (int i = 0; i < 3; ++i) {
+        if (u[i] == 0) {
+            if (r.o[i] < lo[i] || r.o[i] > hi[i]) return 0;
+            continue;
+        }
+        double a = (lo[i] - r.o[i]) / u[i], b = (hi[i] - r.o[i]) / u[i];
+        if (a > b) std::swap(a, b);
+        s0 = std::max(s0, a);
+        s1 = std::min(s1, b);
+    }
+    if (s0 > s1) return 0;
+    // Pad the range so roots on the box faces are not lost.
+    double pad = 4 * Gamma(3) * (std::abs(s0) + std::abs(s1)) + Gamma(3) * outer;
+    s0 -= pad;
+    s1 += pad;
+    // Re-centre at the point closest to the torus centre: small, well-scaled coefficients.
+    double sRef = std::clamp(-glm::dot(r.o, u), s0, s1);
+    dvec3 o = r.o + sRef * u;
+    double R2 = major * major;
+    double k = glm::dot(o, u);
+    double m = glm::dot(o, o) + R2 - minor * minor;
+    double a = u.x * u.x + u.z * u.z;
+    double b = o.x * u.x + o.z * u.z;
+    double c = o.x * o.x + o.z * o.z;
+    double coeffs[5] = {DifferenceOfProducts(m, m, 4 * R2, c), 4 * k * m - 8 * R2 * b,
+                        4 * k * k + 2 * m - 4 * R2 * a, 4 * k, 1.0};
+    double roots[4], brackets[8];
+    int n = RealRoots(coeffs, 4, s0 - sRef, s1 - sRef, roots, brackets);
+    int count = 0;
+    for (int i = 0; i < n; ++i) {
+        // Polish on the distance function, which stays well conditioned where the quartic's
+        // coefficients cancel (thin tori, distant rays); never leave the isolating bracket.
+        double s = roots[i], bLo = brackets[2 * i], bHi = brackets[2 * i + 1];
+        for (int iter = 0; iter < 4; ++iter) {
+            dvec3 p = o + s * u;
+            double rho = std::sqrt(p.x * p.x + p.z * p.z);
+            double dist = std::hypot(rho - major, p.y);
+            if (!(rho > 0) || !(dist > 0)) break;
+            double f = dist - minor;
+            double scale = (rho - major) / (rho * dist);
+            dvec3 grad(scale * p.x, p.y / dist, scale * p.z);
+            double df = glm::dot(grad, u);
+            // Grazing: Newton would amplify the error; keep the polynomial's root.
+            if (std::abs(df) < 1e-3) break;
+            double next = s - f / df;
+            if (!(next >= bLo && next <= bHi) || next == s) break;
+            s = next;
+        }
+        out[count++] = (s + sRef) / dl;
+    }
+    std::sort(out, out + count);
+    return count;
+}
+
+Bounds3 Torus::ObjectBounds() const {
+    double outer = major + minor;
+    return Bounds3(dvec3(-outer, -minor, -outer), dvec3(outer, minor, outer)).Padded(Gamma(2));
+}
+
+bool Torus::ObjectIntersect(const Ray& r, double tMax, double* t, std::uint32_t* part) const {
+    double roots[4];
+    int n = Roots(r, roots);
+    for (int i = 0; i < n; ++i) {
+        if (roots[i] > 0 && roots[i] < tMax) {
+            *t = roots[i];
+            *part = 0;
+            return true;
+        }
+    }
+    return false;
+}
+
+void Torus::ObjectSpans(const Ray& r, SpanList* out) const {
+    double roots[4];
+    int n = Roots(r, roots);
+    // Classify the pieces between roots by their midpoints: an odd root count from a grazing
+    // touch cannot break the parity.
+    for (int i = 0; i + 1 < n; ++i) {
+        if (!ObjectInside(r(0.5 * (roots[i] + roots[i + 1])))) continue;
+        Boundary in{roots[i], this, 0, false, true}, o{roots[i + 1], this, 0, false, true};
+        if (!out->empty() && out->back().out.t == in.t)
+            out->back().out = o;
+        else
+            out->push_back(Span{in, o});
+    }
+}
+
+bool Torus::ObjectInside(const dvec3& p) const { return Distance(p) < 0; }
+
+void Torus::ObjectGeometry(const Ray& r, double t, std::uint32_t, bool derivatives,
+                           LocalGeometry* g) const {
+    dvec3 p = r(t);
+    double rho = std::sqrt(p.x * p.x + p.z * p.z);
+    dvec3 radial = rho > 0 ? dvec3(p.x / rho, 0, p.z / rho) : dvec3(1, 0, 0);
+    dvec3 centre = major * radial;  // nearest point of the tube's core circle
+    dvec3 v = p - centre;
+    double len = glm::length(v);
+    dvec3 n = len > 0 ? v / len : dvec3(0, 1, 0);
+    g->p = centre + minor * n;
+    g->n = minor * n;
+    g->pErr = Gamma(10) * dvec3(major + minor);
+    if (derivatives) {
+        dvec3 toroidal(-radial.z, 0, radial.x);
+        dvec3 poloidal = glm::cross(n, toroidal);
+        g->dpdu = toroidal;
+        g->dpdv = poloidal;
+        double rhoHit = std::sqrt(g->p.x * g->p.x + g->p.z * g->p.z);
+        g->dndu = rhoHit > 0 ? (1 - major / rhoHit) * toroidal : dvec3(0.0);
+        g->dndv = poloidal;
+    }
+}
+
+}  // namespace snell::render

@@ -1,0 +1,91 @@
+#include "render/tracer.h"
+
+#include "render/camera.h"
+#include "render/integrator.h"
+#include "render/render_scene.h"
+
+#include <chrono>
+
+namespace snell::render {
+
+void RayStats::Merge(const RayStats& o) {
+    cameraRays += o.cameraRays;
+    shadowRays += o.shadowRays;
+    reflectedRays += o.reflectedRays;
+    refractedRays += o.refractedRays;
+    transmittedRays += o.transmittedRays;
+    intersectionTests += o.intersectionTests;
+    bvhNodeVisits += o.bvhNodeVisits;
+    totalInternalReflections += o.totalInternalReflections;
+    traceLevelCutoffs += o.traceLevelCutoffs;
+    bailouts += o.bailouts;
+    nanSamples += o.nanSamples;
+    textureLookups += o.textureLookups;
+    filteredLookups += o.filteredLookups;
+    footprintSum += o.footprintSum;
+    maxDepth = std::max(maxDepth, o.maxDepth);
+}
+
+std::vector<std::string> FeatureReport::Names() const {
+    std::vector<std::string> names;
+    auto add = [&](bool on, const char* name) {
+        if (on) names.emplace_back(name);
+    };
+    add(shadowRays, "shadows");
+    add(reflection, "reflection");
+    add(refraction, "refraction");
+    add(transparency, "transparency");
+    add(interiorStack, "interior-stack");
+    add(bvh, "bvh");
+    add(csg, "csg");
+    add(textures, "textures");
+    add(differentials, "differentials");
+    return names;
+}
+
+namespace {
+
+class WhittedTracer final : public Tracer {
+  public:
+    WhittedTracer(std::unique_ptr<RenderScene> scene, double seconds)
+        : scene(std::move(scene)),
+          integrator(*this->scene),
+          camera(this->scene->camera),
+          buildSeconds(seconds) {}
+
+    glm::dvec3 TraceCamera(double u, double v, double du, double dv,
+                           RayStats& stats) const override {
+        RayDifferential ray;
+        if (!camera.GenerateRay(u, v, du, dv, scene->differentials, &ray)) return glm::dvec3(0.0);
+        ++stats.cameraRays;
+        glm::dvec3 l = integrator.Li(ray, 1.0, 0, false, scene->cameraInteriors, stats);
+        if (!IsFinite(l)) {
+            ++stats.nanSamples;
+            return glm::dvec3(0.0);
+        }
+        return l;
+    }
+    const FeatureReport& Features() const override { return scene->features; }
+    double BuildSeconds() const override { return buildSeconds; }
+    std::size_t MemoryBytes() const override { return scene->MemoryBytes(); }
+
+  private:
+    std::unique_ptr<RenderScene> scene;
+    WhittedIntegrator integrator;
+    PerspectiveCamera camera;
+    double buildSeconds;
+};
+
+}  // namespace
+
+std::unique_ptr<Tracer> Tracer::Build(const scene::Scene& scene, const TraceOptions& options,
+                                      support::Diagnostics& diags) {
+    auto start = std::chrono::steady_clock::now();
+    std::unique_ptr<RenderScene> built = BuildRenderScene(scene, options, diags);
+    if (!built) return nullptr;
+    double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::make_unique<WhittedTracer>(std::move(built), seconds);
+}
+
+}  // namespace snell::render
