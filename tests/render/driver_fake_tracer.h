@@ -28,6 +28,7 @@ class FakeTracer : public Tracer {
     }
     const FeatureReport& Features() const override { return features; }
     double BuildSeconds() const override { return 0.0; }
+    std::size_t MemoryBytes() const override { return sizeof(*this); }
 
     /// Called after every sample with the number of samples so far (e.g. to cancel).
     std::function<void(long)> onCall;
