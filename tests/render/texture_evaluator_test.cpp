@@ -1,0 +1,473 @@
+// The TextureEvaluator entry point: scene loading and its diagnostics, filter modes and
+// statistics, pigment-space contexts, degenerate inputs, and POV-Ray 3.7 itself as the
+// reference for point-sampled image maps.
+
+#include "render/texture/texture_evaluator.h"
+
+#include "support/diagnostics.h"
+#include "support/source.h"
+
+#include <OpenImageIO/imageio.h>
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace snell::render {
+namespace {
+
+namespace fs = std::filesystem;
+using scene::TextureFilter;
+
+double SrgbToLinear(double c) {
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+fs::path TestDir() {
+    fs::path dir = fs::path(testing::TempDir()) /
+                   ("snell_texeval_" +
+                    std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+/// A random 8-bit RGB PNG; returns its bytes (row 0 = top row of the file).
+std::vector<unsigned char> WriteRandomPng(const fs::path& path, int w, int h, unsigned seed) {
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(w) * h * 3);
+    std::mt19937 rng(seed);
+    for (auto& b : bytes) b = static_cast<unsigned char>(rng() & 255);
+    auto out = OIIO::ImageOutput::create(path.string());
+    EXPECT_TRUE(out);
+    out->open(path.string(), OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8));
+    out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+    out->close();
+    return bytes;
+}
+
+scene::Colour Rgb(double r, double g, double b, double transmit = 0.0) {
+    scene::Colour c;
+    c.rgb = {r, g, b};
+    c.transmit = transmit;
+    return c;
+}
+
+scene::Pigment Checker(const scene::Colour& a, const scene::Colour& b) {
+    scene::Pigment p;
+    p.kind = scene::PigmentKind::Checker;
+    p.checker = {a, b};
+    return p;
+}
+
+scene::Pigment ImagePigment(std::shared_ptr<scene::ImageMap> map) {
+    scene::Pigment p;
+    p.kind = scene::PigmentKind::ImageMap;
+    p.image = std::move(map);
+    return p;
+}
+
+/// A scene with one sphere per pigment; CSG nesting for the last one, to check the walk.
+scene::Scene SceneWith(const std::vector<scene::Pigment>& pigments) {
+    scene::Scene s;
+    for (std::size_t i = 0; i < pigments.size(); ++i) {
+        scene::Object o;
+        o.shape = scene::Sphere{};
+        auto t = std::make_shared<scene::Texture>();
+        t->pigment = pigments[i];
+        o.texture = t;
+        if (i + 1 == pigments.size() && i > 0) {
+            scene::Object csg;
+            scene::Csg c;
+            c.children.push_back(o);
+            csg.shape = c;
+            s.objects.push_back(csg);
+        } else {
+            s.objects.push_back(o);
+        }
+    }
+    return s;
+}
+
+TextureContext Context(const glm::dvec3& p, TextureFilter filter, glm::dvec3 dpdx = {},
+                       glm::dvec3 dpdy = {}) {
+    TextureContext ctx;
+    ctx.p = p;
+    ctx.filter = filter;
+    ctx.dpdx = dpdx;
+    ctx.dpdy = dpdy;
+    return ctx;
+}
+
+bool Finite(const scene::Colour& c) {
+    return std::isfinite(c.rgb.x) && std::isfinite(c.rgb.y) && std::isfinite(c.rgb.z) &&
+           std::isfinite(c.filter) && std::isfinite(c.transmit);
+}
+
+class TextureEvaluatorTest : public testing::Test {
+  protected:
+    void SetUp() override {
+        dir = TestDir();
+        options.cacheDir = (dir / "cache").string();
+        file = sources.AddBuffer("scene.pov", "pigment { image_map { png \"missing.png\" } }\n");
+        range = {file, 10, 41};
+    }
+    std::shared_ptr<scene::ImageMap> Map(const std::string& path, const std::string& resolved) {
+        auto map = std::make_shared<scene::ImageMap>();
+        map->format = "png";
+        map->path = path;
+        map->resolvedPath = resolved;
+        map->range = range;
+        return map;
+    }
+    fs::path dir;
+    TextureEvaluatorOptions options;
+    support::SourceManager sources;
+    support::FileId file = 0;
+    support::SourceRange range;
+};
+
+TEST_F(TextureEvaluatorTest, MissingImageIsAnErrorAtTheImageMapsRange) {
+    support::Diagnostics diags(sources);
+    auto evaluator =
+        TextureEvaluator::Create(SceneWith({ImagePigment(Map("missing.png", ""))}), diags, options);
+    EXPECT_EQ(evaluator, nullptr);
+    ASSERT_EQ(diags.ErrorCount(), 1u);
+    EXPECT_EQ(diags.All()[0].range, range);
+    std::string text = diags.Format(diags.All()[0]);
+    EXPECT_NE(text.find("scene.pov:1:11: error:"), std::string::npos) << text;
+    EXPECT_NE(text.find("missing.png"), std::string::npos) << text;
+    EXPECT_NE(text.find("^~~~"), std::string::npos) << text;
+
+    // Resolved by the interpreter but gone (or unreadable) by build time.
+    support::Diagnostics later(sources);
+    std::ofstream((dir / "junk.png").string()) << "not an image";
+    auto again = TextureEvaluator::Create(
+        SceneWith({Checker(Rgb(1, 1, 1), Rgb(0, 0, 0)),
+                   ImagePigment(Map("gone.png", (dir / "gone.png").string())),
+                   ImagePigment(Map("junk.png", (dir / "junk.png").string()))}),
+        later, options);
+    EXPECT_EQ(again, nullptr);
+    EXPECT_EQ(later.ErrorCount(), 2u);
+}
+
+TEST_F(TextureEvaluatorTest, SolidAndCheckerPigmentsWithStatistics) {
+    support::Diagnostics diags(sources);
+    auto evaluator = TextureEvaluator::Create(SceneWith({}), diags, options);
+    ASSERT_NE(evaluator, nullptr);
+    EXPECT_EQ(evaluator->ImageCount(), 0u);
+    TextureStats stats;
+    scene::Pigment solid;
+    solid.colour = Rgb(0.2, 0.4, 0.6, 0.1);
+    EXPECT_EQ(evaluator->Evaluate(
+                  solid, Context({1, 2, 3}, TextureFilter::Differentials, {1, 0, 0}), stats),
+              solid.colour);
+    EXPECT_EQ(stats.lookups, 0u);
+
+    scene::Pigment checker = Checker(Rgb(1, 0, 0), Rgb(0, 0, 1, 0.5));
+    EXPECT_EQ(evaluator->Evaluate(checker, Context({0.5, 0.5, 0.5}, TextureFilter::None), stats),
+              checker.checker[0]);
+    EXPECT_EQ(evaluator->Evaluate(checker, Context({1.5, 0.5, 0.5}, TextureFilter::None), stats),
+              checker.checker[1]);
+    EXPECT_EQ(stats.lookups, 2u);
+    EXPECT_EQ(stats.filteredLookups, 0u);
+    // Differentials without any footprint: a point sample, not counted as filtered.
+    EXPECT_EQ(
+        evaluator->Evaluate(checker, Context({1.5, 0.5, 0.5}, TextureFilter::Differentials), stats),
+        checker.checker[1]);
+    EXPECT_EQ(stats.filteredLookups, 0u);
+    // A footprint of many cells: the even blend, colour and transmit alike.
+    scene::Colour wide = evaluator->Evaluate(
+        checker, Context({1.5, 0.5, 0.5}, TextureFilter::Differentials, {5000, 0, 0}, {0, 0, 7000}),
+        stats);
+    EXPECT_NEAR(wide.rgb.x, 0.5, 1e-3);
+    EXPECT_NEAR(wide.rgb.z, 0.5, 1e-3);
+    EXPECT_NEAR(wide.transmit, 0.25, 1e-3);
+    EXPECT_EQ(stats.lookups, 4u);
+    EXPECT_EQ(stats.filteredLookups, 1u);
+    EXPECT_DOUBLE_EQ(stats.footprintSum, 7000.0);  // box full width of the larger axis
+
+    TextureStats other;
+    other.lookups = 3;
+    other.filteredLookups = 2;
+    other.footprintSum = 1.5;
+    stats.Merge(other);
+    EXPECT_EQ(stats.lookups, 7u);
+    EXPECT_EQ(stats.filteredLookups, 3u);
+    EXPECT_DOUBLE_EQ(stats.footprintSum, 7001.5);
+    EXPECT_NE(stats.ToString().find("lookups 7"), std::string::npos);
+}
+
+TEST_F(TextureEvaluatorTest, DistanceFootprintLiesInTheTangentPlane) {
+    support::Diagnostics diags(sources);
+    auto evaluator = TextureEvaluator::Create(SceneWith({}), diags, options);
+    ASSERT_NE(evaluator, nullptr);
+    scene::Pigment checker = Checker(Rgb(1, 1, 1), Rgb(0, 0, 0));
+    TextureStats stats;
+    // A plane y = 0 seen at a cell centre: a footprint 0.5 wide in the plane stays inside
+    // the cell. A cube of the same size would reach the boundary at y = -0.001 below.
+    TextureContext ctx = Context({0.5, 0.0, 0.5}, TextureFilter::Distance);
+    ctx.distanceWidth = 0.5;
+    ctx.n = {0, 3, 0};
+    EXPECT_EQ(evaluator->Evaluate(checker, ctx, stats), checker.checker[0]);
+    EXPECT_EQ(stats.filteredLookups, 1u);
+    ctx.n = {0, 0, 0};
+    scene::Colour cube = evaluator->Evaluate(checker, ctx, stats);
+    EXPECT_GT(cube.rgb.x, 0.4);
+    EXPECT_LT(cube.rgb.x, 0.6);
+    // Distance with no width is a point sample.
+    ctx.distanceWidth = 0.0;
+    EXPECT_EQ(evaluator->Evaluate(checker, ctx, stats), checker.checker[0]);
+}
+
+TEST_F(TextureEvaluatorTest, FromWorldMapsIntoPigmentSpace) {
+    scene::Transform worldFromPigment =
+        scene::Transform::Translate({10, 0, 0}) * scene::Transform::Scale({2, 1, 1});
+    TextureContext c = TextureContext::FromWorld(worldFromPigment, {12, 3, 4}, {2, 0, 0}, {0, 0, 1},
+                                                 {1, 1, 0}, TextureFilter::Differentials, 0.0);
+    EXPECT_NEAR(glm::length(c.p - glm::dvec3(1, 3, 4)), 0.0, 1e-12);
+    EXPECT_NEAR(glm::length(c.dpdx - glm::dvec3(1, 0, 0)), 0.0, 1e-12);
+    EXPECT_NEAR(glm::length(c.dpdy - glm::dvec3(0, 0, 1)), 0.0, 1e-12);
+    // Normals by the inverse transpose: still perpendicular to mapped tangents.
+    glm::dvec3 tangentWorld(1, -1, 0);  // perpendicular to n = (1, 1, 0)
+    glm::dvec3 tangentPigment = glm::dvec3(0.5, -1, 0);
+    EXPECT_NEAR(glm::dot(c.n, tangentPigment), 0.0, 1e-12);
+    EXPECT_NEAR(glm::dot(glm::dvec3(1, 1, 0), tangentWorld), 0.0, 1e-12);
+
+    // Distance: a world-isotropic footprint in the tangent plane, stretched by the scale.
+    TextureContext d = TextureContext::FromWorld(worldFromPigment, {12, 0, 4}, {}, {}, {0, 1, 0},
+                                                 TextureFilter::Distance, 1.0);
+    EXPECT_EQ(d.dpdx.y, 0.0);
+    EXPECT_EQ(d.dpdy.y, 0.0);
+    double a = glm::length(d.dpdx), b = glm::length(d.dpdy);
+    EXPECT_NEAR(std::min(a, b), 0.5, 1e-12);
+    EXPECT_NEAR(std::max(a, b), 1.0, 1e-12);
+    // Bad inputs are dropped, not propagated.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    TextureContext bad =
+        TextureContext::FromWorld(worldFromPigment, {1, 2, 3}, {nan, 1, 0}, {inf, -inf, 1e300},
+                                  {nan, 0, 0}, TextureFilter::Differentials, nan);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_TRUE(std::isfinite(bad.dpdx[i]));
+        EXPECT_TRUE(std::isfinite(bad.dpdy[i]));
+        EXPECT_LE(std::abs(bad.dpdy[i]), kMaxDerivative);
+        EXPECT_TRUE(std::isfinite(bad.n[i]));
+    }
+    EXPECT_NE(bad.ToString().find("differentials"), std::string::npos);
+}
+
+TEST_F(TextureEvaluatorTest, WhichPigmentsNeedDifferentials) {
+    scene::Pigment solid;
+    scene::Pigment checker = Checker(Rgb(1, 1, 1), Rgb(0, 0, 0));
+    EXPECT_FALSE(NeedsDifferentials(solid, TextureFilter::Differentials));
+    EXPECT_TRUE(NeedsDifferentials(checker, TextureFilter::Differentials));
+    EXPECT_TRUE(NeedsDifferentials(checker, TextureFilter::Default));
+    EXPECT_FALSE(NeedsDifferentials(checker, TextureFilter::None));
+    EXPECT_FALSE(NeedsDifferentials(checker, TextureFilter::Distance));
+    EXPECT_TRUE(NeedsDistanceWidth(checker, TextureFilter::Distance));
+    EXPECT_FALSE(NeedsDistanceWidth(solid, TextureFilter::Distance));
+    EXPECT_EQ(EffectiveTextureFilter(TextureFilter::None, TextureFilter::Distance),
+              TextureFilter::None);
+    EXPECT_EQ(EffectiveTextureFilter(TextureFilter::Default, TextureFilter::Distance),
+              TextureFilter::Distance);
+    EXPECT_EQ(EffectiveTextureFilter(TextureFilter::Default, TextureFilter::Default),
+              TextureFilter::Differentials);
+}
+
+TEST_F(TextureEvaluatorTest, ImageMapsThroughTheEvaluator) {
+    auto bytes = WriteRandomPng(dir / "img.png", 32, 16, 21);
+    auto texel = [&](int col, int row) {
+        glm::dvec3 v;
+        for (int c = 0; c < 3; ++c) v[c] = SrgbToLinear(bytes[(row * 32 + col) * 3 + c] / 255.0);
+        return v;
+    };
+    auto planar = Map("img.png", (dir / "img.png").string());
+    planar->filterAll = 0.25;
+    planar->transmitAll = 0.125;
+    auto once = Map("img.png", (dir / "img.png").string());
+    once->once = true;
+    auto sphere = Map("img.png", (dir / "img.png").string());
+    sphere->mapType = 1;
+    support::Diagnostics diags(sources);
+    auto evaluator = TextureEvaluator::Create(
+        SceneWith({ImagePigment(planar), ImagePigment(once), ImagePigment(sphere)}), diags,
+        options);
+    ASSERT_NE(evaluator, nullptr) << diags.ErrorCount();
+    EXPECT_EQ(evaluator->ImageCount(), 1u);  // three image_maps, one file
+    TextureStats stats;
+    scene::Colour c = evaluator->Evaluate(
+        ImagePigment(planar), Context({2.0 + 3.5 / 32, -1.0 + 12.5 / 16, 7}, TextureFilter::None),
+        stats);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(c.rgb[k], texel(3, 3)[k], 1e-6);
+    EXPECT_DOUBLE_EQ(c.filter, 0.25);
+    EXPECT_DOUBLE_EQ(c.transmit, 0.125);
+    EXPECT_EQ(stats.lookups, 1u);
+    // Off a `once` image: POV-Ray's clear.
+    scene::Colour off =
+        evaluator->Evaluate(ImagePigment(once), Context({1.5, 0.5, 0}, TextureFilter::None), stats);
+    EXPECT_EQ(off.rgb, glm::dvec3(1.0));
+    EXPECT_EQ(off.transmit, 1.0);
+    // Spherical: +x on the equator is u = 0, v = 0.5: column 0, the row below the middle.
+    scene::Colour eq = evaluator->Evaluate(ImagePigment(sphere),
+                                           Context({3, 0.01, 0.001}, TextureFilter::None), stats);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(eq.rgb[k], texel(0, 7)[k], 1e-6);
+    // Filtered lookups are counted with their width in texels.
+    TextureStats filtered;
+    evaluator->Evaluate(
+        ImagePigment(planar),
+        Context({0.5, 0.5, 0}, TextureFilter::Differentials, {4.0 / 32, 0, 0}, {0, 1.0 / 16, 0}),
+        filtered);
+    EXPECT_EQ(filtered.filteredLookups, 1u);
+    EXPECT_NEAR(filtered.footprintSum, 4.0, 1e-6);
+    // An image_map the evaluator was not built with: clear, not a crash.
+    scene::Colour stranger = evaluator->Evaluate(ImagePigment(Map("x.png", "/x.png")),
+                                                 Context({0, 0, 0}, TextureFilter::None), stats);
+    EXPECT_EQ(stranger.transmit, 1.0);
+}
+
+TEST_F(TextureEvaluatorTest, DegenerateContextsGiveFiniteColours) {
+    WriteRandomPng(dir / "d.png", 8, 8, 22);
+    std::vector<scene::Pigment> pigments = {Checker(Rgb(1, 0, 0), Rgb(0, 1, 0))};
+    for (int mapType : {0, 1, 2, 5}) {
+        for (bool once : {false, true}) {
+            auto map = Map("d.png", (dir / "d.png").string());
+            map->mapType = mapType;
+            map->once = once;
+            map->interpolate = mapType == 1 ? 2 : 0;
+            pigments.push_back(ImagePigment(map));
+        }
+    }
+    support::Diagnostics diags(sources);
+    auto evaluator = TextureEvaluator::Create(SceneWith(pigments), diags, options);
+    ASSERT_NE(evaluator, nullptr);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<glm::dvec3> points = {{0, 0, 0},   {0, 1, 0},          {1, 0, 0},      {nan, 0, 0},
+                                      {inf, 1, 2}, {1e300, -1e300, 1}, {0.3, 0.4, 0.5}};
+    std::vector<glm::dvec3> derivs = {{0, 0, 0},     {nan, nan, nan}, {inf, 0, 0},
+                                      {1e300, 1, 0}, {1e-300, 0, 0},  {0.01, 0.02, 0.03}};
+    TextureStats stats;
+    for (const auto& pigment : pigments) {
+        for (TextureFilter f : {TextureFilter::None, TextureFilter::Distance,
+                                TextureFilter::Differentials, TextureFilter::Default}) {
+            for (const auto& p : points) {
+                for (const auto& d : derivs) {
+                    TextureContext ctx = Context(p, f, d, d);
+                    ctx.n = d;
+                    ctx.distanceWidth = d.x;
+                    scene::Colour c = evaluator->Evaluate(pigment, ctx, stats);
+                    EXPECT_TRUE(Finite(c)) << ctx.ToString();
+                }
+            }
+        }
+    }
+    EXPECT_TRUE(std::isfinite(stats.footprintSum));
+}
+
+// ------------------------------------------------------------------ POV-Ray 3.7 as reference
+
+bool HavePovray() { return std::system("command -v povray > /dev/null 2>&1") == 0; }
+
+/// Renders `scene` with POV-Ray to a linear EXR (+FE) and reads it back.
+std::vector<float> RenderWithPovray(const fs::path& dir, const std::string& scene, int size) {
+    fs::path pov = dir / "reference.pov", exr = dir / "reference.exr";
+    std::ofstream(pov.string()) << scene;
+    std::string cmd = "cd '" + dir.string() + "' && povray +I'" + pov.string() + "' +O'" +
+                      exr.string() + "' +FE +W" + std::to_string(size) + " +H" +
+                      std::to_string(size) + " -D -V -A > povray.log 2>&1";
+    if (std::system(cmd.c_str()) != 0) return {};
+    auto in = OIIO::ImageInput::open(exr.string());
+    if (!in) return {};
+    std::vector<float> pixels(static_cast<std::size_t>(size) * size * 3);
+    in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, pixels.data());
+    return pixels;
+}
+
+TEST_F(TextureEvaluatorTest, PointSampledImageMapsMatchPovRay) {
+    if (!HavePovray()) GTEST_SKIP() << "povray (the reference renderer) is not installed";
+    WriteRandomPng(dir / "card.png", 16, 12, 23);
+    std::string png = (dir / "card.png").string();
+    struct Case {
+        std::string name;
+        int mapType;
+        int interpolate;
+        std::string object;
+        std::string camera;
+    };
+    const int n = 96;
+    std::vector<Case> cases = {
+        {"planar", 0, 0, "plane { z, 0", "location <0.5, 0.5, -2> right x up y"},
+        {"planar bilinear", 0, 2, "plane { z, 0", "location <0.5, 0.5, -2> right x up y"},
+        {"planar repeated", 0, 0, "plane { z, 0", "location <0, 0, -2> right 3*x up 3*y"},
+        {"spherical", 1, 0, "sphere { 0, 1", "location <0, 0, -3> right 2*x up 2*y"},
+        {"cylindrical", 2, 0, "cylinder { -y, y, 1", "location <0, 0, -3> right 2*x up 2*y"},
+    };
+    for (const Case& c : cases) {
+        auto map = Map("card.png", png);
+        map->mapType = c.mapType;
+        map->interpolate = c.interpolate;
+        support::Diagnostics diags(sources);
+        auto evaluator = TextureEvaluator::Create(SceneWith({ImagePigment(map)}), diags, options);
+        ASSERT_NE(evaluator, nullptr);
+        std::string scene =
+            "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+            "camera { orthographic " +
+            c.camera + " }\n" + c.object + " pigment { image_map { png \"" + png + "\" map_type " +
+            std::to_string(c.mapType) +
+            (c.interpolate ? " interpolate " + std::to_string(c.interpolate) : std::string()) +
+            " } } finish { ambient 1 diffuse 0 } }\n";
+        std::vector<float> ref = RenderWithPovray(dir, scene, n);
+        ASSERT_FALSE(ref.empty()) << c.name << ": povray failed, see " << dir / "povray.log";
+        // The camera's extent, from its location and right/up lengths.
+        double extent = c.camera.find("3*x") != std::string::npos   ? 3.0
+                        : c.camera.find("2*x") != std::string::npos ? 2.0
+                                                                    : 1.0;
+        glm::dvec2 centre =
+            c.camera.find("0.5, 0.5") != std::string::npos ? glm::dvec2(0.5) : glm::dvec2(0.0);
+        int compared = 0, matched = 0;
+        TextureStats stats;
+        for (int j = 0; j < n; ++j) {
+            for (int i = 0; i < n; ++i) {
+                double x = centre.x + extent * ((i + 0.5) / n - 0.5);
+                double y = centre.y + extent * (0.5 - (j + 0.5) / n);
+                glm::dvec3 p(x, y, 0.0);
+                if (c.mapType == 1) {
+                    double r2 = x * x + y * y;
+                    if (r2 > 0.9) continue;
+                    p.z = -std::sqrt(1.0 - r2);
+                } else if (c.mapType == 2) {
+                    if (x * x > 0.9 || std::abs(y) > 0.95) continue;
+                    p.z = -std::sqrt(1.0 - x * x);
+                }
+                scene::Colour ours =
+                    evaluator->Evaluate(ImagePigment(map), Context(p, TextureFilter::None), stats);
+                const float* theirs = &ref[(static_cast<std::size_t>(j) * n + i) * 3];
+                bool same = true;
+                for (int k = 0; k < 3; ++k) {
+                    // EXR half floats: 11 significant bits.
+                    if (std::abs(ours.rgb[k] - theirs[k]) > 1.5e-3 * ours.rgb[k] + 2e-4)
+                        same = false;
+                }
+                ++compared;
+                matched += same;
+            }
+        }
+        ASSERT_GT(compared, n * n / 3) << c.name;
+        // Curved surfaces: POV-Ray's hit points differ from ours in the last bits, which can
+        // only matter within a hair of a texel boundary.
+        double share = double(matched) / compared;
+        EXPECT_GE(share, c.mapType == 0 ? 1.0 : 0.99)
+            << c.name << ": " << matched << " of " << compared << " pixels match";
+    }
+}
+
+}  // namespace
+}  // namespace snell::render
