@@ -82,8 +82,8 @@ INSTANTIATE_TEST_SUITE_P(Methods, Determinism,
                                            Case{"adaptive_am1", AntiAlias::Adaptive, 1, 1},
                                            Case{"adaptive_am2", AntiAlias::Adaptive, 2, 1},
                                            Case{"stratified16", AntiAlias::Stratified, 1, 16}),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                             return info.param.name;
+                         [](const ::testing::TestParamInfo<Case>& p) {
+                             return p.param.name;
                          });
 
 TEST(DriverJitter, JitterChangesSamplesButStaysDeterministic) {

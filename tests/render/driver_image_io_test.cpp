@@ -140,8 +140,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(FormatCase{"a.png", 8, 0.0045}, FormatCase{"a16.png", 16, 2e-5},
                       FormatCase{"a.exr", 8, 0.0}, FormatCase{"a.ppm", 8, 0.0045},
                       FormatCase{"a.tiff", 8, 0.0045}, FormatCase{"a16.tif", 16, 2e-5}),
-    [](const ::testing::TestParamInfo<FormatCase>& info) {
-        std::string n = info.param.file;
+    [](const ::testing::TestParamInfo<FormatCase>& p) {
+        std::string n = p.param.file;
         for (char& ch : n)
             if (ch == '.') ch = '_';
         return n;

@@ -107,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(
                       AaCase{"am1_r2_t01", "+A0.1 +AM1 +R2 -J", AntiAlias::Adaptive, 1, 2, 0.1},
                       AaCase{"am2_r3", "+A0.3 +AM2 +R3 -J", AntiAlias::Adaptive, 2, 3, 0.3},
                       AaCase{"am2_r4_t01", "+A0.1 +AM2 +R4 -J", AntiAlias::Adaptive, 2, 4, 0.1}),
-    [](const ::testing::TestParamInfo<AaCase>& info) { return info.param.name; });
+    [](const ::testing::TestParamInfo<AaCase>& p) { return p.param.name; });
 
 }  // namespace
 }  // namespace snell::render
