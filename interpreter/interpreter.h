@@ -32,6 +32,10 @@ struct Options {
     /// --declare NAME=VALUE / Declare=NAME=VALUE, evaluated as expressions before the scene.
     std::vector<std::pair<std::string, std::string>> declares;
     double clock = 0.0;
+    /// What `image_width` / `image_height` evaluate to: the render size. POV-Ray's defaults
+    /// when no size is given, so `right x*image_width/image_height` checks cleanly.
+    int imageWidth = 160;
+    int imageHeight = 120;
     Budget budget;
     /// Where #debug text goes (null: discarded). #warning/#error go to the diagnostics.
     std::ostream* debugOut = nullptr;

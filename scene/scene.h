@@ -60,6 +60,8 @@ struct Reflection {
     double falloff = 1.0;
     double exponent = 1.0;
     double metallic = 0.0;
+    /// Where `fresnel` was turned on (for the interpreter's "fresnel without ior" warning).
+    support::SourceRange fresnelRange;
 };
 
 /// How the Fresnel term is computed. Exact is POV-Ray's; the others are teaching extensions.

@@ -1,0 +1,673 @@
+// Material blocks: texture, pigment, finish, reflection, interior, normal, material, image_map.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "interpreter/builder.h"
+#include "interpreter/registry.h"
+
+namespace snell::interp {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A keyword POV-Ray has that snell accepts and ignores, with a warning naming it.
+void WarnIgnored(Interp& in, const Token& kw, std::string_view what) {
+    in.Warn(kw.range, fmt::format("'{}' is not supported by snell; {}", kw.name, what));
+}
+
+/// Consumes the values following an ignored keyword (its arguments), whatever they are.
+void SkipValues(Stream& s) {
+    while (s.Peek().kind == Token::Kind::Value) s.Take();
+}
+
+// ------------------------------------------------------------------------------ pigment
+
+/// pigment { [Ident] [colour] [checker [colour [, colour]]] [image_map { ... }] [modifiers] }
+///   Ident       a declared pigment to start from
+///   colour      a solid colour (a float f means rgbft <f,f,f,f,f>, as in POV-Ray)
+///   checker     the checker pattern; without colours POV-Ray's blue and green
+///   image_map   an image pattern (rendered by the renderer when it supports it)
+///   translate rotate scale matrix transform   place the pattern
+/// Inside an object or texture the block starts from the current pigment, as in POV-Ray.
+class PigmentState : public BlockState {
+public:
+    PigmentState(const grammar::Expr& block, const BlockState* context)
+        : BlockState(ctx::Pigment, block) {
+        if (context && context->CurrentPigment()) pigment = *context->CurrentPigment();
+        if (context) placement = context->PigmentPlacement();
+        pigment.range = block.range;
+    }
+    void ApplyTransform(Interp&, const scene::Transform& t, support::SourceRange) override {
+        local = t * local;
+    }
+    bool TakeValue(Interp& in, Stream& s, Token& t) override {
+        if (t.value.Is(ValueKind::Pigment)) {
+            pigment = t.value.Payload<scene::Pigment>();
+            pigment.range = block.range;
+            return true;
+        }
+        if (t.value.Is(ValueKind::ImageMap)) {
+            pigment.kind = scene::PigmentKind::ImageMap;
+            pigment.image = std::make_shared<const scene::ImageMap>(t.value.Payload<scene::ImageMap>());
+            setsPattern = true;
+            return true;
+        }
+        if (t.value.Is(ValueKind::Colour) || t.value.Is(ValueKind::Float) ||
+            t.value.Is(ValueKind::Vector)) {
+            pigment.kind = scene::PigmentKind::Solid;
+            pigment.colour = Convert(in, t.value, ArgType::Colour, t.range, "a colour").AsColour();
+            setsPattern = true;
+            return true;
+        }
+        return false;
+    }
+    scene::Pigment pigment;
+    scene::Transform placement;
+    scene::Transform local;
+    bool setsPattern = false;
+};
+
+bool IsColourToken(const Token& t) {
+    return t.IsValue(ValueKind::Colour) || t.IsValue(ValueKind::Float) ||
+           t.IsValue(ValueKind::Vector);
+}
+
+// checker [colour [, colour]]
+void Checker(Interp& in, Stream& s, BlockState& st, const Token&) {
+    auto& p = static_cast<PigmentState&>(st);
+    p.pigment.kind = scene::PigmentKind::Checker;
+    // POV-Ray's defaults when no colours are given.
+    p.pigment.checker = {scene::Colour{{0, 0, 1}, 0, 0}, scene::Colour{{0, 1, 0}, 0, 0}};
+    for (int i = 0; i < 2 && IsColourToken(s.Peek()); ++i)
+        p.pigment.checker[static_cast<std::size_t>(i)] =
+            ReadColour(in, s, "a checker colour");
+    p.setsPattern = true;
+}
+
+// quick_color C: a preview colour for POV-Ray's low quality modes; meaningless here.
+void QuickColour(Interp& in, Stream& s, BlockState&, const Token&) {
+    ReadColour(in, s, "the quick_color (a colour)");
+}
+
+// A POV-Ray pattern snell does not render: an error, since the picture would be wrong.
+void UnsupportedPattern(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    in.Fail(kw.range, fmt::format("the '{}' pattern is not supported by snell (pigments are solid "
+                                  "colours, checker and image_map)",
+                                  kw.name));
+}
+
+Value BuildPigment(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
+    PigmentState st(block, context);
+    ReadBody(in, s, st);
+    // The block's own transforms apply where the pattern currently is: conjugate them by
+    // the placement so that `translate x  pigment { scale 2 }` scales the moved pattern.
+    scene::Transform local = st.placement.IsIdentity()
+                                 ? st.local
+                                 : st.placement.Inverted() * st.local * st.placement;
+    st.pigment.textureFromPigment = local * st.pigment.textureFromPigment;
+    return Value::Block(ValueKind::Pigment, std::make_shared<scene::Pigment>(std::move(st.pigment)));
+}
+
+// ------------------------------------------------------------------------------ image_map
+
+/// image_map { [png|jpeg|tiff|exr|ppm|tga|gif|sys] "file" [map_type N] [interpolate N]
+///             [once] }
+///   format       image format; guessed from the file extension when omitted
+///   "file"       found like an #include: the scene's folder, -L folders, the stdlib
+///   map_type N   0 planar (default), 1 spherical, 2 cylindrical, 5 torus
+///   interpolate  0 none, 2 bilinear, 4 normalized distance
+///   once         no tiling
+class ImageMapState : public BlockState {
+public:
+    using BlockState::BlockState;
+    bool TakeValue(Interp&, Stream&, Token& t) override {
+        if (!t.value.Is(ValueKind::String) || !image.path.empty()) return false;
+        image.path = t.value.AsString();
+        pathRange = t.range;
+        return true;
+    }
+    scene::ImageMap image;
+    support::SourceRange pathRange;
+};
+
+void ImageFormat(Interp& in, Stream&, BlockState& st, const Token& kw) {
+    static_cast<ImageMapState&>(st).image.format = std::string(kw.name);
+}
+
+void MapType(Interp& in, Stream& s, BlockState& st, const Token&) {
+    support::SourceRange at;
+    double v = ReadFloat(in, s, "the map_type (0, 1, 2 or 5)", &at);
+    int type = static_cast<int>(v);
+    if (type != 0 && type != 1 && type != 2 && type != 5)
+        in.Fail(at, fmt::format("map_type {} is not one of 0 (planar), 1 (spherical), "
+                                "2 (cylindrical), 5 (torus)",
+                                v));
+    static_cast<ImageMapState&>(st).image.mapType = type;
+}
+
+void Interpolate(Interp& in, Stream& s, BlockState& st, const Token&) {
+    support::SourceRange at;
+    double v = ReadFloat(in, s, "the interpolate mode (0, 2 or 4)", &at);
+    int mode = static_cast<int>(v);
+    if (mode != 0 && mode != 2 && mode != 4)
+        in.Fail(at, fmt::format("interpolate {} is not one of 0, 2 (bilinear), 4 (normalized)", v));
+    static_cast<ImageMapState&>(st).image.interpolate = mode;
+}
+
+void Once(Interp&, Stream&, BlockState& st, const Token&) {
+    static_cast<ImageMapState&>(st).image.once = true;
+}
+
+Value BuildImageMap(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
+    ImageMapState st(ctx::ImageMap, block);
+    ReadBody(in, s, st);
+    scene::ImageMap& im = st.image;
+    im.range = block.range;
+    if (im.path.empty()) in.Fail(block.range, "image_map needs a file name");
+    if (im.format.empty()) {
+        std::string ext = fs::path(im.path).extension().string();
+        for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (ext == ".png") im.format = "png";
+        else if (ext == ".jpg" || ext == ".jpeg") im.format = "jpeg";
+        else if (ext == ".tif" || ext == ".tiff") im.format = "tiff";
+        else if (ext == ".exr") im.format = "exr";
+        else if (ext == ".ppm") im.format = "ppm";
+        else if (ext == ".tga") im.format = "tga";
+        else if (ext == ".gif") im.format = "gif";
+        else in.Fail(st.pathRange, fmt::format("cannot tell the image format of '{}'; write it "
+                                               "before the name (png, jpeg, tiff, exr...)",
+                                               im.path));
+    }
+    // Found like an include file.
+    std::vector<fs::path> dirs{fs::path(in.sources.Path(st.pathRange.file)).parent_path()};
+    for (const std::string& lib : in.options.libraryPaths) dirs.emplace_back(lib);
+    if (!in.options.stdlibPath.empty()) dirs.emplace_back(in.options.stdlibPath);
+    fs::path asked(im.path);
+    std::error_code ec;
+    if (asked.is_absolute()) {
+        if (fs::is_regular_file(asked, ec)) im.resolvedPath = asked.string();
+    } else {
+        for (const fs::path& d : dirs)
+            if (fs::is_regular_file(d / asked, ec)) {
+                im.resolvedPath = (d / asked).string();
+                break;
+            }
+    }
+    if (im.resolvedPath.empty())
+        in.Fail(st.pathRange, fmt::format("cannot find image file '{}'", im.path));
+    return Value::Block(ValueKind::ImageMap, std::make_shared<scene::ImageMap>(std::move(im)));
+}
+
+// ------------------------------------------------------------------------------ reflection
+
+/// reflection { [colour Cmin [,] [colour Cmax]] [fresnel [on|off|schlick|polarized]]
+///              [falloff F] [exponent F] [metallic [F]] }
+///   Cmin, Cmax   reflection at normal and grazing incidence; one colour means both
+///   fresnel      reflection follows the Fresnel equations with the interior's ior;
+///                without a second colour the minimum becomes 0 (POV-Ray's rule);
+///                schlick / polarized choose snell's teaching variants
+///   falloff F    exponent of the (1 - cos) blend between Cmin and Cmax (default 1)
+///   exponent F   reflection = reflection^(1/F) (default 1)
+///   metallic F   tints the reflection by the pigment (default amount 1)
+class ReflectionState : public BlockState {
+public:
+    using BlockState::BlockState;
+    bool TakeValue(Interp& in, Stream&, Token& t) override {
+        if (!IsColourToken(t) || colours == 2) return false;
+        glm::dvec3 c = Convert(in, t.value, ArgType::Colour, t.range, "a reflection colour")
+                           .AsColour()
+                           .rgb;
+        (colours == 0 ? value.reflection.min : value.reflection.max) = c;
+        ++colours;
+        return true;
+    }
+    ReflectionValue value;
+    int colours = 0;
+};
+
+/// `fresnel [on|off|schlick|polarized]`: returns whether it is on and sets *mode.
+bool ReadFresnel(Interp& in, Stream& s, std::optional<scene::FresnelMode>* mode) {
+    const Token& next = s.Peek();
+    if (next.IsKeyword("schlick") || next.IsKeyword("polarized")) {
+        Token t = s.Take();
+        *mode = t.name == "schlick" ? scene::FresnelMode::Schlick : scene::FresnelMode::Polarized;
+        in.UseExtension(t.name == "schlick" ? "fresnel schlick" : "fresnel polarized");
+        return true;
+    }
+    return OptionalBool(in, s);
+}
+
+void ReflectionFresnel(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    auto& r = static_cast<ReflectionState&>(st);
+    r.value.reflection.fresnel = ReadFresnel(in, s, &r.value.mode);
+    r.value.reflection.fresnelRange = r.value.reflection.fresnel ? kw.range : support::SourceRange{};
+}
+
+void Falloff(Interp& in, Stream& s, BlockState& st, const Token&) {
+    static_cast<ReflectionState&>(st).value.reflection.falloff =
+        ReadFloat(in, s, "the reflection falloff (a float)");
+}
+
+void Exponent(Interp& in, Stream& s, BlockState& st, const Token&) {
+    support::SourceRange at;
+    double e = ReadFloat(in, s, "the reflection exponent (a float)", &at);
+    if (e <= 0) in.Fail(at, "the reflection exponent must be positive");
+    static_cast<ReflectionState&>(st).value.reflection.exponent = e;
+}
+
+void ReflectionMetallic(Interp& in, Stream& s, BlockState& st, const Token&) {
+    static_cast<ReflectionState&>(st).value.reflection.metallic = OptionalFloat(in, s).value_or(1.0);
+}
+
+Value BuildReflection(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
+    ReflectionState st(ctx::Reflection, block);
+    ReadBody(in, s, st);
+    scene::Reflection& r = st.value.reflection;
+    if (st.colours == 1) {
+        r.max = r.min;
+        if (r.fresnel) r.min = glm::dvec3(0.0);
+    }
+    return Value::Block(ValueKind::Reflection, std::make_shared<ReflectionValue>(std::move(st.value)));
+}
+
+// ------------------------------------------------------------------------------ finish
+
+/// finish { [Ident] [ambient C] [emission C] [diffuse [albedo] F] [brilliance F]
+///          [phong [albedo] F] [phong_size F] [specular [albedo] F] [roughness F]
+///          [metallic [F]] [reflection C | reflection { ... }] [reflection_exponent F]
+///          [conserve_energy [bool]] [ior F] [fresnel [on|off|schlick|polarized]] }
+///   ambient C      light the surface gives without any light source (default 0.1)
+///   diffuse F      Lambertian reflection of light sources (default 0.6)
+///   brilliance F   exponent on the diffuse cosine (default 1)
+///   phong F, phong_size F         Phong highlight and its tightness (0, 40)
+///   specular F, roughness F       Blinn highlight and its roughness (0, 0.05)
+///   metallic [F]   highlights take the pigment's colour
+///   reflection     old form `reflection C` (constant) or the block form
+///   ior F          POV-Ray moves it to the object's interior (deprecated there, kept here)
+///   fresnel        snell extension: Fresnel reflection from 0 to 1 (with the ior above)
+class FinishState : public BlockState {
+public:
+    FinishState(const grammar::Expr& block, const BlockState* context)
+        : BlockState(ctx::Finish, block) {
+        if (context && context->CurrentFinish()) value.finish = *context->CurrentFinish();
+        value.finish.range = block.range;
+    }
+    bool TakeValue(Interp&, Stream&, Token& t) override {
+        if (t.value.Is(ValueKind::Finish)) {
+            value = t.value.Payload<FinishValue>();
+            value.finish.range = block.range;
+            return true;
+        }
+        if (t.value.Is(ValueKind::Reflection)) {
+            SetReflection(t.value.Payload<ReflectionValue>());
+            return true;
+        }
+        return false;
+    }
+    void SetReflection(const ReflectionValue& r) {
+        value.finish.reflection = r.reflection;
+        if (r.mode) value.finish.fresnelMode = *r.mode;
+    }
+    FinishValue value;
+    support::SourceRange phongSizeAt, roughnessAt;
+    bool fresnelShorthand = false;
+    support::SourceRange fresnelAt;
+    std::optional<scene::FresnelMode> fresnelMode;
+};
+
+/// `[albedo] F`: POV-Ray 3.7's albedo form rescales the amount for energy conservation,
+/// which snell does not; it warns and uses the amount as given.
+double ReadAmount(Interp& in, Stream& s, const Token& kw, std::string_view what) {
+    if (s.Peek().IsKeyword("albedo")) {
+        Token a = s.Take();
+        in.Warn(a.range, fmt::format("'{} albedo' is not supported by snell; the amount is used "
+                                     "as a plain '{}'",
+                                     kw.name, kw.name));
+    }
+    return ReadFloat(in, s, what);
+}
+
+FinishValue& Fin(BlockState& st) { return static_cast<FinishState&>(st).value; }
+
+void Ambient(Interp& in, Stream& s, BlockState& st, const Token&) {
+    Fin(st).finish.ambient = ReadColour(in, s, "the ambient colour (a float or colour)").rgb;
+}
+void Emission(Interp& in, Stream& s, BlockState& st, const Token&) {
+    Fin(st).finish.emission = ReadColour(in, s, "the emission colour (a float or colour)").rgb;
+}
+void Diffuse(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    Fin(st).finish.diffuse = ReadAmount(in, s, kw, "the diffuse amount (a float)");
+    if (s.Peek().IsValue(ValueKind::Float)) {
+        // POV-Ray 3.7's optional second value: light through thin surfaces (backside).
+        Token t = s.Take();
+        in.Warn(t.range, "the second 'diffuse' value (backside illumination) is not supported "
+                         "by snell; ignored");
+    }
+}
+void Brilliance(Interp& in, Stream& s, BlockState& st, const Token&) {
+    Fin(st).finish.brilliance = ReadFloat(in, s, "the brilliance (a float)");
+}
+void Phong(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    Fin(st).finish.phong = ReadAmount(in, s, kw, "the phong amount (a float)");
+}
+void PhongSize(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    Fin(st).finish.phongSize = ReadFloat(in, s, "the phong_size (a float)");
+    static_cast<FinishState&>(st).phongSizeAt = kw.range;
+}
+void Specular(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    Fin(st).finish.specular = ReadAmount(in, s, kw, "the specular amount (a float)");
+}
+void Roughness(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    support::SourceRange at;
+    double r = ReadFloat(in, s, "the roughness (a float)", &at);
+    if (r <= 0) in.Fail(at, "the roughness must be positive");
+    Fin(st).finish.roughness = r;
+    static_cast<FinishState&>(st).roughnessAt = kw.range;
+}
+void FinishMetallic(Interp& in, Stream& s, BlockState& st, const Token&) {
+    Fin(st).finish.metallic = OptionalFloat(in, s).value_or(1.0);
+}
+// reflection C (the old form; the block form arrives as a value)
+void ReflectionAmount(Interp& in, Stream& s, BlockState& st, const Token&) {
+    glm::dvec3 c = ReadColour(in, s, "the reflection amount (a float or colour)").rgb;
+    ReflectionValue r;
+    r.reflection.min = r.reflection.max = c;
+    static_cast<FinishState&>(st).SetReflection(r);
+}
+void ReflectionExponent(Interp& in, Stream& s, BlockState& st, const Token&) {
+    support::SourceRange at;
+    double e = ReadFloat(in, s, "the reflection exponent (a float)", &at);
+    if (e <= 0) in.Fail(at, "the reflection exponent must be positive");
+    Fin(st).finish.reflection.exponent = e;
+}
+void ConserveEnergy(Interp& in, Stream& s, BlockState& st, const Token&) {
+    Fin(st).finish.conserveEnergy = OptionalBool(in, s);
+}
+void FinishIor(Interp& in, Stream& s, BlockState& st, const Token&) {
+    support::SourceRange at;
+    double ior = ReadFloat(in, s, "the index of refraction (a float)", &at);
+    if (ior <= 0) in.Fail(at, "the index of refraction must be positive");
+    Fin(st).ior = ior;
+}
+// fresnel [on|off|schlick|polarized]   (snell extension inside finish)
+void FinishFresnel(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    auto& f = static_cast<FinishState&>(st);
+    std::optional<scene::FresnelMode> mode;
+    bool on = ReadFresnel(in, s, &mode);
+    f.fresnelShorthand = on;
+    f.fresnelAt = kw.range;
+    if (mode) f.fresnelMode = mode;
+    in.UseExtension("finish fresnel");
+}
+void IgnoredFinishItem(Interp& in, Stream& s, BlockState&, const Token& kw) {
+    SkipValues(s);
+    WarnIgnored(in, kw, "ignored");
+}
+
+Value BuildFinish(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
+    FinishState st(block, context);
+    ReadBody(in, s, st);
+    scene::Finish& f = st.value.finish;
+    if (st.fresnelShorthand) {
+        scene::Reflection& r = f.reflection;
+        if (r.max == glm::dvec3(0.0) && r.min == glm::dvec3(0.0)) r.max = glm::dvec3(1.0);
+        r.min = glm::dvec3(0.0);
+        r.fresnel = true;
+        r.fresnelRange = st.fresnelAt;
+        if (st.fresnelMode) f.fresnelMode = *st.fresnelMode;
+    }
+    if (st.phongSizeAt.IsValid() && f.phong == 0)
+        in.Warn(st.phongSizeAt, "'phong_size' has no effect without 'phong'");
+    if (st.roughnessAt.IsValid() && f.specular == 0)
+        in.Warn(st.roughnessAt, "'roughness' has no effect without 'specular'");
+    return Value::Block(ValueKind::Finish, std::make_shared<FinishValue>(std::move(st.value)));
+}
+
+// ------------------------------------------------------------------------------ interior
+
+/// interior { [Ident] [ior F] [dispersion F] [fade_distance F] [fade_power F] }
+///   ior F            index of refraction (default 1: no refraction)
+///   dispersion F     kept in the scene; the renderer may ignore it
+///   fade_distance F, fade_power F   attenuation inside (kept; the renderer may ignore it)
+///   caustics, fade_colour, dispersion_samples, media: POV-Ray extras, ignored with a warning
+class InteriorState : public BlockState {
+public:
+    InteriorState(const grammar::Expr& block, const BlockState* context)
+        : BlockState(ctx::Interior, block) {
+        if (context && context->CurrentInterior()) interior = *context->CurrentInterior();
+        interior.range = block.range;
+    }
+    bool TakeValue(Interp&, Stream&, Token& t) override {
+        if (!t.value.Is(ValueKind::Interior)) return false;
+        interior = t.value.Payload<scene::Interior>();
+        interior.range = block.range;
+        return true;
+    }
+    scene::Interior interior;
+};
+
+scene::Interior& Int(BlockState& st) { return static_cast<InteriorState&>(st).interior; }
+
+void InteriorIor(Interp& in, Stream& s, BlockState& st, const Token&) {
+    support::SourceRange at;
+    double ior = ReadFloat(in, s, "the index of refraction (a float)", &at);
+    if (ior <= 0) in.Fail(at, "the index of refraction must be positive");
+    Int(st).ior = ior;
+}
+void Dispersion(Interp& in, Stream& s, BlockState& st, const Token&) {
+    Int(st).dispersion = ReadFloat(in, s, "the dispersion (a float)");
+}
+void FadeDistance(Interp& in, Stream& s, BlockState& st, const Token&) {
+    Int(st).fadeDistance = ReadFloat(in, s, "the fade_distance (a float)");
+}
+void FadePower(Interp& in, Stream& s, BlockState& st, const Token&) {
+    Int(st).fadePower = ReadFloat(in, s, "the fade_power (a float)");
+}
+
+Value BuildInterior(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
+    InteriorState st(block, context);
+    ReadBody(in, s, st);
+    return Value::Block(ValueKind::Interior, std::make_shared<scene::Interior>(std::move(st.interior)));
+}
+
+// ------------------------------------------------------------------------------ texture
+
+/// texture { [Ident] [pigment { }] [finish { }] [normal { }] [modifiers] }
+///   Ident       a declared texture to start from
+///   modifiers   translate rotate scale matrix transform: move the whole texture
+class TextureState : public BlockState {
+public:
+    explicit TextureState(const grammar::Expr& block) : BlockState(ctx::Texture, block) {
+        value.texture.range = block.range;
+    }
+    void ApplyTransform(Interp&, const scene::Transform& t, support::SourceRange) override {
+        value.texture.objectFromTexture = t * value.texture.objectFromTexture;
+    }
+    bool TakeValue(Interp& in, Stream&, Token& t) override {
+        switch (t.value.Kind()) {
+            case ValueKind::Texture:
+                value = t.value.Payload<TextureValue>();
+                value.texture.range = block.range;
+                return true;
+            case ValueKind::Pigment: value.texture.pigment = t.value.Payload<scene::Pigment>(); return true;
+            case ValueKind::Finish: {
+                const FinishValue& f = t.value.Payload<FinishValue>();
+                value.texture.finish = f.finish;
+                if (f.ior) value.finishIor = f.ior;
+                return true;
+            }
+            case ValueKind::Normal: value.texture.hasNormal = true; return true;
+            default: return false;
+        }
+    }
+    const scene::Pigment* CurrentPigment() const override { return &value.texture.pigment; }
+    const scene::Finish* CurrentFinish() const override { return &value.texture.finish; }
+    scene::Transform PigmentPlacement() const override { return value.texture.objectFromTexture; }
+    TextureValue value;
+};
+
+Value BuildTexture(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
+    TextureState st(block);
+    ReadBody(in, s, st);
+    return Value::Block(ValueKind::Texture, std::make_shared<TextureValue>(std::move(st.value)));
+}
+
+// ------------------------------------------------------------------------------ normal
+
+/// normal { ... }: bump patterns. Parsed (the body is not evaluated) and kept as a flag;
+/// the renderer does not perturb normals yet, which the first use reports once.
+Value BuildNormal(Interp& in, Stream&, const grammar::Expr& block, const BlockState*) {
+    if (!in.normalWarned) {
+        in.normalWarned = true;
+        in.Warn(block.nameRange.IsValid() ? block.nameRange : block.range,
+                "'normal' is not supported by the renderer yet; the surface stays smooth");
+    }
+    return Value::Block(ValueKind::Normal, std::make_shared<NormalValue>(NormalValue{block.range}));
+}
+
+// ------------------------------------------------------------------------------ material
+
+/// material { [Ident] [texture { }] [interior { }] [modifiers] }
+class MaterialState : public BlockState {
+public:
+    using BlockState::BlockState;
+    void ApplyTransform(Interp&, const scene::Transform& t, support::SourceRange) override {
+        if (!value.texture) value.texture = std::make_shared<TextureValue>();
+        auto tex = std::make_shared<TextureValue>(*value.texture);
+        tex->texture.objectFromTexture = t * tex->texture.objectFromTexture;
+        value.texture = std::move(tex);
+    }
+    bool TakeValue(Interp&, Stream&, Token& t) override {
+        switch (t.value.Kind()) {
+            case ValueKind::Material: value = t.value.Payload<MaterialValue>(); return true;
+            case ValueKind::Texture:
+                value.texture = std::make_shared<TextureValue>(t.value.Payload<TextureValue>());
+                return true;
+            case ValueKind::Interior:
+                value.interior = std::make_shared<scene::Interior>(t.value.Payload<scene::Interior>());
+                return true;
+            default: return false;
+        }
+    }
+    MaterialValue value;
+};
+
+Value BuildMaterial(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
+    MaterialState st(ctx::Material, block);
+    ReadBody(in, s, st);
+    return Value::Block(ValueKind::Material, std::make_shared<MaterialValue>(std::move(st.value)));
+}
+
+// ------------------------------------------------------------------------------ the table
+
+constexpr CtxSet kPig = ctx::Pigment;
+constexpr CtxSet kFin = ctx::Finish;
+constexpr CtxSet kRef = ctx::Reflection;
+constexpr CtxSet kInt = ctx::Interior;
+constexpr CtxSet kImg = ctx::ImageMap;
+
+const KeywordInfo kMaterialKeywords[] = {
+    {"texture", 0, nullptr, BuildTexture, "texture { [Ident] pigment finish normal modifiers }",
+     "surface appearance: pigment, finish and normal"},
+    {"pigment", 0, nullptr, BuildPigment, "pigment { [Ident] colour | checker | image_map }",
+     "surface colour or pattern"},
+    {"finish", 0, nullptr, BuildFinish, "finish { [Ident] ambient diffuse phong ... }",
+     "how the surface reflects light"},
+    {"reflection", 0, nullptr, BuildReflection,
+     "reflection { Cmin [, Cmax] fresnel falloff exponent metallic }",
+     "mirror reflection, constant, angle-dependent or Fresnel"},
+    {"interior", 0, nullptr, BuildInterior, "interior { [Ident] ior ... }",
+     "what is inside a solid: index of refraction"},
+    {"normal", 0, nullptr, BuildNormal, "normal { pattern }",
+     "bump pattern (parsed; not rendered yet)"},
+    {"material", 0, nullptr, BuildMaterial, "material { [Ident] texture interior }",
+     "a texture and an interior together"},
+    {"image_map", 0, nullptr, BuildImageMap, "image_map { [format] \"file\" map_type interpolate once }",
+     "an image as a pigment pattern"},
+
+    {"checker", kPig, Checker, nullptr, "checker [colour [, colour]]",
+     "alternating unit cubes of two colours"},
+    {"quick_color", kPig, QuickColour, nullptr, "quick_color colour", "preview colour (ignored)"},
+    {"quick_colour", kPig, QuickColour, nullptr, "quick_colour colour", "preview colour (ignored)"},
+    {"agate", kPig, UnsupportedPattern, nullptr, "agate", "POV-Ray pattern (not supported)"},
+    {"bozo", kPig, UnsupportedPattern, nullptr, "bozo", "POV-Ray pattern (not supported)"},
+    {"brick", kPig, UnsupportedPattern, nullptr, "brick", "POV-Ray pattern (not supported)"},
+    {"bumps", kPig, UnsupportedPattern, nullptr, "bumps", "POV-Ray pattern (not supported)"},
+    {"color_map", kPig, UnsupportedPattern, nullptr, "color_map", "POV-Ray colour map (not supported)"},
+    {"colour_map", kPig, UnsupportedPattern, nullptr, "colour_map", "POV-Ray colour map (not supported)"},
+    {"dents", kPig, UnsupportedPattern, nullptr, "dents", "POV-Ray pattern (not supported)"},
+    {"gradient", kPig, UnsupportedPattern, nullptr, "gradient", "POV-Ray pattern (not supported)"},
+    {"granite", kPig, UnsupportedPattern, nullptr, "granite", "POV-Ray pattern (not supported)"},
+    {"hexagon", kPig, UnsupportedPattern, nullptr, "hexagon", "POV-Ray pattern (not supported)"},
+    {"leopard", kPig, UnsupportedPattern, nullptr, "leopard", "POV-Ray pattern (not supported)"},
+    {"marble", kPig, UnsupportedPattern, nullptr, "marble", "POV-Ray pattern (not supported)"},
+    {"onion", kPig, UnsupportedPattern, nullptr, "onion", "POV-Ray pattern (not supported)"},
+    {"pigment_map", kPig, UnsupportedPattern, nullptr, "pigment_map", "POV-Ray pigment map (not supported)"},
+    {"radial", kPig, UnsupportedPattern, nullptr, "radial", "POV-Ray pattern (not supported)"},
+    {"ripples", kPig, UnsupportedPattern, nullptr, "ripples", "POV-Ray pattern (not supported)"},
+    {"spotted", kPig, UnsupportedPattern, nullptr, "spotted", "POV-Ray pattern (not supported)"},
+    {"waves", kPig, UnsupportedPattern, nullptr, "waves", "POV-Ray pattern (not supported)"},
+    {"wood", kPig, UnsupportedPattern, nullptr, "wood", "POV-Ray pattern (not supported)"},
+    {"wrinkles", kPig, UnsupportedPattern, nullptr, "wrinkles", "POV-Ray pattern (not supported)"},
+    {"turbulence", kPig, UnsupportedPattern, nullptr, "turbulence", "POV-Ray warp (not supported)"},
+
+    {"png", kImg, ImageFormat, nullptr, "png", "image format"},
+    {"jpeg", kImg, ImageFormat, nullptr, "jpeg", "image format"},
+    {"tiff", kImg, ImageFormat, nullptr, "tiff", "image format"},
+    {"exr", kImg, ImageFormat, nullptr, "exr", "image format"},
+    {"ppm", kImg, ImageFormat, nullptr, "ppm", "image format"},
+    {"tga", kImg, ImageFormat, nullptr, "tga", "image format"},
+    {"gif", kImg, ImageFormat, nullptr, "gif", "image format"},
+    {"sys", kImg, ImageFormat, nullptr, "sys", "image format (the system's default)"},
+    {"map_type", kImg, MapType, nullptr, "map_type N", "0 planar, 1 spherical, 2 cylindrical, 5 torus"},
+    {"interpolate", kImg, Interpolate, nullptr, "interpolate N", "0 none, 2 bilinear, 4 normalized"},
+    {"once", kImg, Once, nullptr, "once", "the image is not repeated"},
+
+    {"ambient", kFin, Ambient, nullptr, "ambient colour", "light without any light source (0.1)"},
+    {"emission", kFin, Emission, nullptr, "emission colour", "light the surface emits (0)"},
+    {"diffuse", kFin, Diffuse, nullptr, "diffuse [albedo] F", "Lambertian amount (0.6)"},
+    {"brilliance", kFin, Brilliance, nullptr, "brilliance F", "exponent on the diffuse cosine (1)"},
+    {"phong", kFin, Phong, nullptr, "phong [albedo] F", "Phong highlight amount (0)"},
+    {"phong_size", kFin, PhongSize, nullptr, "phong_size F", "Phong highlight tightness (40)"},
+    {"specular", kFin, Specular, nullptr, "specular [albedo] F", "Blinn highlight amount (0)"},
+    {"roughness", kFin, Roughness, nullptr, "roughness F", "Blinn highlight roughness (0.05)"},
+    {"metallic", kFin, FinishMetallic, nullptr, "metallic [F]", "highlights take the pigment colour"},
+    {"reflection", kFin, ReflectionAmount, nullptr, "reflection colour | reflection { ... }",
+     "mirror reflection amount"},
+    {"reflection_exponent", kFin, ReflectionExponent, nullptr, "reflection_exponent F",
+     "old form of reflection { exponent }"},
+    {"conserve_energy", kFin, ConserveEnergy, nullptr, "conserve_energy [bool]",
+     "reflection takes light from transmission"},
+    {"ior", kFin, FinishIor, nullptr, "ior F", "index of refraction, moved to the interior"},
+    {"fresnel", kFin, FinishFresnel, nullptr, "fresnel [on|off|schlick|polarized]",
+     "snell extension: Fresnel reflection 0..1 using the interior's ior"},
+    {"irid", kFin, IgnoredFinishItem, nullptr, "irid { }", "iridescence (not supported, ignored)"},
+    {"crand", kFin, IgnoredFinishItem, nullptr, "crand F", "graininess (not supported, ignored)"},
+    {"subsurface", kFin, IgnoredFinishItem, nullptr, "subsurface { }",
+     "subsurface scattering (not supported, ignored)"},
+
+    {"fresnel", kRef, ReflectionFresnel, nullptr, "fresnel [on|off|schlick|polarized]",
+     "angle-dependent reflection from the Fresnel equations"},
+    {"falloff", kRef, Falloff, nullptr, "falloff F", "exponent of the min..max blend (1)"},
+    {"exponent", kRef, Exponent, nullptr, "exponent F", "reflection^(1/F) (1)"},
+    {"metallic", kRef, ReflectionMetallic, nullptr, "metallic [F]", "tints the reflection"},
+
+    {"ior", kInt, InteriorIor, nullptr, "ior F", "index of refraction (1)"},
+    {"dispersion", kInt, Dispersion, nullptr, "dispersion F", "ior spread over wavelengths (1)"},
+    {"fade_distance", kInt, FadeDistance, nullptr, "fade_distance F", "attenuation distance"},
+    {"fade_power", kInt, FadePower, nullptr, "fade_power F", "attenuation exponent"},
+    {"caustics", kInt, IgnoredFinishItem, nullptr, "caustics F", "fake caustics (ignored)"},
+    {"fade_color", kInt, IgnoredFinishItem, nullptr, "fade_color C", "attenuation colour (ignored)"},
+    {"fade_colour", kInt, IgnoredFinishItem, nullptr, "fade_colour C", "attenuation colour (ignored)"},
+    {"dispersion_samples", kInt, IgnoredFinishItem, nullptr, "dispersion_samples N", "(ignored)"},
+};
+
+}  // namespace
+
+std::span<const KeywordInfo> MaterialKeywords() { return kMaterialKeywords; }
+
+}  // namespace snell::interp

@@ -1,0 +1,380 @@
+// Object blocks: the primitives, CSG, object { }, and the modifiers every object takes.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "interpreter/builder.h"
+#include "interpreter/registry.h"
+
+namespace snell::interp {
+
+namespace {
+
+std::uint64_t TreeSize(const scene::Object& o) {
+    std::uint64_t n = 1;
+    if (const scene::Csg* c = o.AsCsg())
+        for (const scene::Object& child : c->children) n += TreeSize(child);
+    return n;
+}
+
+/// The object being built. Texture rules (POV-Ray's):
+///   - pigment/finish/normal directly in an object edit the object's texture (a copy of the
+///     default texture if it has none yet);
+///   - a texture given before a transform moves with the object, one given after does not:
+///     when a texture is attached, the object's transform so far is inverted into
+///     Object::objectFromTexture, so later transforms apply to both;
+///   - CSG children without a texture inherit the CSG's (null texture = inherit).
+class ObjectState : public BlockState {
+public:
+    ObjectState(const grammar::Expr& block, bool csg) : BlockState(ctx::Object, block), csg(csg) {
+        v.object.range = block.range;
+    }
+
+    void ApplyTransform(Interp&, const scene::Transform& t, support::SourceRange) override {
+        v.object.parentFromObject = t * v.object.parentFromObject;
+        for (scene::Light& l : v.lights) l.position = t.ApplyPoint(l.position);
+    }
+
+    bool TakeValue(Interp& in, Stream& s, Token& t) override;
+
+    const scene::Texture* Tex() const { return tex ? tex.get() : v.object.texture.get(); }
+    const scene::Pigment* CurrentPigment() const override {
+        return Tex() ? &Tex()->pigment : nullptr;
+    }
+    const scene::Finish* CurrentFinish() const override { return Tex() ? &Tex()->finish : nullptr; }
+    const scene::Interior* CurrentInterior() const override { return v.object.interior.get(); }
+    scene::Transform PigmentPlacement() const override {
+        if (!Tex()) return {};  // a new texture is placed where the object is now
+        return v.object.parentFromObject * v.object.objectFromTexture * Tex()->objectFromTexture;
+    }
+
+    /// The texture to edit: the object's own (copied once), else a fresh default placed
+    /// where the object is now.
+    scene::Texture& EditTexture(Interp& in) {
+        if (!tex) {
+            if (v.object.texture) {
+                tex = std::make_shared<scene::Texture>(*v.object.texture);
+            } else {
+                tex = std::make_shared<scene::Texture>(in.defaultTexture ? *in.defaultTexture
+                                                                         : *scene::DefaultTexture());
+                v.object.objectFromTexture = v.object.parentFromObject.Inverted();
+            }
+        }
+        return *tex;
+    }
+
+    void AttachTexture(Interp& in, const TextureValue& tv, support::SourceRange at) {
+        if (textureAt.IsValid()) {
+            support::Diagnostic d{support::Severity::Warning, at,
+                                  "a second texture replaces the first: layered textures are not "
+                                  "supported",
+                                  {}};
+            d.Note(textureAt, "the first texture");
+            in.Warn(std::move(d));
+        }
+        textureAt = at;
+        tex = std::make_shared<scene::Texture>(tv.texture);
+        v.object.objectFromTexture = v.object.parentFromObject.Inverted();
+        if (tv.finishIor) finishIor = tv.finishIor;
+    }
+
+    void AttachPigment(Interp& in, const scene::Pigment& p, support::SourceRange at) {
+        scene::Texture& t = EditTexture(in);
+        if (pigmentAt.IsValid() && (t.pigment.kind != p.kind || !(t.pigment.colour == p.colour))) {
+            support::Diagnostic d{support::Severity::Warning, at,
+                                  "this pigment replaces the one given before", {}};
+            d.Note(pigmentAt, "the earlier pigment");
+            in.Warn(std::move(d));
+        }
+        pigmentAt = at;
+        t.pigment = p;
+    }
+
+    void AttachFinish(Interp& in, const FinishValue& f) {
+        EditTexture(in).finish = f.finish;
+        if (f.ior) finishIor = f.ior;
+    }
+
+    /// Ends the object: commits the texture and the finish's ior, counts the object.
+    Value Complete(Interp& in) {
+        if (tex) v.object.texture = std::move(tex);
+        if (finishIor) {
+            auto interior = std::make_shared<scene::Interior>(
+                v.object.interior ? *v.object.interior : *scene::DefaultInterior());
+            interior->ior = *finishIor;
+            v.object.interior = std::move(interior);
+        }
+        in.CountObjects(1);
+        return Value::Block(ValueKind::Object, std::make_shared<ObjectValue>(std::move(v)));
+    }
+
+    ObjectValue v;
+    bool csg;
+    bool hasBase = false;  ///< object { }: the object to start from was given
+    std::shared_ptr<scene::Texture> tex;
+    std::optional<double> finishIor;
+    support::SourceRange textureAt, pigmentAt;
+};
+
+bool ObjectState::TakeValue(Interp& in, Stream& s, Token& t) {
+    switch (t.value.Kind()) {
+        case ValueKind::Texture: AttachTexture(in, t.value.Payload<TextureValue>(), t.range); return true;
+        case ValueKind::Pigment: AttachPigment(in, t.value.Payload<scene::Pigment>(), t.range); return true;
+        case ValueKind::Finish: AttachFinish(in, t.value.Payload<FinishValue>()); return true;
+        case ValueKind::Normal: EditTexture(in).hasNormal = true; return true;
+        case ValueKind::Interior:
+            v.object.interior = std::make_shared<scene::Interior>(t.value.Payload<scene::Interior>());
+            return true;
+        case ValueKind::Material: {
+            const MaterialValue& m = t.value.Payload<MaterialValue>();
+            if (m.texture) AttachTexture(in, *m.texture, t.range);
+            if (m.interior) v.object.interior = m.interior;
+            return true;
+        }
+        case ValueKind::Object: {
+            if (!csg) {
+                in.Fail(t.range, fmt::format("{} cannot contain an object; use union {{ }} to "
+                                             "group objects",
+                                             Name()));
+            }
+            ObjectValue child = t.value.TakePayload<ObjectValue>();
+            for (scene::Light& l : child.lights) v.lights.push_back(std::move(l));
+            std::get<scene::Csg>(v.object.shape).children.push_back(std::move(child.object));
+            return true;
+        }
+        case ValueKind::Light:
+            if (!csg)
+                in.Fail(t.range, fmt::format("a light_source cannot be inside {}", Name()));
+            v.lights.push_back(t.value.Payload<scene::Light>());
+            return true;
+        default: return false;
+    }
+}
+
+ObjectState& Obj(BlockState& st) { return static_cast<ObjectState&>(st); }
+
+// ------------------------------------------------------------------------------ modifiers
+
+void NoShadow(Interp&, Stream&, BlockState& st, const Token&) { Obj(st).v.object.noShadow = true; }
+
+void Hollow(Interp& in, Stream& s, BlockState& st, const Token&) {
+    Obj(st).v.object.hollow = OptionalBool(in, s);
+}
+
+// inverse: swaps inside and outside (for CSG)
+void Inverse(Interp&, Stream&, BlockState& st, const Token&) {
+    Obj(st).v.object.inverse = !Obj(st).v.object.inverse;
+}
+
+// open: cylinder and cone without end caps
+void Open(Interp& in, Stream&, BlockState& st, const Token& kw) {
+    auto& shape = Obj(st).v.object.shape;
+    if (auto* c = std::get_if<scene::Cylinder>(&shape)) c->open = true;
+    else if (auto* k = std::get_if<scene::Cone>(&shape)) k->open = true;
+    else in.Fail(kw.range, fmt::format("'open' applies to cylinder and cone, not {}", st.Name()));
+}
+
+// sturm: the torus is solved with Sturm sequences (more robust, slower)
+void Sturm(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    OptionalBool(in, s);
+    if (auto* t = std::get_if<scene::Torus>(&Obj(st).v.object.shape)) t->sturm = true;
+    else in.Warn(kw.range, fmt::format("'sturm' has no effect on {}", st.Name()));
+}
+
+void IgnoredObjectFlag(Interp& in, Stream& s, BlockState&, const Token& kw) {
+    OptionalBool(in, s);
+    in.Warn(kw.range, fmt::format("'{}' is not supported by snell; ignored", kw.name));
+}
+
+// ------------------------------------------------------------------------------ shapes
+
+/// Reads the shape's arguments, then the modifiers.
+template <class Shape>
+Value BuildShape(Interp& in, Stream& s, const grammar::Expr& block,
+                 void (*readArgs)(Interp&, Stream&, Shape&, const grammar::Expr&)) {
+    ObjectState st(block, false);
+    Shape shape;
+    readArgs(in, s, shape, block);
+    st.v.object.shape = shape;
+    ReadBody(in, s, st);
+    return st.Complete(in);
+}
+
+/// sphere { <center>, radius [modifiers] }
+void SphereArgs(Interp& in, Stream& s, scene::Sphere& sp, const grammar::Expr&) {
+    sp.center = ReadVector(in, s, "the center of the sphere (a vector)");
+    sp.radius = ReadFloat(in, s, "the radius of the sphere (a float)");
+}
+
+/// plane { <normal>, distance [modifiers] }
+///   the points p with dot(p, normalize(normal)) = distance; the inside is below
+void PlaneArgs(Interp& in, Stream& s, scene::Plane& p, const grammar::Expr&) {
+    support::SourceRange at;
+    glm::dvec3 n = ReadVector(in, s, "the normal of the plane (a vector)", &at);
+    if (glm::length(n) == 0) in.Fail(at, "the normal of the plane is a zero vector");
+    p.normal = glm::normalize(n);  // POV-Ray normalises, keeping the distance as given
+    p.distance = ReadFloat(in, s, "the distance of the plane (a float)");
+}
+
+/// box { <corner1>, <corner2> [modifiers] }
+void BoxArgs(Interp& in, Stream& s, scene::Box& b, const grammar::Expr&) {
+    glm::dvec3 a = ReadVector(in, s, "the first corner of the box (a vector)");
+    glm::dvec3 c = ReadVector(in, s, "the second corner of the box (a vector)");
+    b.corner1 = glm::min(a, c);  // POV-Ray orders the corners
+    b.corner2 = glm::max(a, c);
+}
+
+/// cylinder { <base>, <cap>, radius [open] [modifiers] }
+void CylinderArgs(Interp& in, Stream& s, scene::Cylinder& c, const grammar::Expr&) {
+    c.base = ReadVector(in, s, "the base point of the cylinder (a vector)");
+    support::SourceRange at;
+    c.cap = ReadVector(in, s, "the cap point of the cylinder (a vector)", &at);
+    if (c.base == c.cap) in.Fail(at, "the cylinder's base and cap are the same point");
+    c.radius = ReadFloat(in, s, "the radius of the cylinder (a float)");
+}
+
+/// cone { <base>, base_radius, <cap>, cap_radius [open] [modifiers] }
+void ConeArgs(Interp& in, Stream& s, scene::Cone& c, const grammar::Expr&) {
+    c.base = ReadVector(in, s, "the base point of the cone (a vector)");
+    c.baseRadius = ReadFloat(in, s, "the base radius of the cone (a float)");
+    support::SourceRange at;
+    c.cap = ReadVector(in, s, "the cap point of the cone (a vector)", &at);
+    if (c.base == c.cap) in.Fail(at, "the cone's base and cap are the same point");
+    c.capRadius = ReadFloat(in, s, "the cap radius of the cone (a float)");
+}
+
+/// disc { <center>, <normal>, radius [, hole_radius] [modifiers] }
+void DiscArgs(Interp& in, Stream& s, scene::Disc& d, const grammar::Expr&) {
+    d.center = ReadVector(in, s, "the center of the disc (a vector)");
+    support::SourceRange at;
+    glm::dvec3 n = ReadVector(in, s, "the normal of the disc (a vector)", &at);
+    if (glm::length(n) == 0) in.Fail(at, "the normal of the disc is a zero vector");
+    d.normal = glm::normalize(n);
+    d.radius = ReadFloat(in, s, "the radius of the disc (a float)");
+    if (s.Peek().IsValue(ValueKind::Float)) d.holeRadius = ReadFloat(in, s, "the hole radius");
+}
+
+/// torus { major_radius, minor_radius [sturm] [modifiers] }
+///   around the y axis, in the xz plane
+void TorusArgs(Interp& in, Stream& s, scene::Torus& t, const grammar::Expr&) {
+    t.major = ReadFloat(in, s, "the major radius of the torus (a float)");
+    t.minor = ReadFloat(in, s, "the minor radius of the torus (a float)");
+}
+
+Value BuildSphere(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::Sphere>(in, s, b, SphereArgs);
+}
+Value BuildPlane(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::Plane>(in, s, b, PlaneArgs);
+}
+Value BuildBox(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::Box>(in, s, b, BoxArgs);
+}
+Value BuildCylinder(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::Cylinder>(in, s, b, CylinderArgs);
+}
+Value BuildCone(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::Cone>(in, s, b, ConeArgs);
+}
+Value BuildDisc(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::Disc>(in, s, b, DiscArgs);
+}
+Value BuildTorus(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::Torus>(in, s, b, TorusArgs);
+}
+
+/// union | merge | intersection | difference { objects... [light_source...] [modifiers] }
+///   union keeps every surface, merge drops inner ones, intersection keeps what is inside
+///   all, difference is the first minus the others
+Value BuildCsg(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
+    ObjectState st(block, true);
+    scene::Csg csg;
+    std::string_view name = block.text;
+    csg.op = name == "union"          ? scene::CsgOp::Union
+             : name == "merge"        ? scene::CsgOp::Merge
+             : name == "intersection" ? scene::CsgOp::Intersection
+                                      : scene::CsgOp::Difference;
+    st.v.object.shape = std::move(csg);
+    ReadBody(in, s, st);
+    const scene::Csg& done = std::get<scene::Csg>(st.v.object.shape);
+    if (done.children.empty() && st.v.lights.empty())
+        in.Warn(block.nameRange.IsValid() ? block.nameRange : block.range,
+                fmt::format("{} has no objects", name));
+    return st.Complete(in);
+}
+
+/// object { Ident | object-block [modifiers] }
+///   a copy of a declared (or literal) object, with further modifiers
+class ObjectCopyState : public ObjectState {
+public:
+    using ObjectState::ObjectState;
+    bool TakeValue(Interp& in, Stream& s, Token& t) override {
+        if (!t.value.Is(ValueKind::Object)) return ObjectState::TakeValue(in, s, t);
+        if (hasBase) in.Fail(t.range, "object { } takes a single object; use union { } to group");
+        // A declared object stays shared: copying it creates new objects.
+        bool copied = !t.value.Unique();
+        v = t.value.TakePayload<ObjectValue>();
+        if (copied) in.CountObjects(TreeSize(v.object) - 1);
+        v.object.range = block.range;
+        hasBase = true;
+        return true;
+    }
+};
+
+Value BuildObject(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
+    ObjectCopyState st(block, false);
+    s.consumer = &st;
+    if (!s.Peek().IsValue(ValueKind::Object)) {
+        const Token& t = s.Peek();
+        in.Fail(t.kind == Token::Kind::End ? block.range : t.range,
+                fmt::format("object {{ }} needs an object first (a declared one or an object "
+                            "block), found {}",
+                            Describe(t)));
+    }
+    ReadBody(in, s, st);
+    return st.Complete(in);
+}
+
+constexpr CtxSet kObj = ctx::Object;
+
+const KeywordInfo kObjectKeywords[] = {
+    {"sphere", 0, nullptr, BuildSphere, "sphere { <center>, radius }", "a sphere"},
+    {"plane", 0, nullptr, BuildPlane, "plane { <normal>, distance }",
+     "an infinite plane; the inside is below"},
+    {"box", 0, nullptr, BuildBox, "box { <corner1>, <corner2> }", "an axis-aligned box"},
+    {"cylinder", 0, nullptr, BuildCylinder, "cylinder { <base>, <cap>, radius [open] }",
+     "a capped cylinder"},
+    {"cone", 0, nullptr, BuildCone, "cone { <base>, r1, <cap>, r2 [open] }",
+     "a capped truncated cone"},
+    {"disc", 0, nullptr, BuildDisc, "disc { <center>, <normal>, radius [, hole] }",
+     "a flat disc, optionally with a hole"},
+    {"torus", 0, nullptr, BuildTorus, "torus { major, minor [sturm] }",
+     "a torus around the y axis"},
+    {"union", 0, nullptr, BuildCsg, "union { objects... }", "all objects, inner surfaces kept"},
+    {"merge", 0, nullptr, BuildCsg, "merge { objects... }", "all objects, inner surfaces removed"},
+    {"intersection", 0, nullptr, BuildCsg, "intersection { objects... }",
+     "what is inside every object"},
+    {"difference", 0, nullptr, BuildCsg, "difference { object, objects... }",
+     "the first object minus the others"},
+    {"object", 0, nullptr, BuildObject, "object { Ident modifiers }",
+     "a copy of a declared object, with more modifiers"},
+
+    {"no_shadow", kObj, NoShadow, nullptr, "no_shadow", "the object casts no shadow"},
+    {"hollow", kObj, Hollow, nullptr, "hollow [bool]", "the object is hollow (for media)"},
+    {"inverse", kObj, Inverse, nullptr, "inverse", "swaps inside and outside"},
+    {"open", kObj, Open, nullptr, "open", "no end caps (cylinder, cone)"},
+    {"sturm", kObj, Sturm, nullptr, "sturm", "robust root solver (torus)"},
+    {"no_image", kObj, IgnoredObjectFlag, nullptr, "no_image", "(not supported, ignored)"},
+    {"no_reflection", kObj, IgnoredObjectFlag, nullptr, "no_reflection", "(not supported, ignored)"},
+    {"no_radiosity", kObj, IgnoredObjectFlag, nullptr, "no_radiosity", "(not supported, ignored)"},
+    {"double_illuminate", kObj, IgnoredObjectFlag, nullptr, "double_illuminate",
+     "(not supported, ignored)"},
+};
+
+}  // namespace
+
+std::span<const KeywordInfo> ObjectKeywords() { return kObjectKeywords; }
+
+}  // namespace snell::interp

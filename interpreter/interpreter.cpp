@@ -1,0 +1,183 @@
+#include "interpreter/interpreter.h"
+
+#include <pthread.h>
+
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <new>
+
+#include <fmt/format.h>
+
+#include "grammar/parser.h"
+#include "interpreter/builder.h"
+#include "interpreter/evaluator.h"
+#include "interpreter/registry.h"
+
+namespace snell::interp {
+
+namespace {
+
+// The evaluation runs on its own thread with a large stack: block nesting and expression-level
+// macro recursion use native stack, and the macro-depth budget must trip long before it runs
+// out, even under AddressSanitizer (whose frames are several times larger). Untouched stack
+// pages cost no memory.
+constexpr std::size_t kStackBytes = std::size_t{512} << 20;
+constexpr std::size_t kStackReserve = std::size_t{4} << 20;  // kept free below the guard
+
+struct ThreadJob {
+    std::function<void(const char*, std::size_t)> work;
+    std::size_t usable;
+};
+
+void* ThreadMain(void* arg) {
+    auto* job = static_cast<ThreadJob*>(arg);
+    job->work(static_cast<const char*>(__builtin_frame_address(0)), job->usable);
+    return nullptr;
+}
+
+void RunWithLargeStack(const std::function<void(const char*, std::size_t)>& work) {
+    pthread_attr_t attr;
+    pthread_t thread;
+    ThreadJob job{work, kStackBytes - kStackReserve};
+    bool started = pthread_attr_init(&attr) == 0 &&
+                   pthread_attr_setstacksize(&attr, kStackBytes) == 0 &&
+                   pthread_create(&thread, &attr, ThreadMain, &job) == 0;
+    pthread_attr_destroy(&attr);
+    if (started) {
+        pthread_join(thread, nullptr);
+        return;
+    }
+    // No thread (resource limits): run here with a conservative guess of the usable stack.
+    work(static_cast<const char*>(__builtin_frame_address(0)), std::size_t{4} << 20);
+}
+
+// Stands in for a block at top level, for messages ("not allowed in the scene").
+const grammar::Expr& TopLevelBlock() {
+    static const grammar::Expr top = [] {
+        grammar::Expr e;
+        e.kind = grammar::Expr::Kind::Block;
+        e.text = "the scene";
+        return e;
+    }();
+    return top;
+}
+
+/// Warns where a finish uses Fresnel reflection on a surface whose interior has ior 1: the
+/// Fresnel term is then 0 and only the minimum reflection shows (a POV-Ray gotcha).
+void CheckFresnel(Interp& in, const scene::Object& o, const scene::Texture* texture,
+                  const scene::Interior* interior) {
+    if (o.texture) texture = o.texture.get();
+    if (o.interior) interior = o.interior.get();
+    if (const scene::Csg* csg = o.AsCsg()) {
+        for (const scene::Object& child : csg->children) CheckFresnel(in, child, texture, interior);
+        return;
+    }
+    if (!texture || !texture->finish.reflection.fresnel) return;
+    if (interior && interior->ior != 1.0) return;
+    const scene::Reflection& r = texture->finish.reflection;
+    support::Diagnostic d{support::Severity::Warning,
+                          r.fresnelRange.IsValid() ? r.fresnelRange : texture->finish.range,
+                          "'fresnel' reflection on an object without an interior ior: with ior 1 "
+                          "the Fresnel term is 0 and only the minimum reflection shows",
+                          {}};
+    d.Note(o.range, "on this object; give it 'interior { ior 1.5 }' (or another ior)");
+    in.Warn(std::move(d));
+}
+
+}  // namespace
+
+void Interp::RunDeclares() {
+    for (const auto& [name, value] : options.declares) {
+        std::string text = fmt::format("#declare {} = {};\n", name, value);
+        support::FileId id = sources.AddBuffer(fmt::format("--declare {}={}", name, value), text);
+        std::size_t before = diags.ErrorCount();
+        std::unique_ptr<grammar::File> ast = grammar::Parse(sources, id, diags);
+        if (diags.ErrorCount() != before) continue;
+        Stream s(*this, ast->items);
+        while (s.Take().kind != Token::Kind::End) {
+        }
+        ownedFiles.push_back(std::move(ast));
+    }
+}
+
+void Interp::AddTopLevel(Token& t) {
+    static BlockState top(0, TopLevelBlock());
+    if (t.kind == Token::Kind::Keyword || t.kind == Token::Kind::Word) UnknownKeyword(*this, t, top);
+    switch (t.value.Kind()) {
+        case ValueKind::Object: {
+            ObjectValue v = t.value.TakePayload<ObjectValue>();
+            if (!v.object.texture && defaultTexture) v.object.texture = defaultTexture;
+            CheckFresnel(*this, v.object, nullptr, nullptr);
+            for (scene::Light& l : v.lights) scene.lights.push_back(std::move(l));
+            scene.objects.push_back(std::move(v.object));
+            return;
+        }
+        case ValueKind::Light: scene.lights.push_back(t.value.Payload<scene::Light>()); return;
+        case ValueKind::Camera:
+            if (scene.hasCamera) {
+                support::Diagnostic d{support::Severity::Warning, t.range,
+                                      "a second camera replaces the first", {}};
+                d.Note(scene.camera.range, "the first camera");
+                Warn(std::move(d));
+            }
+            scene.camera = t.value.Payload<scene::Camera>();
+            scene.hasCamera = true;
+            return;
+        default:
+            Fail(t.range, fmt::format("{} cannot stand at the top level of a scene", Describe(t)));
+    }
+}
+
+void Interp::RunTopLevel(const grammar::Body& items) {
+    Stream s(*this, items);
+    for (;;) {
+        Token t = s.Take();
+        if (t.kind == Token::Kind::End) break;
+        try {
+            AddTopLevel(t);
+        } catch (const EvalError&) {
+        }
+    }
+}
+
+void Interp::Run(support::FileId file) {
+    try {
+        std::size_t before = diags.ErrorCount();
+        std::unique_ptr<grammar::File> ast = grammar::Parse(sources, file, diags);
+        // Evaluating a tree with syntax errors mostly adds confusing follow-on errors.
+        if (diags.ErrorCount() != before) return;
+        std::error_code ec;
+        std::string canonical = std::filesystem::weakly_canonical(sources.Path(file), ec).string();
+        includeStack.push_back(ec ? sources.Path(file) : canonical);
+        RunDeclares();
+        RunTopLevel(ast->items);
+        ownedFiles.push_back(std::move(ast));
+    } catch (const EvalFatal&) {
+    } catch (const EvalError&) {
+    }
+}
+
+std::optional<scene::Scene> Evaluate(support::SourceManager& sources, support::FileId file,
+                                     support::Diagnostics& diags, const Options& options) {
+    std::optional<scene::Scene> result;
+    std::size_t errorsBefore = diags.ErrorCount();
+    RunWithLargeStack([&](const char* stackBase, std::size_t usable) {
+        try {
+            Interp in(sources, diags, options);
+            in.SetNativeStack(stackBase, usable);
+            in.Run(file);
+            if (diags.ErrorCount() == errorsBefore) result = std::move(in.scene);
+        } catch (const std::bad_alloc&) {
+            diags.Error({}, "out of memory while evaluating the scene");
+        } catch (const std::exception& e) {
+            diags.Error({}, fmt::format("internal error while evaluating the scene: {}", e.what()));
+        } catch (...) {
+            diags.Error({}, "internal error while evaluating the scene");
+        }
+    });
+    if (diags.ErrorCount() != errorsBefore) result.reset();
+    return result;
+}
+
+}  // namespace snell::interp

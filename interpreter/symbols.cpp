@@ -1,0 +1,146 @@
+#include "interpreter/symbols.h"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace snell::interp {
+
+SymbolTable::SymbolTable() { symbols.reserve(256); }
+
+SymbolId SymbolTable::Intern(std::string_view name) {
+    auto it = byName.find(std::string(name));
+    if (it != byName.end()) return it->second;
+    SymbolId id = static_cast<SymbolId>(symbols.size());
+    symbols.push_back({std::string(name), {}});
+    byName.emplace(std::string(name), id);
+    return id;
+}
+
+void SymbolTable::Push(SymbolId id, Binding b) {
+    symbols[id].stack.push_back(std::move(b));
+    if (symbols[id].stack.back().depth > 0) log.push_back(id);
+}
+
+void SymbolTable::Assign(SymbolId id, Binding& b, Value value) {
+    if (b.hasOrigin) {
+        // The parameter aliases a caller's variable: keep both in step. The caller's binding
+        // is below this one on a LIFO stack, so it is still there unless it was #undef'd.
+        std::vector<Binding>& target = symbols[b.originSymbol].stack;
+        if (b.originIndex < target.size() && &target[b.originIndex] != &b) {
+            Binding& origin = target[b.originIndex];
+            Assign(b.originSymbol, origin, value);
+        }
+    }
+    b.value = std::move(value);
+}
+
+void SymbolTable::Declare(SymbolId id, Value value) {
+    Symbol& s = symbols[id];
+    if (!s.stack.empty()) {
+        Assign(id, s.stack.back(), std::move(value));
+        return;
+    }
+    // No binding anywhere: a new global. The stack is empty, so bottom and top coincide.
+    Push(id, {std::move(value), 0});
+}
+
+void SymbolTable::Local(SymbolId id, Value value) {
+    Symbol& s = symbols[id];
+    if (!s.stack.empty() && s.stack.back().depth == depth) {
+        Assign(id, s.stack.back(), std::move(value));
+        return;
+    }
+    Push(id, {std::move(value), depth});
+}
+
+void SymbolTable::BindParameter(SymbolId id, Value value, const SymbolId* origin) {
+    Binding b{std::move(value), depth};
+    if (origin && !symbols[*origin].stack.empty()) {
+        b.hasOrigin = true;
+        b.originSymbol = *origin;
+        b.originIndex = static_cast<std::uint32_t>(symbols[*origin].stack.size() - 1);
+    }
+    Push(id, std::move(b));
+}
+
+bool SymbolTable::Undef(SymbolId id) {
+    Symbol& s = symbols[id];
+    if (s.stack.empty()) return false;
+    int d = s.stack.back().depth;
+    s.stack.pop_back();
+    if (d > 0) {
+        // Void the matching log entry (the most recent one for this symbol) so leaving its
+        // scope does not pop twice; erasing it would shift the marks of inner scopes.
+        auto it = std::find(log.rbegin(), log.rend(), id);
+        if (it != log.rend()) *it = kVoid;
+    }
+    return true;
+}
+
+void SymbolTable::PushScope() {
+    scopeMarks.push_back(log.size());
+    ++depth;
+}
+
+void SymbolTable::PopScope() {
+    std::size_t mark = scopeMarks.back();
+    scopeMarks.pop_back();
+    while (log.size() > mark) {
+        if (log.back() != kVoid) symbols[log.back()].stack.pop_back();
+        log.pop_back();
+    }
+    --depth;
+}
+
+std::vector<std::string_view> SymbolTable::VisibleNames() const {
+    std::vector<std::string_view> names;
+    for (const Symbol& s : symbols)
+        if (!s.stack.empty()) names.push_back(s.name);
+    return names;
+}
+
+// ------------------------------------------------------------------------------ NodeCache
+
+namespace {
+std::size_t Hash(const void* p) {
+    auto x = reinterpret_cast<std::uintptr_t>(p);
+    x ^= x >> 33;
+    x *= 0xff51afd7ed558ccdULL;
+    x ^= x >> 33;
+    return static_cast<std::size_t>(x);
+}
+}  // namespace
+
+NodeCache::NodeCache() : slots(1024) {}
+
+std::uint32_t NodeCache::Find(const void* key) const {
+    std::size_t mask = slots.size() - 1;
+    for (std::size_t i = Hash(key) & mask;; i = (i + 1) & mask) {
+        if (slots[i].key == key) return slots[i].value;
+        if (!slots[i].key) return kMissing;
+    }
+}
+
+void NodeCache::Insert(const void* key, std::uint32_t value) {
+    if ((used + 1) * 2 > slots.size()) {
+        std::vector<Slot> old(slots.size() * 2);
+        old.swap(slots);
+        used = 0;
+        for (const Slot& s : old)
+            if (s.key) Insert(s.key, s.value);
+    }
+    std::size_t mask = slots.size() - 1;
+    for (std::size_t i = Hash(key) & mask;; i = (i + 1) & mask) {
+        if (slots[i].key == key) {
+            slots[i].value = value;
+            return;
+        }
+        if (!slots[i].key) {
+            slots[i] = {key, value};
+            ++used;
+            return;
+        }
+    }
+}
+
+}  // namespace snell::interp

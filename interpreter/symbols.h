@@ -1,0 +1,101 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "interpreter/value.h"
+
+namespace snell::interp {
+
+using SymbolId = std::uint32_t;
+
+/// Identifiers and their bindings, with POV-Ray's dynamic scoping: a stack of scopes (the
+/// global one, then one per running macro and per include file), where a name resolves to the
+/// innermost binding of any running scope, so a macro sees its caller's #locals.
+///
+/// Implemented with shallow binding: every symbol keeps its own stack of bindings and the
+/// visible one is on top, so a lookup is one index, whatever the call depth. Leaving a scope
+/// pops the bindings it created, recorded in one shared log (no allocation per call).
+///
+/// POV-Ray's rules, checked against povray 3.7:
+///   #local X   binds X in the current scope (overwrites it if X already lives there);
+///   #declare X assigns the visible binding of X wherever it lives, else creates a global;
+///   macro parameters passed a plain identifier write assignments through to it (POV-Ray
+///   passes identifiers by reference; here the value is copied in and written back).
+class SymbolTable {
+public:
+    SymbolTable();
+
+    SymbolId Intern(std::string_view name);
+    const std::string& Name(SymbolId id) const { return symbols[id].name; }
+
+    /// The visible value, or null when the name is not defined.
+    const Value* Lookup(SymbolId id) const {
+        const Symbol& s = symbols[id];
+        return s.stack.empty() ? nullptr : &s.stack.back().value;
+    }
+    bool IsDefined(SymbolId id) const { return !symbols[id].stack.empty(); }
+
+    void Declare(SymbolId id, Value value);
+    void Local(SymbolId id, Value value);
+    /// Binds a macro parameter in the current (new) scope. `origin` is the caller's symbol
+    /// when the argument was a plain identifier (assignments are written back to it).
+    void BindParameter(SymbolId id, Value value, const SymbolId* origin);
+    /// Removes the visible binding; false when there was none.
+    bool Undef(SymbolId id);
+
+    void PushScope();
+    void PopScope();
+    int Depth() const { return depth; }
+
+    /// Names with a visible binding (for "did you mean" hints).
+    std::vector<std::string_view> VisibleNames() const;
+
+private:
+    struct Binding {
+        Value value;
+        int depth = 0;
+        // By-reference write-back target: caller's symbol and index in its binding stack.
+        SymbolId originSymbol = 0;
+        std::uint32_t originIndex = 0;
+        bool hasOrigin = false;
+    };
+    struct Symbol {
+        std::string name;
+        std::vector<Binding> stack;
+    };
+
+    static constexpr SymbolId kVoid = 0xFFFFFFFFu;  ///< a log entry removed by #undef
+
+    void Assign(SymbolId id, Binding& b, Value value);
+    void Push(SymbolId id, Binding b);
+
+    std::vector<Symbol> symbols;
+    std::unordered_map<std::string, SymbolId> byName;
+    std::vector<SymbolId> log;           ///< symbols bound in non-global scopes, in order
+    std::vector<std::size_t> scopeMarks;  ///< log size when each open scope began
+    int depth = 0;
+};
+
+/// A map from AST node addresses to small integers, for caching name resolution per node
+/// (the AST is immutable and outlives the run). Open addressing, linear probing.
+class NodeCache {
+public:
+    static constexpr std::uint32_t kMissing = 0xFFFFFFFFu;
+    NodeCache();
+    std::uint32_t Find(const void* key) const;
+    void Insert(const void* key, std::uint32_t value);
+
+private:
+    struct Slot {
+        const void* key = nullptr;
+        std::uint32_t value = 0;
+    };
+    std::vector<Slot> slots;
+    std::size_t used = 0;
+};
+
+}  // namespace snell::interp

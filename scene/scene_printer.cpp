@@ -1,0 +1,406 @@
+#include "scene/scene_printer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string_view>
+
+namespace snell::scene {
+
+namespace {
+
+std::string Num(double v) {
+    if (!std::isfinite(v)) return v != v ? "nan" : (v > 0 ? "inf" : "-inf");
+    if (v == 0) v = 0;  // no "-0"
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+std::string Vec(const glm::dvec3& v) { return "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">"; }
+
+std::string Col(const Colour& c) {
+    return "rgbft <" + Num(c.rgb.r) + ", " + Num(c.rgb.g) + ", " + Num(c.rgb.b) + ", " +
+           Num(c.filter) + ", " + Num(c.transmit) + ">";
+}
+
+std::string Where(const support::SourceManager& sources, support::SourceRange r) {
+    if (!r.IsValid()) return "?";
+    support::LineColumn p = sources.Position(r.file, r.begin);
+    std::string lc = std::to_string(p.line) + ":" + std::to_string(p.column);
+    return r.file == 1 ? lc : sources.Path(r.file) + ":" + lc;
+}
+
+std::string Matrix(const Transform& t) { return t.ToString(); }
+
+const char* PigmentKindName(PigmentKind k) {
+    switch (k) {
+        case PigmentKind::Solid: return "solid";
+        case PigmentKind::Checker: return "checker";
+        case PigmentKind::ImageMap: return "image_map";
+    }
+    return "?";
+}
+
+const char* CsgName(CsgOp op) {
+    switch (op) {
+        case CsgOp::Union: return "union";
+        case CsgOp::Merge: return "merge";
+        case CsgOp::Intersection: return "intersection";
+        case CsgOp::Difference: return "difference";
+    }
+    return "?";
+}
+
+const char* FresnelName(FresnelMode m) {
+    switch (m) {
+        case FresnelMode::Exact: return "exact";
+        case FresnelMode::Schlick: return "schlick";
+        case FresnelMode::Polarized: return "polarized";
+    }
+    return "?";
+}
+
+const char* FilterName(TextureFilter f) {
+    switch (f) {
+        case TextureFilter::Default: return "default";
+        case TextureFilter::None: return "none";
+        case TextureFilter::Distance: return "distance";
+        case TextureFilter::Differentials: return "differentials";
+    }
+    return "?";
+}
+
+// ------------------------------------------------------------------------------ text
+
+class TextPrinter {
+public:
+    explicit TextPrinter(const support::SourceManager& sources) : sources(sources) {}
+
+    void Line(int depth, const std::string& text) {
+        out.append(static_cast<std::size_t>(depth) * 2, ' ');
+        out += text;
+        out += '\n';
+    }
+
+    void PrintPigment(int depth, const Pigment& p) {
+        std::string s = "pigment " + std::string(PigmentKindName(p.kind));
+        if (p.kind == PigmentKind::Solid) s += " " + Col(p.colour);
+        if (p.kind == PigmentKind::Checker) s += " " + Col(p.checker[0]) + " " + Col(p.checker[1]);
+        if (p.kind == PigmentKind::ImageMap && p.image) {
+            const ImageMap& im = *p.image;
+            s += " " + im.format + " \"" + im.path + "\" map_type " + std::to_string(im.mapType) +
+                 " interpolate " + std::to_string(im.interpolate) + (im.once ? " once" : "");
+        }
+        Line(depth, s);
+        if (!p.textureFromPigment.IsIdentity())
+            Line(depth + 1, "textureFromPigment " + Matrix(p.textureFromPigment));
+    }
+
+    void PrintFinish(int depth, const Finish& f) {
+        const Finish d;
+        std::string s = "finish";
+        auto add = [&](const char* name, double v, double def) {
+            if (v != def) s += std::string(" ") + name + " " + Num(v);
+        };
+        if (f.ambient != d.ambient) s += " ambient " + Vec(f.ambient);
+        if (f.emission != d.emission) s += " emission " + Vec(f.emission);
+        add("diffuse", f.diffuse, d.diffuse);
+        add("brilliance", f.brilliance, d.brilliance);
+        add("phong", f.phong, d.phong);
+        add("phong_size", f.phongSize, d.phongSize);
+        add("specular", f.specular, d.specular);
+        add("roughness", f.roughness, d.roughness);
+        add("metallic", f.metallic, d.metallic);
+        if (f.conserveEnergy) s += " conserve_energy";
+        if (f.fresnelMode != FresnelMode::Exact) s += std::string(" fresnel_mode ") + FresnelName(f.fresnelMode);
+        const Reflection& r = f.reflection;
+        if (r.min != glm::dvec3(0.0) || r.max != glm::dvec3(0.0) || r.fresnel) {
+            s += " reflection { min " + Vec(r.min) + " max " + Vec(r.max);
+            if (r.fresnel) s += " fresnel";
+            if (r.falloff != 1) s += " falloff " + Num(r.falloff);
+            if (r.exponent != 1) s += " exponent " + Num(r.exponent);
+            if (r.metallic != 0) s += " metallic " + Num(r.metallic);
+            s += " }";
+        }
+        if (s == "finish") s += " default";
+        Line(depth, s);
+    }
+
+    void PrintTexture(int depth, const Texture& t) {
+        Line(depth, "texture " + Where(sources, t.range));
+        PrintPigment(depth + 1, t.pigment);
+        PrintFinish(depth + 1, t.finish);
+        if (t.hasNormal) Line(depth + 1, "normal (not rendered)");
+        if (!t.objectFromTexture.IsIdentity())
+            Line(depth + 1, "objectFromTexture " + Matrix(t.objectFromTexture));
+    }
+
+    void PrintObject(int depth, const Object& o) {
+        std::string s;
+        struct Shape {
+            std::string& s;
+            void operator()(const Sphere& x) {
+                s = "sphere center " + Vec(x.center) + " radius " + Num(x.radius);
+            }
+            void operator()(const Plane& x) {
+                s = "plane normal " + Vec(x.normal) + " distance " + Num(x.distance);
+            }
+            void operator()(const Box& x) { s = "box " + Vec(x.corner1) + " " + Vec(x.corner2); }
+            void operator()(const Cylinder& x) {
+                s = "cylinder base " + Vec(x.base) + " cap " + Vec(x.cap) + " radius " +
+                    Num(x.radius) + (x.open ? " open" : "");
+            }
+            void operator()(const Cone& x) {
+                s = "cone base " + Vec(x.base) + " radius " + Num(x.baseRadius) + " cap " +
+                    Vec(x.cap) + " radius " + Num(x.capRadius) + (x.open ? " open" : "");
+            }
+            void operator()(const Disc& x) {
+                s = "disc center " + Vec(x.center) + " normal " + Vec(x.normal) + " radius " +
+                    Num(x.radius) + (x.holeRadius != 0 ? " hole " + Num(x.holeRadius) : "");
+            }
+            void operator()(const Torus& x) {
+                s = "torus major " + Num(x.major) + " minor " + Num(x.minor) + (x.sturm ? " sturm" : "");
+            }
+            void operator()(const Csg& x) {
+                s = std::string(CsgName(x.op)) + " (" + std::to_string(x.children.size()) + " children)";
+            }
+        };
+        std::visit(Shape{s}, o.shape);
+        s += " @" + Where(sources, o.range);
+        if (o.inverse) s += " inverse";
+        if (o.noShadow) s += " no_shadow";
+        if (o.hollow) s += " hollow";
+        Line(depth, s);
+        if (!o.parentFromObject.IsIdentity()) Line(depth + 1, "parentFromObject " + Matrix(o.parentFromObject));
+        if (o.texture) {
+            PrintTexture(depth + 1, *o.texture);
+            if (!o.objectFromTexture.IsIdentity())
+                Line(depth + 2, "placed: objectFromTexture " + Matrix(o.objectFromTexture));
+        }
+        if (o.interior) {
+            const Interior& i = *o.interior;
+            std::string t = "interior @" + Where(sources, i.range) + " ior " + Num(i.ior);
+            if (i.dispersion != 1) t += " dispersion " + Num(i.dispersion);
+            if (i.fadeDistance != 0) t += " fade_distance " + Num(i.fadeDistance);
+            if (i.fadePower != 0) t += " fade_power " + Num(i.fadePower);
+            Line(depth + 1, t);
+        }
+        if (const Csg* c = o.AsCsg())
+            for (const Object& child : c->children) PrintObject(depth + 1, child);
+    }
+
+    void Print(const Scene& scene) {
+        const Camera& c = scene.camera;
+        Line(0, scene.hasCamera ? "camera @" + Where(sources, c.range) : "camera (default)");
+        Line(1, "location " + Vec(c.location));
+        Line(1, "direction " + Vec(c.direction));
+        Line(1, "right " + Vec(c.right));
+        Line(1, "up " + Vec(c.up));
+        for (const Light& l : scene.lights)
+            Line(0, "light @" + Where(sources, l.range) + " position " + Vec(l.position) +
+                        " colour " + Vec(l.colour) + (l.shadowless ? " shadowless" : ""));
+        const GlobalSettings& g = scene.globals;
+        Line(0, "global_settings");
+        Line(1, "max_trace_level " + std::to_string(g.maxTraceLevel));
+        Line(1, "adc_bailout " + Num(g.adcBailout));
+        Line(1, "assumed_gamma " + Num(g.assumedGamma) + (g.assumedGammaSet ? "" : " (default)"));
+        Line(1, "ambient_light " + Vec(g.ambientLight));
+        if (g.rayOffset == RayOffsetMode::Fixed) Line(1, "ray_offset fixed " + Num(g.rayOffsetEpsilon));
+        if (g.textureFilter != TextureFilter::Default)
+            Line(1, std::string("texture_filter ") + FilterName(g.textureFilter));
+        Line(0, "background " + Col(scene.background));
+        if (scene.version != 3.7) Line(0, "version " + Num(scene.version));
+        if (scene.features.usesExtensions) {
+            std::string e = "extensions";
+            for (const std::string& x : scene.features.extensions) e += " " + x;
+            Line(0, e);
+        }
+        Line(0, "objects " + std::to_string(scene.objects.size()) + " (" +
+                    std::to_string(scene.CountObjects()) + " nodes)");
+        for (const Object& o : scene.objects) PrintObject(1, o);
+    }
+
+    const support::SourceManager& sources;
+    std::string out;
+};
+
+// ------------------------------------------------------------------------------ JSON
+
+class JsonWriter {
+public:
+    explicit JsonWriter(const support::SourceManager& sources) : sources(sources) {}
+
+    static std::string Quote(std::string_view s) {
+        std::string q = "\"";
+        for (char c : s) {
+            unsigned char u = static_cast<unsigned char>(c);
+            if (c == '"' || c == '\\') {
+                q += '\\';
+                q += c;
+            } else if (u < 0x20) {
+                char buf[8];
+                std::snprintf(buf, sizeof buf, "\\u%04x", u);
+                q += buf;
+            } else {
+                q += c;
+            }
+        }
+        return q + "\"";
+    }
+    static std::string N(double v) {
+        if (!std::isfinite(v)) return "null";
+        if (v == 0) v = 0;
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.9g", v);
+        return buf;
+    }
+    static std::string V(const glm::dvec3& v) { return "[" + N(v.x) + "," + N(v.y) + "," + N(v.z) + "]"; }
+    static std::string C(const Colour& c) {
+        return "[" + N(c.rgb.r) + "," + N(c.rgb.g) + "," + N(c.rgb.b) + "," + N(c.filter) + "," +
+               N(c.transmit) + "]";
+    }
+    static std::string B(bool b) { return b ? "true" : "false"; }
+    static std::string M(const Transform& t) {
+        if (t.IsIdentity()) return "null";
+        const glm::dmat4& m = t.Matrix();
+        std::string s = "[";
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 3; ++r) s += (c || r ? "," : "") + N(m[c][r]);
+        return s + "]";
+    }
+    std::string At(support::SourceRange r) const {
+        if (!r.IsValid()) return "null";
+        support::LineColumn p = sources.Position(r.file, r.begin);
+        return "{\"file\":" + Quote(sources.Path(r.file)) + ",\"line\":" + std::to_string(p.line) +
+               ",\"column\":" + std::to_string(p.column) + "}";
+    }
+
+    std::string PigmentJson(const scene::Pigment& p) {
+        std::string s = "{\"kind\":" + Quote(PigmentKindName(p.kind)) + ",\"colour\":" + C(p.colour) +
+                        ",\"checker\":[" + C(p.checker[0]) + "," + C(p.checker[1]) + "]";
+        if (p.image) {
+            const ImageMap& im = *p.image;
+            s += ",\"image\":{\"format\":" + Quote(im.format) + ",\"path\":" + Quote(im.path) +
+                 ",\"resolvedPath\":" + Quote(im.resolvedPath) + ",\"mapType\":" +
+                 std::to_string(im.mapType) + ",\"interpolate\":" + std::to_string(im.interpolate) +
+                 ",\"once\":" + B(im.once) + "}";
+        }
+        return s + ",\"textureFromPigment\":" + M(p.textureFromPigment) + ",\"at\":" + At(p.range) + "}";
+    }
+    std::string FinishJson(const scene::Finish& f) {
+        const Reflection& r = f.reflection;
+        return "{\"ambient\":" + V(f.ambient) + ",\"emission\":" + V(f.emission) +
+               ",\"diffuse\":" + N(f.diffuse) + ",\"brilliance\":" + N(f.brilliance) +
+               ",\"phong\":" + N(f.phong) + ",\"phongSize\":" + N(f.phongSize) +
+               ",\"specular\":" + N(f.specular) + ",\"roughness\":" + N(f.roughness) +
+               ",\"metallic\":" + N(f.metallic) + ",\"conserveEnergy\":" + B(f.conserveEnergy) +
+               ",\"fresnelMode\":" + Quote(FresnelName(f.fresnelMode)) +
+               ",\"reflection\":{\"min\":" + V(r.min) + ",\"max\":" + V(r.max) +
+               ",\"fresnel\":" + B(r.fresnel) + ",\"falloff\":" + N(r.falloff) +
+               ",\"exponent\":" + N(r.exponent) + ",\"metallic\":" + N(r.metallic) + "}" +
+               ",\"at\":" + At(f.range) + "}";
+    }
+    std::string TextureJson(const scene::Texture& t) {
+        return "{\"pigment\":" + PigmentJson(t.pigment) + ",\"finish\":" + FinishJson(t.finish) +
+               ",\"hasNormal\":" + B(t.hasNormal) + ",\"objectFromTexture\":" +
+               M(t.objectFromTexture) + ",\"at\":" + At(t.range) + "}";
+    }
+    std::string ObjectJson(const scene::Object& o) {
+        std::string s = "{";
+        struct Shape {
+            std::string& s;
+            JsonWriter& w;
+            void operator()(const Sphere& x) {
+                s += "\"kind\":\"sphere\",\"center\":" + V(x.center) + ",\"radius\":" + N(x.radius);
+            }
+            void operator()(const Plane& x) {
+                s += "\"kind\":\"plane\",\"normal\":" + V(x.normal) + ",\"distance\":" + N(x.distance);
+            }
+            void operator()(const Box& x) {
+                s += "\"kind\":\"box\",\"corner1\":" + V(x.corner1) + ",\"corner2\":" + V(x.corner2);
+            }
+            void operator()(const Cylinder& x) {
+                s += "\"kind\":\"cylinder\",\"base\":" + V(x.base) + ",\"cap\":" + V(x.cap) +
+                     ",\"radius\":" + N(x.radius) + ",\"open\":" + B(x.open);
+            }
+            void operator()(const Cone& x) {
+                s += "\"kind\":\"cone\",\"base\":" + V(x.base) + ",\"baseRadius\":" + N(x.baseRadius) +
+                     ",\"cap\":" + V(x.cap) + ",\"capRadius\":" + N(x.capRadius) + ",\"open\":" + B(x.open);
+            }
+            void operator()(const Disc& x) {
+                s += "\"kind\":\"disc\",\"center\":" + V(x.center) + ",\"normal\":" + V(x.normal) +
+                     ",\"radius\":" + N(x.radius) + ",\"holeRadius\":" + N(x.holeRadius);
+            }
+            void operator()(const Torus& x) {
+                s += "\"kind\":\"torus\",\"major\":" + N(x.major) + ",\"minor\":" + N(x.minor) +
+                     ",\"sturm\":" + B(x.sturm);
+            }
+            void operator()(const Csg& x) {
+                s += "\"kind\":" + Quote(CsgName(x.op)) + ",\"children\":[";
+                for (std::size_t i = 0; i < x.children.size(); ++i)
+                    s += (i ? "," : "") + w.ObjectJson(x.children[i]);
+                s += "]";
+            }
+        };
+        std::visit(Shape{s, *this}, o.shape);
+        s += ",\"parentFromObject\":" + M(o.parentFromObject);
+        s += ",\"texture\":" + (o.texture ? TextureJson(*o.texture) : std::string("null"));
+        s += ",\"objectFromTexture\":" + M(o.objectFromTexture);
+        if (o.interior) {
+            const Interior& i = *o.interior;
+            s += ",\"interior\":{\"ior\":" + N(i.ior) + ",\"dispersion\":" + N(i.dispersion) +
+                 ",\"fadeDistance\":" + N(i.fadeDistance) + ",\"fadePower\":" + N(i.fadePower) +
+                 ",\"at\":" + At(i.range) + "}";
+        } else {
+            s += ",\"interior\":null";
+        }
+        s += ",\"inverse\":" + B(o.inverse) + ",\"noShadow\":" + B(o.noShadow) +
+             ",\"hollow\":" + B(o.hollow) + ",\"at\":" + At(o.range) + "}";
+        return s;
+    }
+
+    std::string SceneJson(const scene::Scene& sc) {
+        const Camera& c = sc.camera;
+        std::string s = "{\"camera\":{\"default\":" + B(!sc.hasCamera) + ",\"location\":" +
+                        V(c.location) + ",\"direction\":" + V(c.direction) + ",\"right\":" +
+                        V(c.right) + ",\"up\":" + V(c.up) + ",\"at\":" + At(c.range) + "}";
+        s += ",\"lights\":[";
+        for (std::size_t i = 0; i < sc.lights.size(); ++i) {
+            const Light& l = sc.lights[i];
+            s += std::string(i ? "," : "") + "{\"position\":" + V(l.position) + ",\"colour\":" +
+                 V(l.colour) + ",\"shadowless\":" + B(l.shadowless) + ",\"at\":" + At(l.range) + "}";
+        }
+        const GlobalSettings& g = sc.globals;
+        s += "],\"globals\":{\"maxTraceLevel\":" + std::to_string(g.maxTraceLevel) +
+             ",\"adcBailout\":" + N(g.adcBailout) + ",\"assumedGamma\":" + N(g.assumedGamma) +
+             ",\"assumedGammaSet\":" + B(g.assumedGammaSet) + ",\"ambientLight\":" +
+             V(g.ambientLight) + ",\"rayOffset\":" +
+             Quote(g.rayOffset == RayOffsetMode::Fixed ? "fixed" : "robust") +
+             ",\"rayOffsetEpsilon\":" + N(g.rayOffsetEpsilon) + ",\"textureFilter\":" +
+             Quote(FilterName(g.textureFilter)) + "}";
+        s += ",\"background\":" + C(sc.background) + ",\"version\":" + N(sc.version);
+        s += ",\"extensions\":[";
+        for (std::size_t i = 0; i < sc.features.extensions.size(); ++i)
+            s += (i ? "," : "") + Quote(sc.features.extensions[i]);
+        s += "],\"objects\":[";
+        for (std::size_t i = 0; i < sc.objects.size(); ++i) s += (i ? "," : "") + ObjectJson(sc.objects[i]);
+        return s + "]}\n";
+    }
+
+    const support::SourceManager& sources;
+};
+
+}  // namespace
+
+std::string DumpScene(const Scene& scene, const support::SourceManager& sources) {
+    TextPrinter p(sources);
+    p.Print(scene);
+    return p.out;
+}
+
+std::string DumpSceneJson(const Scene& scene, const support::SourceManager& sources) {
+    JsonWriter w(sources);
+    return w.SceneJson(scene);
+}
+
+}  // namespace snell::scene
