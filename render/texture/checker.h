@@ -7,15 +7,17 @@
 /// POV-Ray's 3-D `checker` pattern, point-sampled and filtered analytically over a footprint.
 ///
 /// POV-Ray 3.7 picks the second colour where floor(x+e) + floor(y+e) + floor(z+e) is odd, with
-/// e = SMALL_TOLERANCE = 0.001 (so a plane at y = 0 is not on a cell boundary). Writing the
+/// e = EPSILON = 1e-10, so a plane at y = 0 is not on a cell boundary. (Older POV-Ray sources
+/// add SMALL_TOLERANCE = 0.001 instead; Debian's povray 3.7.0 binary puts the boundary at
+/// k - 1e-10, measured by rendering around it, and that binary is snell's reference.) Writing the
 /// square wave q(x) = +1 on even cells and -1 on odd ones, the pattern is (1 - q(x)q(y)q(z))/2,
 /// a product of 1-D waves, so its mean over an axis-aligned box (or a separable tent) is
 /// (1 - Qx Qy Qz)/2 with each Q a closed-form 1-D integral: the antiderivative of q is a
 /// triangle wave, the second one a periodic piecewise parabola. No supersampling.
 namespace snell::render {
 
-/// POV-Ray's SMALL_TOLERANCE, added to each coordinate before flooring.
-inline constexpr double kCheckerOffset = 0.001;
+/// POV-Ray 3.7's EPSILON, added to each coordinate before flooring.
+inline constexpr double kCheckerOffset = 1e-10;
 /// Filter half-widths beyond this many cells give a mean of exactly 0 for that axis (the true
 /// value is below 1/(2 * width), under 5e-7).
 inline constexpr double kCheckerWideLimit = 1048576.0;

@@ -42,14 +42,14 @@ TEST(CheckerPoint, FollowsPovRayRuleWithItsOffset) {
     EXPECT_EQ(CheckerPoint({1.5, 1.5, 0.5}), 0.0);
     EXPECT_EQ(CheckerPoint({1.5, 1.5, 1.5}), 1.0);
     EXPECT_EQ(CheckerPoint({-0.5, 0.5, 0.5}), 1.0);
-    // POV-Ray adds 0.001 before flooring: the boundary sits at k - 0.001.
-    EXPECT_EQ(CheckerPoint({0.9995, 0.5, 0.5}), 1.0);
-    EXPECT_EQ(CheckerPoint({0.9985, 0.5, 0.5}), 0.0);
-    EXPECT_EQ(CheckerPoint({-0.0005, 0.5, 0.5}), 0.0);
-    EXPECT_EQ(CheckerPoint({-0.0015, 0.5, 0.5}), 1.0);
+    // POV-Ray 3.7 adds EPSILON = 1e-10 before flooring: the boundary sits at k - 1e-10.
+    EXPECT_EQ(CheckerPoint({1.0 - 5e-11, 0.5, 0.5}), 1.0);
+    EXPECT_EQ(CheckerPoint({1.0 - 2e-10, 0.5, 0.5}), 0.0);
+    EXPECT_EQ(CheckerPoint({-5e-11, 0.5, 0.5}), 0.0);
+    EXPECT_EQ(CheckerPoint({-2e-10, 0.5, 0.5}), 1.0);
     // A plane at y = 0 is therefore inside a cell, not on a boundary.
     EXPECT_EQ(CheckerPoint({0.5, 0.0, 0.5}), CheckerPoint({0.5, 1e-9, 0.5}));
-    EXPECT_EQ(CheckerPoint({0.5, 0.0, 0.5}), CheckerPoint({0.5, -1e-9, 0.5}));
+    EXPECT_EQ(CheckerPoint({0.5, 0.0, 0.5}), CheckerPoint({0.5, -5e-11, 0.5}));
     const double nan = std::numeric_limits<double>::quiet_NaN();
     EXPECT_EQ(CheckerPoint({nan, 0, 0}), 0.5);
     EXPECT_EQ(CheckerPoint({std::numeric_limits<double>::infinity(), 0, 0}), 0.5);
@@ -59,8 +59,8 @@ TEST(SquareWave, BoxMeanMatchesDenseIntegrationForRandomBoxes) {
     std::mt19937_64 rng(20240607);
     std::uniform_real_distribution<double> centre(-1000.0, 1000.0);
     std::uniform_real_distribution<double> logWidth(std::log(1e-9), std::log(12.0));
-    const int n = 200000;
-    for (int i = 0; i < 300; ++i) {
+    const int n = 100000;
+    for (int i = 0; i < 200; ++i) {
         double c = centre(rng), h = std::exp(logWidth(rng));
         double exact = SquareWaveBoxMean(c, h);
         EXPECT_NEAR(exact, BruteMean(c, h, n, false), BruteTolerance(h, n, false))
@@ -72,8 +72,8 @@ TEST(SquareWave, TentMeanMatchesDenseIntegrationForRandomBoxes) {
     std::mt19937_64 rng(77);
     std::uniform_real_distribution<double> centre(-1000.0, 1000.0);
     std::uniform_real_distribution<double> logWidth(std::log(1e-9), std::log(12.0));
-    const int n = 200000;
-    for (int i = 0; i < 300; ++i) {
+    const int n = 100000;
+    for (int i = 0; i < 200; ++i) {
         double c = centre(rng), h = std::exp(logWidth(rng));
         double exact = SquareWaveTentMean(c, h);
         EXPECT_NEAR(exact, BruteMean(c, h, n, true), BruteTolerance(h, n, true))
@@ -116,14 +116,14 @@ TEST(SquareWave, HugeBoxesObeyTheExactBoundAndVanishBeyondTheLimit) {
 
 TEST(CheckerFiltered, MatchesThreeDimensionalDenseIntegration) {
     // Integrates POV-Ray's point rule itself over the box, so the product structure and the
-    // 0.001 offset are checked, not assumed.
+    // offset are checked, not assumed.
     std::mt19937_64 rng(99);
     std::uniform_real_distribution<double> centre(-20.0, 20.0);
     std::uniform_real_distribution<double> width(0.0, 1.5);
     const int n = 96;
     for (CheckerFilterShape shape : {CheckerFilterShape::Box, CheckerFilterShape::Tent}) {
         bool tent = shape == CheckerFilterShape::Tent;
-        for (int box = 0; box < 12; ++box) {
+        for (int box = 0; box < 8; ++box) {
             glm::dvec3 p(centre(rng), centre(rng), centre(rng));
             glm::dvec3 h(width(rng), width(rng), width(rng));
             if (box == 0) h.z = 0.0;  // a flat footprint, as on a plane

@@ -18,6 +18,7 @@
 #include <limits>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -212,7 +213,7 @@ TEST_F(TextureEvaluatorTest, DistanceFootprintLiesInTheTangentPlane) {
     scene::Pigment checker = Checker(Rgb(1, 1, 1), Rgb(0, 0, 0));
     TextureStats stats;
     // A plane y = 0 seen at a cell centre: a footprint 0.5 wide in the plane stays inside
-    // the cell. A cube of the same size would reach the boundary at y = -0.001 below.
+    // the cell. A cube of the same size would reach the boundary at y = -1e-10 below.
     TextureContext ctx = Context({0.5, 0.0, 0.5}, TextureFilter::Distance);
     ctx.distanceWidth = 0.5;
     ctx.n = {0, 3, 0};
@@ -391,64 +392,89 @@ std::vector<float> RenderWithPovray(const fs::path& dir, const std::string& scen
     return pixels;
 }
 
-TEST_F(TextureEvaluatorTest, PointSampledImageMapsMatchPovRay) {
+TEST_F(TextureEvaluatorTest, PointSampledPatternsMatchPovRay) {
     if (!HavePovray()) GTEST_SKIP() << "povray (the reference renderer) is not installed";
     WriteRandomPng(dir / "card.png", 16, 12, 23);
     std::string png = (dir / "card.png").string();
+    auto imageMap = [&](int mapType, int interpolate) {
+        auto map = Map("card.png", png);
+        map->mapType = mapType;
+        map->interpolate = interpolate;
+        return map;
+    };
+    enum class Surface { Plane, Sphere, Cylinder };
     struct Case {
         std::string name;
-        int mapType;
-        int interpolate;
-        std::string object;
-        std::string camera;
+        scene::Pigment pigment;
+        std::string povPigment;
+        Surface surface;
+        glm::dvec2 centre;  ///< of the orthographic view, looking along +z
+        double extent;      ///< its width and height
+    };
+    auto imageCase = [&](std::string name, int mapType, int interpolate, Surface surface,
+                         glm::dvec2 centre, double extent) {
+        std::string pov = "image_map { png \"" + png + "\" map_type " + std::to_string(mapType) +
+                          (interpolate ? " interpolate " + std::to_string(interpolate) : "") + " }";
+        return Case{name,  ImagePigment(imageMap(mapType, interpolate)), pov, surface, centre,
+                    extent};
     };
     const int n = 96;
     std::vector<Case> cases = {
-        {"planar", 0, 0, "plane { z, 0", "location <0.5, 0.5, -2> right x up y"},
-        {"planar bilinear", 0, 2, "plane { z, 0", "location <0.5, 0.5, -2> right x up y"},
-        {"planar repeated", 0, 0, "plane { z, 0", "location <0, 0, -2> right 3*x up 3*y"},
-        {"spherical", 1, 0, "sphere { 0, 1", "location <0, 0, -3> right 2*x up 2*y"},
-        {"cylindrical", 2, 0, "cylinder { -y, y, 1", "location <0, 0, -3> right 2*x up 2*y"},
+        imageCase("planar", 0, 0, Surface::Plane, {0.5, 0.5}, 1.0),
+        imageCase("planar bilinear", 0, 2, Surface::Plane, {0.5, 0.5}, 1.0),
+        imageCase("planar repeated", 0, 0, Surface::Plane, {0.0, 0.0}, 3.0),
+        imageCase("spherical", 1, 0, Surface::Sphere, {0.0, 0.0}, 2.0),
+        imageCase("cylindrical", 2, 0, Surface::Cylinder, {0.0, 0.0}, 2.0),
+        // POV-Ray's offset: the cell boundary near x = 1 is at 1 - 1e-10, 19 pixels left of
+        // x = 1 at this zoom; a checker without the offset (or with 0.001) fails there.
+        {"checker at a boundary",
+         Checker(Rgb(1, 1, 1), Rgb(0.1, 0.2, 0.3)),
+         "checker colour rgb 1 colour rgb <0.1, 0.2, 0.3>",
+         Surface::Plane,
+         {1.0 - 1e-10, 0.5},
+         5e-10},
+        {"checker",
+         Checker(Rgb(1, 1, 1), Rgb(0.1, 0.2, 0.3)),
+         "checker colour rgb 1 colour rgb <0.1, 0.2, 0.3> scale 0.25",
+         Surface::Plane,
+         {0.3, -0.2},
+         3.0},
     };
+    cases.back().pigment.textureFromPigment = scene::Transform::Scale(glm::dvec3(0.25));
+    const char* objects[] = {"plane { z, 0", "sphere { 0, 1", "cylinder { -y, y, 1"};
     for (const Case& c : cases) {
-        auto map = Map("card.png", png);
-        map->mapType = c.mapType;
-        map->interpolate = c.interpolate;
         support::Diagnostics diags(sources);
-        auto evaluator = TextureEvaluator::Create(SceneWith({ImagePigment(map)}), diags, options);
+        auto evaluator = TextureEvaluator::Create(SceneWith({c.pigment}), diags, options);
         ASSERT_NE(evaluator, nullptr);
+        std::ostringstream camera;
+        camera.precision(17);
+        camera << "location <" << c.centre.x << ", " << c.centre.y << ", -3> right " << c.extent
+               << "*x up " << c.extent << "*y";
         std::string scene =
             "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
             "camera { orthographic " +
-            c.camera + " }\n" + c.object + " pigment { image_map { png \"" + png + "\" map_type " +
-            std::to_string(c.mapType) +
-            (c.interpolate ? " interpolate " + std::to_string(c.interpolate) : std::string()) +
-            " } } finish { ambient 1 diffuse 0 } }\n";
+            camera.str() + " }\n" + objects[static_cast<int>(c.surface)] + " pigment { " +
+            c.povPigment + " } finish { ambient 1 diffuse 0 } }\n";
         std::vector<float> ref = RenderWithPovray(dir, scene, n);
         ASSERT_FALSE(ref.empty()) << c.name << ": povray failed, see " << dir / "povray.log";
-        // The camera's extent, from its location and right/up lengths.
-        double extent = c.camera.find("3*x") != std::string::npos   ? 3.0
-                        : c.camera.find("2*x") != std::string::npos ? 2.0
-                                                                    : 1.0;
-        glm::dvec2 centre =
-            c.camera.find("0.5, 0.5") != std::string::npos ? glm::dvec2(0.5) : glm::dvec2(0.0);
         int compared = 0, matched = 0;
         TextureStats stats;
         for (int j = 0; j < n; ++j) {
             for (int i = 0; i < n; ++i) {
-                double x = centre.x + extent * ((i + 0.5) / n - 0.5);
-                double y = centre.y + extent * (0.5 - (j + 0.5) / n);
+                double x = c.centre.x + c.extent * ((i + 0.5) / n - 0.5);
+                double y = c.centre.y + c.extent * (0.5 - (j + 0.5) / n);
                 glm::dvec3 p(x, y, 0.0);
-                if (c.mapType == 1) {
-                    double r2 = x * x + y * y;
-                    if (r2 > 0.9) continue;
-                    p.z = -std::sqrt(1.0 - r2);
-                } else if (c.mapType == 2) {
+                if (c.surface == Surface::Sphere) {
+                    if (x * x + y * y > 0.9) continue;
+                    p.z = -std::sqrt(1.0 - x * x - y * y);
+                } else if (c.surface == Surface::Cylinder) {
                     if (x * x > 0.9 || std::abs(y) > 0.95) continue;
                     p.z = -std::sqrt(1.0 - x * x);
                 }
-                scene::Colour ours =
-                    evaluator->Evaluate(ImagePigment(map), Context(p, TextureFilter::None), stats);
+                // Pigment space: undo the pigment's own transform.
+                TextureContext ctx = TextureContext::FromWorld(c.pigment.textureFromPigment, p, {},
+                                                               {}, {}, TextureFilter::None, 0.0);
+                scene::Colour ours = evaluator->Evaluate(c.pigment, ctx, stats);
                 const float* theirs = &ref[(static_cast<std::size_t>(j) * n + i) * 3];
                 bool same = true;
                 for (int k = 0; k < 3; ++k) {
@@ -461,10 +487,9 @@ TEST_F(TextureEvaluatorTest, PointSampledImageMapsMatchPovRay) {
             }
         }
         ASSERT_GT(compared, n * n / 3) << c.name;
-        // Curved surfaces: POV-Ray's hit points differ from ours in the last bits, which can
-        // only matter within a hair of a texel boundary.
-        double share = double(matched) / compared;
-        EXPECT_GE(share, c.mapType == 0 ? 1.0 : 0.99)
+        // On curved surfaces POV-Ray's hit points differ from ours in the last bits, which
+        // can only matter within a hair of a texel boundary.
+        EXPECT_GE(double(matched) / compared, c.surface == Surface::Plane ? 1.0 : 0.999)
             << c.name << ": " << matched << " of " << compared << " pixels match";
     }
 }
