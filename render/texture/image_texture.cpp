@@ -105,15 +105,39 @@ std::string Hex(std::uint64_t v) {
     return s;
 }
 
-std::string DefaultCacheDir() {
-    if (const char* env = std::getenv("SNELL_TEXTURE_CACHE"); env && *env) return env;
+/// Cache directories to try, in order: the option, else the environment's and the user's
+/// cache locations, then a per-user directory under the system's temporary directory (so a
+/// read-only home still renders).
+std::vector<std::string> CacheDirCandidates(const std::string& chosen) {
+    if (!chosen.empty()) return {chosen};
+    std::vector<std::string> dirs;
+    if (const char* env = std::getenv("SNELL_TEXTURE_CACHE"); env && *env) dirs.push_back(env);
     if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
-        return (fs::path(xdg) / "snell" / "textures").string();
+        dirs.push_back((fs::path(xdg) / "snell" / "textures").string());
     if (const char* home = std::getenv("HOME"); home && *home)
-        return (fs::path(home) / ".cache" / "snell" / "textures").string();
+        dirs.push_back((fs::path(home) / ".cache" / "snell" / "textures").string());
     std::error_code ec;
     fs::path tmp = fs::temp_directory_path(ec);
-    return ((ec ? fs::path("/tmp") : tmp) / "snell-textures").string();
+    dirs.push_back(
+        ((ec ? fs::path("/tmp") : tmp) / ("snell-textures-" + std::to_string(::getuid())))
+            .string());
+    return dirs;
+}
+
+/// Creates the first usable (writable) directory among the candidates.
+bool UsableCacheDir(const std::vector<std::string>& candidates, std::string* dir,
+                    std::string* error) {
+    for (const std::string& candidate : candidates) {
+        std::error_code ec;
+        fs::create_directories(candidate, ec);
+        if (!ec && ::access(candidate.c_str(), W_OK | X_OK) == 0) {
+            *dir = candidate;
+            return true;
+        }
+        *error = "cannot use the texture cache directory '" + candidate +
+                 "': " + (ec ? ec.message() : std::string("not writable"));
+    }
+    return false;
 }
 
 OIIO::TextureOpt::Wrap ToOiio(ImageWrap w) {
@@ -194,12 +218,13 @@ struct ImageTextures::Impl {
     };
 
     ImageTextureOptions options;
-    std::string cacheDir;
+    std::vector<std::string> cacheCandidates;
+    std::string cacheDir;  ///< chosen on the first Load
     OIIO::TextureSystem* ts = nullptr;
     std::vector<Image> images;
 
     explicit Impl(ImageTextureOptions o) : options(std::move(o)) {
-        cacheDir = options.cacheDir.empty() ? DefaultCacheDir() : options.cacheDir;
+        cacheCandidates = CacheDirCandidates(options.cacheDir);
         // The process-wide shared system. A private one would be cleaner, but OpenImageIO 2.4
         // frees it through the wrong type in TextureSystem::destroy (AddressSanitizer reports
         // new-delete-type-mismatch); cache files have unique names, so sharing is harmless
@@ -346,12 +371,8 @@ int ImageTextures::Load(const std::string& path, std::string* error) {
     std::string key = std::string(kCacheVersion) + "|" + canonical.string() + "|" +
                       std::to_string(size) + "|" + std::to_string(stamp) + "|" +
                       std::to_string(impl->options.workingGamma);
-    fs::create_directories(impl->cacheDir, ec);
-    if (ec) {
-        *error =
-            "cannot create the texture cache directory '" + impl->cacheDir + "': " + ec.message();
+    if (impl->cacheDir.empty() && !UsableCacheDir(impl->cacheCandidates, &impl->cacheDir, error))
         return -1;
-    }
     Impl::Image image;
     image.source = canonical.string();
     image.cacheFile =
@@ -383,7 +404,9 @@ int ImageTextures::Height(int id) const { return impl->images.at(id).height; }
 glm::dvec3 ImageTextures::MeanRgb(int id) const { return impl->images.at(id).meanRgb; }
 double ImageTextures::MeanAlpha(int id) const { return impl->images.at(id).meanAlpha; }
 const std::string& ImageTextures::CacheFile(int id) const { return impl->images.at(id).cacheFile; }
-std::string ImageTextures::CacheDir() const { return impl->cacheDir; }
+std::string ImageTextures::CacheDir() const {
+    return impl->cacheDir.empty() ? impl->cacheCandidates.front() : impl->cacheDir;
+}
 
 glm::dvec4 ImageTextures::Impl::Fetch(const Image& image, OIIO::TextureOpt& opt, double s, double t,
                                       float dsdx, float dtdx, float dsdy, float dtdy) const {

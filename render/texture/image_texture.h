@@ -20,8 +20,8 @@ namespace snell::render {
 
 /// Where cached MIP maps go and how images are decoded.
 struct ImageTextureOptions {
-    /// Empty: $SNELL_TEXTURE_CACHE, else $XDG_CACHE_HOME/snell/textures, else
-    /// $HOME/.cache/snell/textures, else <temp>/snell-textures.
+    /// Empty: the first writable of $SNELL_TEXTURE_CACHE, $XDG_CACHE_HOME/snell/textures,
+    /// $HOME/.cache/snell/textures and <temp>/snell-textures-<uid>. Set: only this one.
     std::string cacheDir;
     /// The scene's assumed_gamma: linear values v are stored as v^(1/gamma).
     double workingGamma = 1.0;
@@ -82,7 +82,7 @@ class ImageTextures {
     /// to OpenImageIO: derivatives are sanitised and clamped to the whole texture.
     ImageSample Lookup(int id, const ImageLookup& lookup) const;
 
-    /// The cache directory in use (created on first Load).
+    /// The cache directory in use (chosen and created on the first Load).
     std::string CacheDir() const;
 
   private:

@@ -373,6 +373,112 @@ TEST_F(TextureEvaluatorTest, DegenerateContextsGiveFiniteColours) {
     EXPECT_TRUE(std::isfinite(stats.footprintSum));
 }
 
+/// Mean of point lookups over the pixel parallelogram p + a*dpdx + b*dpdy, |a|,|b| < 1/2: what
+/// dense supersampling of a point-sampled texture converges to.
+scene::Colour Supersampled(const TextureEvaluator& evaluator, const scene::Pigment& pigment,
+                           const glm::dvec3& p, const glm::dvec3& dpdx, const glm::dvec3& dpdy,
+                           int n) {
+    scene::Colour sum;
+    TextureStats stats;
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+            double a = (i + 0.5) / n - 0.5, b = (j + 0.5) / n - 0.5;
+            scene::Colour c = evaluator.Evaluate(
+                pigment, Context(p + a * dpdx + b * dpdy, TextureFilter::None), stats);
+            sum.rgb += c.rgb;
+        }
+    }
+    sum.rgb /= double(n * n);
+    return sum;
+}
+
+glm::dvec3 RandomUnit(std::mt19937_64& rng, bool planar) {
+    std::normal_distribution<double> g;
+    glm::dvec3 v(g(rng), g(rng), planar ? 0.0 : g(rng));
+    return glm::normalize(v);
+}
+
+TEST_F(TextureEvaluatorTest, FilteredCheckerApproachesTheSupersampledFootprint) {
+    support::Diagnostics diags(sources);
+    auto evaluator = TextureEvaluator::Create(SceneWith({}), diags, options);
+    ASSERT_NE(evaluator, nullptr);
+    scene::Pigment checker = Checker(Rgb(1, 1, 1), Rgb(0, 0, 0));
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> coord(-5.0, 5.0), logLen(std::log(0.05), std::log(3.0));
+    const int n = 64;
+    TextureStats stats;
+    // Axis-aligned pixels: the box filter is exactly the pixel, so only the supersampling
+    // grid's own error remains (1/n per cell boundary crossed, per axis).
+    for (int trial = 0; trial < 40; ++trial) {
+        glm::dvec3 p(coord(rng), coord(rng), coord(rng));
+        double wx = std::exp(logLen(rng)), wy = std::exp(logLen(rng));
+        glm::dvec3 dpdx(wx, 0, 0), dpdy(0, wy, 0);
+        double ref = Supersampled(*evaluator, checker, p, dpdx, dpdy, n).rgb.x;
+        double filtered =
+            evaluator
+                ->Evaluate(checker, Context(p, TextureFilter::Differentials, dpdx, dpdy), stats)
+                .rgb.x;
+        double tolerance = (std::ceil(wx) + std::ceil(wy) + 2.0) / n;
+        EXPECT_NEAR(filtered, ref, tolerance) << "wx " << wx << " wy " << wy;
+    }
+    // Any orientation: the separable box only approximates a rotated pixel, but it must be
+    // far closer to the supersampled answer than a point sample is.
+    double filteredError = 0.0, pointError = 0.0;
+    for (int trial = 0; trial < 150; ++trial) {
+        glm::dvec3 p(coord(rng), coord(rng), coord(rng));
+        glm::dvec3 dpdx = std::exp(logLen(rng)) * RandomUnit(rng, false);
+        glm::dvec3 dpdy = std::exp(logLen(rng)) * RandomUnit(rng, false);
+        double ref = Supersampled(*evaluator, checker, p, dpdx, dpdy, n).rgb.x;
+        filteredError += std::abs(
+            evaluator
+                ->Evaluate(checker, Context(p, TextureFilter::Differentials, dpdx, dpdy), stats)
+                .rgb.x -
+            ref);
+        pointError += std::abs(
+            evaluator->Evaluate(checker, Context(p, TextureFilter::None), stats).rgb.x - ref);
+    }
+    EXPECT_LT(filteredError, 0.3 * pointError)
+        << "mean error filtered " << filteredError / 150 << ", point " << pointError / 150;
+}
+
+TEST_F(TextureEvaluatorTest, FilteredImageApproachesTheSupersampledFootprint) {
+    WriteRandomPng(dir / "ss.png", 64, 64, 41);
+    auto nearest = Map("ss.png", (dir / "ss.png").string());
+    auto bilinear = Map("ss.png", (dir / "ss.png").string());
+    bilinear->interpolate = 2;
+    support::Diagnostics diags(sources);
+    auto evaluator = TextureEvaluator::Create(
+        SceneWith({ImagePigment(nearest), ImagePigment(bilinear)}), diags, options);
+    ASSERT_NE(evaluator, nullptr);
+    std::mt19937_64 rng(42);
+    std::uniform_real_distribution<double> coord(-3.0, 3.0);
+    // Footprints from a third of a texel (magnified) to 20 texels (minified), any orientation.
+    std::uniform_real_distribution<double> logTexels(std::log(0.3), std::log(20.0));
+    const int n = 40;
+    TextureStats stats;
+    for (const auto& map : {nearest, bilinear}) {
+        scene::Pigment pigment = ImagePigment(map);
+        double filteredError = 0.0, pointError = 0.0;
+        for (int trial = 0; trial < 120; ++trial) {
+            glm::dvec3 p(coord(rng), coord(rng), 0.0);
+            glm::dvec3 dpdx = std::exp(logTexels(rng)) / 64.0 * RandomUnit(rng, true);
+            glm::dvec3 dpdy = std::exp(logTexels(rng)) / 64.0 * RandomUnit(rng, true);
+            glm::dvec3 ref = Supersampled(*evaluator, pigment, p, dpdx, dpdy, n).rgb;
+            glm::dvec3 filtered =
+                evaluator
+                    ->Evaluate(pigment, Context(p, TextureFilter::Differentials, dpdx, dpdy), stats)
+                    .rgb;
+            glm::dvec3 point =
+                evaluator->Evaluate(pigment, Context(p, TextureFilter::None), stats).rgb;
+            filteredError += glm::length(filtered - ref);
+            pointError += glm::length(point - ref);
+        }
+        EXPECT_LT(filteredError, 0.5 * pointError)
+            << "interpolate " << map->interpolate << ": mean error filtered " << filteredError / 120
+            << ", point " << pointError / 120;
+    }
+}
+
 // ------------------------------------------------------------------ POV-Ray 3.7 as reference
 
 bool HavePovray() { return std::system("command -v povray > /dev/null 2>&1") == 0; }

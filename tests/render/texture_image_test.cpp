@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -386,6 +387,50 @@ TEST_F(ImageTextureTest, CacheIsReusedAndRebuiltWhenTheSourceChanges) {
     int id = Load(textures, dir / "cached.png");
     ExpectNear(textures.Lookup(id, PointLookup(0.5 / 16, 1 - 0.5 / 16)).rgb, second.Linear(0, 0),
                1e-6, "after corruption");
+}
+
+/// Sets an environment variable for the scope, restoring the old value afterwards.
+class ScopedEnv {
+  public:
+    ScopedEnv(const char* name, const std::string& value) : name(name) {
+        if (const char* old = std::getenv(name)) saved = old, had = true;
+        ::setenv(name, value.c_str(), 1);
+    }
+    ~ScopedEnv() {
+        if (had)
+            ::setenv(name, saved.c_str(), 1);
+        else
+            ::unsetenv(name);
+    }
+
+  private:
+    const char* name;
+    std::string saved;
+    bool had = false;
+};
+
+TEST_F(ImageTextureTest, UnusableCacheDirectoriesFallBackOrFailClearly) {
+    ByteImage img = RandomImage(4, 4, 3, 15);
+    WritePng(dir / "fb.png", img);
+    std::ofstream((dir / "a-file").string()) << "x";
+    std::string blocked = (dir / "a-file" / "cache").string();  // under a file: never creatable
+    {
+        ScopedEnv env1("SNELL_TEXTURE_CACHE", blocked);
+        ScopedEnv env2("XDG_CACHE_HOME", blocked);
+        ScopedEnv env3("HOME", blocked);
+        ImageTextures textures(ImageTextureOptions{});
+        int id = Load(textures, dir / "fb.png");
+        EXPECT_NE(textures.CacheDir().find("snell-textures-"), std::string::npos)
+            << textures.CacheDir();
+        ExpectNear(textures.Lookup(id, PointLookup(0.125, 0.875)).rgb, img.Linear(0, 0), 1e-6,
+                   "fallback");
+    }
+    ImageTextureOptions explicitDir;
+    explicitDir.cacheDir = blocked;
+    ImageTextures textures(explicitDir);
+    std::string error;
+    EXPECT_EQ(textures.Load((dir / "fb.png").string(), &error), -1);
+    EXPECT_NE(error.find("texture cache directory"), std::string::npos) << error;
 }
 
 TEST_F(ImageTextureTest, DegenerateLookupsStayFinite) {
