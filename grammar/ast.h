@@ -40,14 +40,15 @@ struct Expr {
         Number,   ///< number
         String,   ///< text (escapes already resolved)
         Ident,    ///< text = name (user identifier or built-in constant such as pi, x, on)
-        Vector,   ///< <args...>, 2 to 5 components
+        Vector,   ///< <args...>, usually 2 to 5 components (matrix: 12; the parser does not check)
         Unary,    ///< unaryOp args[0]
         Binary,   ///< args[0] binaryOp args[1]
         Ternary,  ///< args[0] ? args[1] : args[2]
         Call,     ///< text(args...): built-in function or macro; nameRange = the name
         Member,   ///< args[0] . text   (x y z t u v red green blue filter transmit gray)
         Colour,   ///< colour: the items, in order
-        Block,    ///< text { body }: object, texture, pigment, ...; nameRange = the keyword
+        Block,    ///< text { body }: object, texture, pigment, ...; nameRange = the keyword;
+                  ///< args = the parameters of `function(x, y) { ... }` (grammar addition)
         // Added by the grammar stage (not in the first contract):
         Index,    ///< args[0] [ args[1] ]: array element
         Entry,    ///< [ body ]: an entry of color_map, pigment_map, ... (a body item)
@@ -89,8 +90,8 @@ struct Item {
         Declare,  ///< #declare / #local name = expr   (isLocal); exprs = indices of name[i][j]
         Undef,    ///< #undef name
         If,       ///< branches (Kind::If...), elseBody
-        Ifdef,    ///< #ifdef (name) body #else elseBody #end
-        Ifndef,   ///< #ifndef (name) body #else elseBody #end
+        Ifdef,    ///< #ifdef (name) body #else elseBody #end; exprs = indices of name[i]
+        Ifndef,   ///< #ifndef (name) body #else elseBody #end; exprs = indices of name[i]
         While,    ///< #while (expr) body #end
         For,      ///< #for (name, exprs[0], exprs[1] [, exprs[2]]) body #end
         Switch,   ///< #switch (expr) branches (Case/Range/Else) #end
@@ -101,6 +102,7 @@ struct Item {
         Debug,    ///< #debug expr
         Warning,  ///< #warning expr
         Error,    ///< #error expr
+        Default,  ///< #default { body }   (grammar addition)
     };
 
     Kind kind = Kind::Keyword;

@@ -2,6 +2,7 @@
 // DumpAstJson. Both recurse over the tree, which the parser keeps at most
 // ParseLimits::maxDepth deep.
 
+#include <algorithm>
 #include <charconv>
 #include <string>
 
@@ -94,6 +95,7 @@ const char* ItemKindName(const Item& item) {
         case Item::Kind::Debug: return "Debug";
         case Item::Kind::Warning: return "Warning";
         case Item::Kind::Error: return "Error";
+        case Item::Kind::Default: return "Default";
     }
     return "?";
 }
@@ -139,10 +141,48 @@ std::string Quote(std::string_view text) {
     return out + "\"";
 }
 
+// SourceManager::Position counts the column from the start of the line, which makes a dump of a
+// long one-line file quadratic. Printers visit offsets mostly in increasing order, so this
+// continues from the previous answer when it can.
+class PositionCache {
+public:
+    explicit PositionCache(const support::SourceManager& sources) : sources(sources) {}
+
+    support::LineColumn Get(support::SourceRange range) {
+        std::string_view text = sources.Text(range.file);
+        std::uint32_t offset = std::min<std::uint32_t>(range.begin,
+                                                       static_cast<std::uint32_t>(text.size()));
+        if (range.file == file && offset >= lastOffset && offset - lastOffset < 4096) {
+            support::LineColumn pos = last;
+            bool sameLine = true;
+            for (std::uint32_t i = lastOffset; i < offset && sameLine; ++i) {
+                if (text[i] == '\n') sameLine = false;
+                if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++pos.column;
+            }
+            if (sameLine) return Remember(range.file, offset, pos);
+        }
+        return Remember(range.file, offset, sources.Position(range.file, offset));
+    }
+
+private:
+    support::LineColumn Remember(support::FileId f, std::uint32_t offset,
+                                 support::LineColumn pos) {
+        file = f;
+        lastOffset = offset;
+        last = pos;
+        return pos;
+    }
+
+    const support::SourceManager& sources;
+    support::FileId file = 0;
+    std::uint32_t lastOffset = 0;
+    support::LineColumn last;
+};
+
 class TextPrinter {
 public:
     TextPrinter(const support::SourceManager& sources, std::string& out)
-        : sources(sources), out(out) {}
+        : positions(sources), out(out) {}
 
     void Items(const Body& body, int indent) {
         for (const Item& item : body) PrintItem(item, indent);
@@ -152,7 +192,7 @@ private:
     void Line(int indent, support::SourceRange range, const std::string& text) {
         out.append(static_cast<std::size_t>(indent) * 2, ' ');
         if (range.IsValid()) {
-            support::LineColumn pos = sources.Position(range.file, range.begin);
+            support::LineColumn pos = positions.Get(range);
             out += std::to_string(pos.line) + ":" + std::to_string(pos.column) + " ";
         }
         out += text;
@@ -221,7 +261,7 @@ private:
         }
         bool hasBody = item.kind == Item::Kind::Ifdef || item.kind == Item::Kind::Ifndef ||
                        item.kind == Item::Kind::While || item.kind == Item::Kind::For ||
-                       item.kind == Item::Kind::Macro;
+                       item.kind == Item::Kind::Macro || item.kind == Item::Kind::Default;
         if (hasBody) {
             Label(indent + 1, "body");
             Items(item.body, indent + 2);
@@ -232,14 +272,14 @@ private:
         }
     }
 
-    const support::SourceManager& sources;
+    PositionCache positions;
     std::string& out;
 };
 
 class JsonPrinter {
 public:
     JsonPrinter(const support::SourceManager& sources, std::string& out)
-        : sources(sources), out(out) {}
+        : positions(sources), out(out) {}
 
     void Items(const Body& body) {
         out += '[';
@@ -258,12 +298,17 @@ private:
     }
 
     // Writes ,"<prefix>line":..,"<prefix>col":..,"<prefix>begin":..,"<prefix>end":..
-    void Range(const std::string& prefix, support::SourceRange range) {
-        support::LineColumn pos = sources.Position(range.file, range.begin);
-        out += ",\"" + prefix + "line\":" + std::to_string(pos.line);
-        out += ",\"" + prefix + "col\":" + std::to_string(pos.column);
-        out += ",\"" + prefix + "begin\":" + std::to_string(range.begin);
-        out += ",\"" + prefix + "end\":" + std::to_string(range.end);
+    void Range(const char* prefix, support::SourceRange range) {
+        support::LineColumn pos = positions.Get(range);
+        const std::pair<const char*, std::uint32_t> fields[] = {
+            {"line", pos.line}, {"col", pos.column}, {"begin", range.begin}, {"end", range.end}};
+        for (const auto& [name, value] : fields) {
+            out += ",\"";
+            out += prefix;
+            out += name;
+            out += "\":";
+            out += std::to_string(value);
+        }
     }
 
     void Key(const char* key) {
@@ -384,7 +429,7 @@ private:
         out += '}';
     }
 
-    const support::SourceManager& sources;
+    PositionCache positions;
     std::string& out;
 };
 

@@ -78,6 +78,11 @@ constexpr WordToken kDirectiveTokens[] = {
     {"version", Kind::DIR_VERSION}, {"warning", Kind::DIR_WARNING}, {"while", Kind::DIR_WHILE},
 };
 
+// POV-Ray directives snell does not implement (file I/O, render control). Each is reported once
+// and its arguments skipped, so that it does not cascade into syntax errors.
+constexpr std::string_view kUnsupportedDirectives[] = {"fclose", "fopen", "read", "render",
+                                                        "statistics", "write"};
+
 const WordToken* Find(std::span<const WordToken> table, std::string_view word) {
     for (const WordToken& entry : table)
         if (entry.word == word) return &entry;
@@ -157,6 +162,33 @@ void Lexer::Pop(char kind) {
             return;
         }
     }
+}
+
+// Skips `( ... )` with nested parentheses and strings if it comes next, else the rest of the
+// line.
+void Lexer::SkipDirectiveArguments() {
+    Cursor p = cursor;
+    while (p < limit && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')) ++p;
+    if (p == limit || *p != '(') {
+        SkipLineComment();
+        return;
+    }
+    int depth = 0;
+    bool inString = false;
+    for (; p < limit; ++p) {
+        if (inString) {
+            if (*p == '\\' && p + 1 < limit) ++p;
+            else if (*p == '"' || *p == '\n') inString = false;
+        } else if (*p == '"') {
+            inString = true;
+        } else if (*p == '(') {
+            ++depth;
+        } else if (*p == ')' && --depth == 0) {
+            ++p;
+            break;
+        }
+    }
+    cursor = p;
 }
 
 void Lexer::SkipLineComment() {
@@ -340,6 +372,12 @@ std::optional<Token> Lexer::LexDirective(Cursor start) {
     while (*wordStart == ' ' || *wordStart == '\t') ++wordStart;
     std::string word(wordStart, cursor);
     const WordToken* entry = Find(kDirectiveTokens, word);
+    if (!entry && std::find(std::begin(kUnsupportedDirectives), std::end(kUnsupportedDirectives),
+                            word) != std::end(kUnsupportedDirectives)) {
+        diags.Error(Range(start, cursor), "'#" + word + "' is not supported by snell");
+        SkipDirectiveArguments();
+        return std::nullopt;
+    }
     if (!entry) {
         std::vector<std::string_view> candidates(DirectiveWords().begin(), DirectiveWords().end());
         std::string suggestion = support::ClosestMatch(word, candidates);

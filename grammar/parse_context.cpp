@@ -19,13 +19,21 @@ bool StartsExpression(std::string_view name) {
     return std::find(std::begin(kStarters), std::end(kStarters), name) != std::end(kStarters);
 }
 
-// Operators that could continue what was parsed; listing them helps nobody.
+// Operators that could continue a complete expression; listing them helps nobody. ('>' is
+// handled by the caller: inside a vector it is the closer the user most likely forgot.)
 bool ContinuesExpression(std::string_view name) {
     static constexpr std::string_view kOperators[] = {
-        "'?'", "'|'", "'&'", "'<'", "'<='", "'='", "'!='", "'>='", "'>'",
+        "'?'", "'|'", "'&'", "'<'", "'<='", "'='", "'!='", "'>='",
         "'+'", "'-'", "'*'", "'/'", "'.'",  "'['", "'('"};
     return std::find(std::begin(kOperators), std::end(kOperators), name) !=
            std::end(kOperators);
+}
+
+bool IsColourWord(std::string_view name) {
+    static constexpr std::string_view kWords[] = {"'color'", "'rgb'",   "'rgbf'",  "'rgbt'",
+                                                  "'rgbft'", "'red'",   "'green'", "'blue'",
+                                                  "'filter'", "'transmit'"};
+    return std::find(std::begin(kWords), std::end(kWords), name) != std::end(kWords);
 }
 
 std::string Article(const std::string& name) {
@@ -92,20 +100,33 @@ void ParseContext::SyntaxError(Location where, std::string_view unexpected,
         message += token;
     }
 
-    bool expressionPossible =
-        std::find(expected.begin(), expected.end(), "number") != expected.end();
-    bool bodyPossible =
-        std::find(expected.begin(), expected.end(), "'#declare'") != expected.end();
+    auto has = [&](std::string_view name) {
+        return std::find(expected.begin(), expected.end(), name) != expected.end();
+    };
+    // Classify the state from what it accepts: '*' only follows a complete expression, a
+    // number only starts one, '#declare' only starts a body item; a vector component accepts
+    // '>' but not '>='.
+    bool afterExpression = has("'*'");
+    bool expressionPossible = has("number");
+    bool bodyPossible = has("'#declare'");
+    bool inVector = has("'>'") && !has("'>='");
     std::vector<std::string> words;
     for (const std::string& name : expected) {
         if (expressionPossible && StartsExpression(name)) continue;
-        if (ContinuesExpression(name)) continue;
+        if (afterExpression && ContinuesExpression(name)) continue;
+        if (name == "'>'" && !inVector) continue;
+        if (has("identifier") && !expressionPossible && IsColourWord(name)) continue;
         if (name.rfind("'#", 0) == 0 && name != "'#end'") continue;
         if (bodyPossible && (name == "','" || name == "';'")) continue;
+        if (name == "end of file") continue;
         words.push_back(Article(name));
     }
     if (expressionPossible) words.push_back("an expression");
-    if (!words.empty() && words.size() <= 4) message += ", expected " + JoinAlternatives(words);
+    if (token == "'}'" && !has("'}'")) {
+        message += " without a matching '{'";
+    } else if (!words.empty() && words.size() <= 4) {
+        message += ", expected " + JoinAlternatives(words);
+    }
     diags.Error(range, message);
 }
 
@@ -128,11 +149,12 @@ void ParseContext::CheckDepth(Node<T>& node, support::SourceRange range) {
     if constexpr (std::is_same_v<T, ExprPtr>) {
         placeholder = std::make_unique<Expr>();
         placeholder->range = range;
-    } else if constexpr (std::is_same_v<T, Item>) {
-        placeholder.kind = Item::Kind::Expr;
-        placeholder.range = range;
-        placeholder.expr = std::make_unique<Expr>();
-        placeholder.expr->range = range;
+    } else if constexpr (std::is_same_v<T, ItemPtr>) {
+        placeholder = std::make_unique<Item>();
+        placeholder->kind = Item::Kind::Expr;
+        placeholder->range = range;
+        placeholder->expr = std::make_unique<Expr>();
+        placeholder->expr->range = range;
     }
     node.value = std::move(placeholder);
     node.depth = 1;
@@ -227,12 +249,9 @@ ExprNode ParseContext::Index(ExprNode object, ExprNode index, Location loc) {
 }
 
 ExprNode ParseContext::Vector(ExprList components, Location loc) {
+    // No arity check here: `matrix <...>` takes 12 components and `poly` many more; the
+    // interpreter knows what each use needs.
     ExprNode node = NewExpr(Expr::Kind::Vector, Range(loc));
-    std::size_t count = components.value.size();
-    if (count < 2 || count > 5) {
-        diags.Error(Range(loc), "a vector has 2 to 5 components, this one has " +
-                                    std::to_string(count));
-    }
     node.Absorb(components);
     node.value->args = std::move(components.value);
     ++node.vectors;
@@ -272,6 +291,11 @@ ExprNode ParseContext::Array(ExprList dims, std::optional<BodyNode> init, Locati
     return node;
 }
 
+void ParseContext::AddArgs(ExprNode& block, ExprList args) {
+    block.Absorb(args);
+    block.value->args = std::move(args.value);
+}
+
 ExprList ParseContext::List(ExprList list, ExprNode next) {
     list.Absorb(next);
     list.value.push_back(std::move(next.value));
@@ -287,65 +311,68 @@ ColourList ParseContext::Colours(ColourList list, ColourPart part, Location part
 
 ItemNode ParseContext::Keyword(std::string word, Location loc) {
     ItemNode node;
-    node.value.kind = Item::Kind::Keyword;
-    node.value.name = std::move(word);
-    node.value.range = Range(loc);
-    node.value.nameRange = Range(loc);
+    node.value = std::make_unique<Item>();
+    node.value->kind = Item::Kind::Keyword;
+    node.value->name = std::move(word);
+    node.value->range = Range(loc);
+    node.value->nameRange = Range(loc);
     node.depth = 1;
     return node;
 }
 
 ItemNode ParseContext::FromExpr(ExprNode expr) {
     ItemNode node;
-    node.value.kind = Item::Kind::Expr;
-    node.value.range = expr.value->range;
+    node.value = std::make_unique<Item>();
+    node.value->kind = Item::Kind::Expr;
+    node.value->range = expr.value->range;
     node.Absorb(expr);
-    node.value.expr = std::move(expr.value);
-    CheckDepth(node, node.value.range);
+    node.value->expr = std::move(expr.value);
+    CheckDepth(node, node.value->range);
     return node;
 }
 
 ItemNode ParseContext::Directive(Item::Kind kind, Location loc) {
     ItemNode node;
-    node.value.kind = kind;
-    node.value.range = Range(loc);
+    node.value = std::make_unique<Item>();
+    node.value->kind = kind;
+    node.value->range = Range(loc);
     return node;
 }
 
 void ParseContext::SetName(ItemNode& item, std::string name, Location loc) {
-    item.value.name = std::move(name);
-    item.value.nameRange = Range(loc);
+    item.value->name = std::move(name);
+    item.value->nameRange = Range(loc);
 }
 
 void ParseContext::SetExpr(ItemNode& item, ExprNode expr) {
     item.Absorb(expr);
-    item.value.expr = std::move(expr.value);
+    item.value->expr = std::move(expr.value);
 }
 
 void ParseContext::AddExpr(ItemNode& item, ExprNode expr) {
     item.Absorb(expr);
-    item.value.exprs.push_back(std::move(expr.value));
+    item.value->exprs.push_back(std::move(expr.value));
 }
 
 void ParseContext::AddExprs(ItemNode& item, ExprList exprs) {
     item.Absorb(exprs);
-    for (ExprPtr& e : exprs.value) item.value.exprs.push_back(std::move(e));
+    for (ExprPtr& e : exprs.value) item.value->exprs.push_back(std::move(e));
 }
 
 void ParseContext::SetBody(ItemNode& item, BodyNode body) {
     item.Absorb(body);
-    item.value.body = std::move(body.value);
+    item.value->body = std::move(body.value);
 }
 
 void ParseContext::SetElse(ItemNode& item, BodyNode body) {
     item.Absorb(body);
-    item.value.elseBody = std::move(body.value);
-    item.value.hasElse = true;
+    item.value->elseBody = std::move(body.value);
+    item.value->hasElse = true;
 }
 
 void ParseContext::SetBranches(ItemNode& item, BranchList branches) {
     item.Absorb(branches);
-    item.value.branches = std::move(branches.value);
+    item.value->branches = std::move(branches.value);
 }
 
 BranchList ParseContext::AddBranch(BranchList list, Branch::Kind kind, Location loc,
@@ -364,17 +391,17 @@ BranchList ParseContext::AddBranch(BranchList list, Branch::Kind kind, Location 
 }
 
 ItemNode ParseContext::Finish(ItemNode item) {
-    CheckDepth(item, item.value.range);
+    CheckDepth(item, item.value->range);
     return item;
 }
 
 BodyNode ParseContext::Append(BodyNode body, ItemNode item) {
     body.Absorb(item);
-    body.value.push_back(std::move(item.value));
+    body.value.push_back(std::move(*item.value));
     return body;
 }
 
-void ParseContext::AddTopLevel(ItemNode item) { out.items.push_back(std::move(item.value)); }
+void ParseContext::AddTopLevel(ItemNode item) { out.items.push_back(std::move(*item.value)); }
 
 std::unique_ptr<File> Parse(const support::SourceManager& sources, support::FileId file,
                             support::Diagnostics& diags, const ParseLimits& limits) {

@@ -57,6 +57,7 @@ private:
     Token LexWord(Cursor start);
     std::optional<Token> LexDirective(Cursor start);
     void SkipLineComment();
+    void SkipDirectiveArguments();
     bool SkipBlockComment(Cursor start);
     void StrayRun(Cursor start);
     bool Push(char kind, Cursor start, std::string name);
@@ -113,6 +114,8 @@ public:
     ExprNode Block(Expr::Kind kind, std::string name, Location nameLoc, BodyNode body,
                    Location loc);
     ExprNode Array(ExprList dims, std::optional<BodyNode> init, Location loc);
+    /// Adds `function(x, y)`'s parameter list to a block.
+    void AddArgs(ExprNode& block, ExprList args);
 
     ExprList List(ExprList list, ExprNode next);
     ColourList Colours(ColourList list, ColourPart part, Location partLoc, ExprNode value);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "grammar/ast.h"
@@ -28,7 +29,10 @@ struct Node {
 };
 
 using ExprNode = Node<ExprPtr>;
-using ItemNode = Node<Item>;
+// Items are large; bison's variant zeroes and moves its whole buffer on every shift, so they
+// travel through the parser stack behind a pointer.
+using ItemPtr = std::unique_ptr<Item>;
+using ItemNode = Node<ItemPtr>;
 using BodyNode = Node<Body>;
 using ExprList = Node<std::vector<ExprPtr>>;
 using ColourList = Node<std::vector<ColourItem>>;

@@ -13,6 +13,12 @@
 //   '['          `A [1]` indexes A (a map entry `[...]` after an identifier needs a comma)
 //   '{'          in an array initialiser, `A {...}` is a block named A
 //   colour words `rgb 1 filter 0.5` is one colour; `color` always starts a new one
+// One exception: an expression standing alone as a body item does not take a '<' after it
+// (its rule has precedence ITEM, above the relational operators), because there the '<' starts
+// a vector far more often than a comparison: `warp { repeat z offset <0.5,5,0> }` is the
+// identifier `offset` followed by a vector, whatever the keyword table says about `offset`.
+// Comparisons at item level need parentheses; everywhere else (#declare values, arguments,
+// conditions, vector components) '<' after an expression is less-than.
 // Vector components use `vexpr`, the same operators without '>' and '>=', so the first
 // top-level '>' closes the vector; comparisons inside a vector need parentheses.
 
@@ -70,6 +76,7 @@ BisonParser::symbol_type yylex(ParseContext& ctx) { return ctx.lexer.Next(); }
        DIR_SWITCH "'#switch'" DIR_CASE "'#case'" DIR_RANGE "'#range'" DIR_BREAK "'#break'"
        DIR_MACRO "'#macro'" DIR_INCLUDE "'#include'" DIR_VERSION "'#version'"
        DIR_DEBUG "'#debug'" DIR_WARNING "'#warning'" DIR_ERROR "'#error'" DIR_END "'#end'"
+       DIR_DEFAULT "'#default'"
 %token LBRACE "'{'" RBRACE "'}'" LPAREN "'('" RPAREN "')'" LBRACKET "'['" RBRACKET "']'"
        LT "'<'" GT "'>'" COMMA "','" SEMI "';'" DOT "'.'" QUESTION "'?'" COLON "':'"
        PLUS "'+'" MINUS "'-'" STAR "'*'" SLASH "'/'" EQ "'='" NE "'!='" LE "'<='" GE "'>='"
@@ -92,6 +99,7 @@ BisonParser::symbol_type yylex(ParseContext& ctx) { return ctx.lexer.Next(); }
 %left OR
 %left AND
 %left LT GT LE GE EQ NE
+%precedence ITEM
 %left PLUS MINUS
 %left STAR SLASH
 %precedence LPAREN LBRACKET LBRACE RGB RGBF RGBT RGBFT RED GREEN BLUE FILTER TRANSMIT
@@ -120,7 +128,10 @@ items:
 
 item:
   KEYWORD                       { $$ = ctx.Keyword($1, @1); }
-| expr                          { $$ = ctx.FromExpr($1); }
+| cexpr %prec ITEM              { $$ = ctx.FromExpr($1); }
+| colour                        { $$ = ctx.FromExpr($1); }
+| block                         { $$ = ctx.FromExpr($1); }
+| array                         { $$ = ctx.FromExpr($1); }
 | LBRACKET items RBRACKET       { $$ = ctx.FromExpr(ctx.Block(Expr::Kind::Entry, "", @1, $2, @$)); }
 | directive                     { $$ = ctx.Finish($1); }
 ;
@@ -136,7 +147,7 @@ directive:
   }
 | DIR_LOCAL IDENT indices EQ expr {
       $$ = ctx.Directive(Item::Kind::Declare, @1);
-      $$.value.isLocal = true;
+      $$.value->isLocal = true;
       ctx.SetName($$, $2, @2);
       ctx.AddExprs($$, $3);
       ctx.SetExpr($$, $5);
@@ -157,18 +168,20 @@ directive:
       std::optional<BodyNode> otherwise = $7;
       if (otherwise) ctx.SetElse($$, std::move(*otherwise));
   }
-| DIR_IFDEF LPAREN IDENT RPAREN items elsepart DIR_END {
+| DIR_IFDEF LPAREN IDENT indices RPAREN items elsepart DIR_END {
       $$ = ctx.Directive(Item::Kind::Ifdef, @1);
       ctx.SetName($$, $3, @3);
-      ctx.SetBody($$, $5);
-      std::optional<BodyNode> otherwise = $6;
+      ctx.AddExprs($$, $4);
+      ctx.SetBody($$, $6);
+      std::optional<BodyNode> otherwise = $7;
       if (otherwise) ctx.SetElse($$, std::move(*otherwise));
   }
-| DIR_IFNDEF LPAREN IDENT RPAREN items elsepart DIR_END {
+| DIR_IFNDEF LPAREN IDENT indices RPAREN items elsepart DIR_END {
       $$ = ctx.Directive(Item::Kind::Ifndef, @1);
       ctx.SetName($$, $3, @3);
-      ctx.SetBody($$, $5);
-      std::optional<BodyNode> otherwise = $6;
+      ctx.AddExprs($$, $4);
+      ctx.SetBody($$, $6);
+      std::optional<BodyNode> otherwise = $7;
       if (otherwise) ctx.SetElse($$, std::move(*otherwise));
   }
 | DIR_WHILE LPAREN expr RPAREN items DIR_END {
@@ -193,10 +206,14 @@ directive:
       if (otherwise) ctx.SetElse($$, std::move(*otherwise));
   }
 | DIR_BREAK                     { $$ = ctx.Directive(Item::Kind::Break, @1); }
+| DIR_DEFAULT LBRACE items RBRACE {
+      $$ = ctx.Directive(Item::Kind::Default, @1);
+      ctx.SetBody($$, $3);
+  }
 | DIR_MACRO IDENT LPAREN params RPAREN items DIR_END {
       $$ = ctx.Directive(Item::Kind::Macro, @1);
       ctx.SetName($$, $2, @2);
-      $$.value.params = $4;
+      $$.value->params = $4;
       ctx.SetBody($$, $6);
   }
 | DIR_INCLUDE expr              { $$ = ctx.Directive(Item::Kind::Include, @1); ctx.SetExpr($$, $2); }
@@ -326,7 +343,7 @@ primary:
   NUMBER                        { $$ = ctx.Number($1, @1); }
 | STRING                        { $$ = ctx.Leaf(Expr::Kind::String, $1, @1); }
 | IDENT %prec JUXT              { $$ = ctx.Leaf(Expr::Kind::Ident, $1, @1); }
-| IDENT LPAREN args RPAREN      { $$ = ctx.Call($1, @1, $3, @$); }
+| IDENT LPAREN args RPAREN %prec JUXT { $$ = ctx.Call($1, @1, $3, @$); }
 | LPAREN expr RPAREN            { $$ = $2; $$.value->range = ctx.Range(@$); }
 | LT vexprs GT                  { $$ = ctx.Vector($2, @$); }
 ;
@@ -334,6 +351,10 @@ primary:
 block:
   KEYWORD LBRACE items RBRACE   { $$ = ctx.Block(Expr::Kind::Block, $1, @1, $3, @$); }
 | IDENT LBRACE items RBRACE     { $$ = ctx.Block(Expr::Kind::Block, $1, @1, $3, @$); }
+| IDENT LPAREN args RPAREN LBRACE items RBRACE {
+      $$ = ctx.Block(Expr::Kind::Block, $1, @1, $6, @$);
+      ctx.AddArgs($$, $3);
+  }
 ;
 
 array:
@@ -370,9 +391,12 @@ arglist:
 | arglist COMMA expr            { $$ = ctx.List($1, $3); }
 ;
 
+// POV-Ray makes the commas optional (`< -1 0 0 >`); a component that could continue the
+// previous one does (`<1 -1>` has one component), as everywhere else.
 vexprs:
-  vexpr                         { $$ = ctx.List({}, $1); }
-| vexprs COMMA vexpr            { $$ = ctx.List($1, $3); }
+  vexpr %prec JUXT              { $$ = ctx.List({}, $1); }
+| vexprs COMMA vexpr %prec JUXT { $$ = ctx.List($1, $3); }
+| vexprs vexpr %prec JUXT       { $$ = ctx.List($1, $2); }
 ;
 
 // `color Red filter 0.5`, `rgb <1,0,0>`, `color red 1 green 0.5`. Each part's value is a cexpr,

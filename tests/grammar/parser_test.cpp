@@ -48,12 +48,13 @@ TEST(Parser, UnaryMinusBindsTighterThanMultiplication) {
 }
 
 TEST(Parser, RelationalOperatorsShareOneLeftAssociativeLevel) {
-    EXPECT_EQ(DumpClean("a<b=c"),
-              "1:1 Binary =\n"
-              "  1:1 Binary <\n"
-              "    1:1 Ident a\n"
-              "    1:3 Ident b\n"
-              "  1:5 Ident c\n");
+    EXPECT_EQ(DumpClean("#declare R = a<b=c;"),
+              "1:1 Declare R\n"
+              "  1:14 Binary =\n"
+              "    1:14 Binary <\n"
+              "      1:14 Ident a\n"
+              "      1:16 Ident b\n"
+              "    1:18 Ident c\n");
 }
 
 TEST(Parser, TernaryIsLowestAndRightAssociative) {

@@ -1,0 +1,5 @@
+#delcare X = 1;
+#fopen F "x" write
+#write (F, "a")
+#frobnicate
+# declare Y = 2;

@@ -1,0 +1,2 @@
+#declare S = "never closed
+sphere { 0, 1 }
