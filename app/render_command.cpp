@@ -1,0 +1,397 @@
+// `snell render`: load a scene, build the tracer, render with the driver, write the image,
+// report statistics. POV-Ray style command lines arrive here translated by pov_args.cpp.
+
+#include "app/commands.h"
+#include "app/render_stats.h"
+#include "app/scene_input.h"
+#include "render/image_io.h"
+#include "render/render_driver.h"
+#include "render/tracer.h"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <signal.h>
+#include <string>
+#include <unistd.h>
+
+namespace snell::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Everything `snell render` accepts besides the shared scene options.
+struct RenderOptions {
+    SceneInput input;
+    std::string output;
+    int width = 640;
+    int height = 480;
+    int spp = 0;  ///< 0: not given
+    std::string aa = "off";
+    int aaMethod = 1;
+    int aaDepth = 3;
+    double jitter = 1.0;
+    int threads = 0;
+    std::string stats;  ///< "", "text" or "json"
+    std::string statsFile;
+    std::string textureFilter;
+    std::string format;
+    int bits = 8;
+    std::string startRow, endRow, startCol, endCol;
+    bool noProgress = false;
+};
+
+// Ctrl-C: the first SIGINT asks the driver to stop after the tiles in flight (the partial image
+// is written); a second one exits at once.
+std::atomic<bool> gCancel{false};
+
+void OnInterrupt(int) {
+    if (gCancel.exchange(true)) _exit(kInterrupted);
+}
+
+/// Installs OnInterrupt for the lifetime of the object.
+class InterruptScope {
+  public:
+    InterruptScope() {
+        gCancel = false;
+        struct sigaction action {};
+        action.sa_handler = OnInterrupt;
+        sigemptyset(&action.sa_mask);
+        sigaction(SIGINT, &action, &previous);
+    }
+    ~InterruptScope() { sigaction(SIGINT, &previous, nullptr); }
+
+  private:
+    struct sigaction previous {};
+};
+
+/// One line on a terminal, rewritten in place: tiles done, percentage, ETA.
+class ProgressLine {
+  public:
+    explicit ProgressLine(bool enabled) : enabled(enabled), start(Clock::now()) {}
+
+    void Update(double fraction) {
+        if (!enabled) return;
+        std::lock_guard<std::mutex> lock(mutex);
+        double elapsed = SecondsSince(start);
+        if (fraction < 1.0 && elapsed - lastPrint < 0.1) return;  // ~10 updates a second
+        lastPrint = elapsed;
+        char buf[128];
+        double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+        std::snprintf(buf, sizeof buf, "\rrendering %5.1f%%  elapsed %.1f s  ETA %.1f s   ",
+                      100.0 * fraction, elapsed, eta);
+        std::cerr << buf << std::flush;
+        shown = true;
+    }
+    void Finish() {
+        if (shown) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
+    }
+
+  private:
+    bool enabled;
+    Clock::time_point start;
+    std::mutex mutex;
+    double lastPrint = -1.0;
+    bool shown = false;
+};
+
+/// POV-Ray's +SR/+ER/+SC/+EC value: a 1-based row or column, or with a decimal point and
+/// between 0 and 1 a fraction of the image. Returns the 0-based index or -1 when not given.
+int WindowIndex(const std::string& text, int size, bool isEnd, const char* name) {
+    if (text.empty()) return -1;
+    double v = 0.0;
+    try {
+        std::size_t used = 0;
+        v = std::stod(text, &used);
+        if (used != text.size()) throw std::invalid_argument(text);
+    } catch (const std::exception&) {
+        throw CLI::ValidationError(
+            name, "expected a row/column number or a fraction, got '" + text + "'");
+    }
+    if (text.find('.') != std::string::npos && v >= 0.0 && v <= 1.0) {
+        int i = static_cast<int>(std::floor(v * size));
+        return std::clamp(isEnd ? i - 1 : i, 0, size - 1);
+    }
+    if (v < 1.0 || v != std::floor(v))
+        throw CLI::ValidationError(name, "rows and columns count from 1, got '" + text + "'");
+    return std::min(static_cast<int>(v) - 1, size - 1);
+}
+
+/// Turns the option strings into driver settings; throws CLI::ValidationError (exit 2).
+render::RenderSettings Settings(const RenderOptions& o, const CLI::App& command) {
+    render::RenderSettings s;
+    s.width = o.width;
+    s.height = o.height;
+    s.aaMethod = o.aaMethod;
+    s.aaDepth = o.aaDepth;
+    s.jitter = o.jitter;
+    s.threads = o.threads;
+    bool aaGiven = command.count("--aa") > 0;
+    if (o.aa == "off") {
+        s.antiAlias = render::AntiAlias::Off;
+    } else if (o.aa.rfind("adaptive", 0) == 0) {
+        s.antiAlias = render::AntiAlias::Adaptive;
+        if (o.aa.size() > 8) {
+            std::string thr = o.aa.substr(8);
+            if (thr[0] != '=' || thr.size() == 1)
+                throw CLI::ValidationError("--aa", "expected 'adaptive' or 'adaptive=THRESHOLD'");
+            try {
+                std::size_t used = 0;
+                s.aaThreshold = std::stod(thr.substr(1), &used);
+                if (used != thr.size() - 1) throw std::invalid_argument(thr);
+            } catch (const std::exception&) {
+                throw CLI::ValidationError("--aa", "bad threshold '" + thr.substr(1) + "'");
+            }
+            // Above 1 POV-Ray clips the threshold to 1; the driver does the same.
+            if (!(s.aaThreshold >= 0.0))
+                throw CLI::ValidationError("--aa", "the threshold must not be negative");
+        }
+    } else {
+        throw CLI::ValidationError("--aa",
+                                   "expected 'off', 'adaptive' or 'adaptive=THRESHOLD', "
+                                   "got '" +
+                                       o.aa + "'");
+    }
+    if (o.spp > 0) {
+        if (aaGiven && s.antiAlias == render::AntiAlias::Adaptive)
+            throw CLI::ValidationError("--spp",
+                                       "--spp (stratified) and --aa adaptive exclude "
+                                       "each other");
+        s.antiAlias = render::AntiAlias::Stratified;
+        s.samplesPerPixel = o.spp;
+    }
+    s.startRow = WindowIndex(o.startRow, s.height, false, "--start-row");
+    s.endRow = WindowIndex(o.endRow, s.height, true, "--end-row");
+    s.startCol = WindowIndex(o.startCol, s.width, false, "--start-col");
+    s.endCol = WindowIndex(o.endCol, s.width, true, "--end-col");
+    if ((s.startRow >= 0 && s.endRow >= 0 && s.startRow > s.endRow) ||
+        (s.startCol >= 0 && s.endCol >= 0 && s.startCol > s.endCol))
+        throw CLI::ValidationError("--start-row", "the render window is empty");
+    return s;
+}
+
+/// The output file: -o as given (a folder gets the default name inside it, a name without an
+/// extension gets the format's), else the scene's name with the format's extension in the
+/// current folder, as POV-Ray does.
+std::string OutputPath(const RenderOptions& o, render::ImageFormat format) {
+    std::string ext = std::string(".") + render::FormatExtension(format);
+    fs::path scene = fs::path(o.input.file).filename();
+    fs::path fallback = scene.stem().string() + ext;
+    if (o.output.empty()) return fallback.string();
+    fs::path out(o.output);
+    std::error_code ec;
+    if (o.output.back() == '/' || fs::is_directory(out, ec)) return (out / fallback).string();
+    if (!out.has_extension()) return o.output + ext;
+    return o.output;
+}
+
+scene::TextureFilter TextureFilterFromName(const std::string& name) {
+    if (name == "none") return scene::TextureFilter::None;
+    if (name == "distance") return scene::TextureFilter::Distance;
+    if (name == "differentials") return scene::TextureFilter::Differentials;
+    return scene::TextureFilter::Default;
+}
+
+bool WriteText(const std::string& path, const std::string& text, std::string* error) {
+    std::string temp = path + ".snell-" + std::to_string(getpid()) + ".tmp";
+    {
+        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+        out << text;
+        out.close();
+        if (!out) {
+            std::remove(temp.c_str());
+            *error = "cannot write '" + path + "'";
+            return false;
+        }
+    }
+    std::error_code ec;
+    fs::rename(temp, path, ec);
+    if (ec) {
+        std::remove(temp.c_str());
+        *error = "cannot write '" + path + "': " + ec.message();
+        return false;
+    }
+    return true;
+}
+
+int Run(const RenderOptions& o, const CLI::App& command) {
+    Clock::time_point start = Clock::now();
+    render::RenderSettings settings = Settings(o, command);
+    render::ImageFormat format = render::ParseImageFormat(o.format);
+    if (format == render::ImageFormat::FromExtension && !o.output.empty())
+        format = render::FormatOfPath(o.output);
+    if (format == render::ImageFormat::FromExtension) format = render::ImageFormat::Png;
+    std::string outputPath = OutputPath(o, format);
+
+    support::SourceManager sources;
+    support::Diagnostics diags(sources, &std::cerr);
+    Clock::time_point parseStart = Clock::now();
+    std::optional<scene::Scene> scene = LoadScene(o.input, sources, diags);
+    double parseSeconds = SecondsSince(parseStart);
+    if (!scene) return kSceneError;
+
+    render::TraceOptions traceOptions;
+    traceOptions.textureFilter = TextureFilterFromName(o.textureFilter);
+    traceOptions.width = settings.width;
+    traceOptions.height = settings.height;
+    traceOptions.samplesPerPixel =
+        settings.antiAlias == render::AntiAlias::Stratified ? settings.samplesPerPixel : 1;
+    std::unique_ptr<render::Tracer> tracer = render::Tracer::Build(*scene, traceOptions, diags);
+    if (!tracer || diags.ErrorCount() > 0) return kSceneError;
+
+    ProgressLine progress(!o.noProgress && isatty(STDERR_FILENO));
+    render::RenderResult result;
+    {
+        InterruptScope interrupt;
+        try {
+            result = render::RenderImage(*tracer, settings, &gCancel,
+                                         [&progress](double f) { progress.Update(f); });
+        } catch (const std::exception& e) {
+            progress.Finish();
+            std::cerr << "snell: error: rendering failed: " << e.what() << "\n";
+            return kSceneError;
+        }
+    }
+    progress.Finish();
+
+    Clock::time_point writeStart = Clock::now();
+    render::WriteOptions writeOptions;
+    writeOptions.format = format;
+    writeOptions.bits = o.bits;
+    std::string error;
+    bool written = render::WriteImage(outputPath, result.image, writeOptions, &error);
+    double writeSeconds = SecondsSince(writeStart);
+    if (!written) std::cerr << "snell: error: " << error << "\n";
+    if (result.interrupted)
+        std::cerr << "snell: interrupted: " << result.tilesDone << " of " << result.tilesTotal
+                  << " tiles finished"
+                  << (written ? ", partial image written to " + outputPath : std::string()) << "\n";
+
+    if (!o.stats.empty() || !o.statsFile.empty()) {
+        RenderReport report;
+        report.sceneFile = o.input.file;
+        report.outputFile = outputPath;
+        report.objects = scene->CountObjects();
+        report.lights = scene->lights.size();
+        report.settings = settings;
+        report.parseSeconds = parseSeconds;
+        report.buildSeconds = tracer->BuildSeconds();
+        report.writeSeconds = writeSeconds;
+        report.totalSeconds = SecondsSince(start);
+        report.result = &result;
+        report.features = &tracer->Features();
+        report.peakRssBytes = PeakRssBytes();
+        report.sceneBytes = tracer->MemoryBytes();
+        bool json = o.stats == "json" || (o.stats.empty() && !o.statsFile.empty());
+        std::string text = json ? FormatStatsJson(report) : FormatStatsText(report);
+        if (!o.statsFile.empty()) {
+            if (!WriteText(o.statsFile, text, &error)) {
+                std::cerr << "snell: error: " << error << "\n";
+                return kSceneError;
+            }
+        } else if (json) {
+            std::cout << text << std::flush;
+        } else {
+            std::cerr << text;
+        }
+    }
+    if (!written) return kSceneError;
+    return result.interrupted ? kInterrupted : kOk;
+}
+
+}  // namespace
+
+void RegisterRenderCommand(CLI::App& app, CommandState& state) {
+    auto o = std::make_shared<RenderOptions>();
+    CLI::App* render = app.add_subcommand(
+        "render",
+        "Render a scene to an image.\n"
+        "Defaults: 640x480 (POV-Ray's default is 160x120; snell picks a more useful size), "
+        "anti-aliasing off, all cores, output <scene name>.png in the current folder.\n"
+        "Exit codes: 0 ok, 1 scene/render/write error, 2 usage error, 130 interrupted "
+        "(Ctrl-C writes the tiles finished so far).");
+    // -h is the image height here, as in POV-Ray's +H; help stays on --help.
+    render->set_help_flag("--help", "Print this help and exit");
+    o->input.AddOptions(*render);
+    render->add_option("-o,--output", o->output,
+                       "Output image (a folder gets <scene>.<ext> inside; no extension adds the "
+                       "format's); default <scene>.png in the current folder");
+    render->add_option("-w,--width", o->width, "Image width in pixels")
+        ->check(CLI::Range(1, 1 << 16))
+        ->capture_default_str();
+    render->add_option("-h,--height", o->height, "Image height in pixels")
+        ->check(CLI::Range(1, 1 << 16))
+        ->capture_default_str();
+    render
+        ->add_option("--spp", o->spp,
+                     "Stratified supersampling: N samples per pixel, rounded to k*k jittered "
+                     "strata (for convergence studies; excludes --aa adaptive)")
+        ->check(CLI::Range(1, 1 << 16));
+    render
+        ->add_option("--aa", o->aa,
+                     "Anti-aliasing: off, or adaptive[=THRESHOLD] (POV-Ray's +A, default "
+                     "threshold 0.3 on |dr|+|dg|+|db| of gamma-2.5 encoded colours)")
+        ->capture_default_str();
+    render
+        ->add_option("--aa-method", o->aaMethod,
+                     "1: POV-Ray +AM1 (supersample differing pixels with an R x R grid plus "
+                     "the centre); 2: +AM2 (recursive corner subdivision)")
+        ->check(CLI::IsMember({1, 2}))
+        ->capture_default_str();
+    render->add_option("--aa-depth", o->aaDepth, "Anti-aliasing depth R (POV-Ray's +R)")
+        ->check(CLI::Range(1, 9))
+        ->capture_default_str();
+    render
+        ->add_option("--jitter", o->jitter,
+                     "Sample jitter amount 0..1 (POV-Ray's +J; 0 = regular grid)")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    render->add_option("--threads", o->threads, "Worker threads (0 = all cores)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    render
+        ->add_flag("--stats{text}", o->stats,
+                   "Print statistics: --stats (text, to stderr) or --stats=json (to stdout, "
+                   "or to --stats-file)")
+        ->check(CLI::IsMember({"text", "json"}));
+    render->add_option("--stats-file", o->statsFile, "Write the statistics (JSON) to this file");
+    render
+        ->add_option("--texture-filter", o->textureFilter,
+                     "none | distance | differentials (default: the scene's global_settings, "
+                     "else differentials)")
+        ->check(CLI::IsMember({"none", "distance", "differentials"}));
+    render
+        ->add_option("--format", o->format,
+                     "png | exr | ppm | tiff (default: from the output's extension, else png)")
+        ->check(CLI::IsMember({"png", "exr", "ppm", "tiff"}));
+    render->add_option("--bits", o->bits, "Bits per channel for png/ppm/tiff (sRGB-encoded)")
+        ->check(CLI::IsMember({8, 16}))
+        ->capture_default_str();
+    render->add_option("--start-row", o->startRow,
+                       "Partial render, first row (1-based, or a fraction 0.0..1.0; +SR)");
+    render->add_option("--end-row", o->endRow, "Partial render, last row (+ER)");
+    render->add_option("--start-col", o->startCol, "Partial render, first column (+SC)");
+    render->add_option("--end-col", o->endCol, "Partial render, last column (+EC)");
+    render->add_flag("--no-progress", o->noProgress,
+                     "No progress line (it is shown only when stderr is a terminal)");
+    render->callback([o, render, &state] { state.exitCode = Run(*o, *render); });
+}
+
+}  // namespace snell::app

@@ -1,0 +1,11 @@
+# `snell render` end to end (the built binary on tiny scenes) and the statistics formats.
+add_executable(app_tests
+    render_stats_test.cpp
+    cli_render_test.cpp
+)
+target_link_libraries(app_tests PRIVATE snell_app snell_options GTest::gtest_main)
+target_compile_definitions(app_tests PRIVATE
+    SNELL_BINARY="$<TARGET_FILE:snell>"
+    SNELL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(app_tests snell)
+gtest_discover_tests(app_tests PROPERTIES TIMEOUT 120)

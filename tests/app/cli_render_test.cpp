@@ -1,0 +1,249 @@
+// End to end: the built `snell` binary renders, writes images, reports statistics, accepts
+// POV-Ray style command lines, and exits with the documented codes (0, 1, 2, 130).
+
+#include "tests/app/json_lite.h"
+
+#include "render/render_driver.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <signal.h>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+#ifndef SNELL_BINARY
+#error "SNELL_BINARY must name the snell executable"
+#endif
+#ifndef SNELL_TEST_DATA
+#error "SNELL_TEST_DATA must name tests/app/data"
+#endif
+
+namespace snell::app {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::Json;
+using testing::JsonReader;
+
+struct Outcome {
+    int exitCode = -1;
+    bool signalled = false;
+    std::string out;
+    std::string err;
+};
+
+std::string Slurp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+/// Starts snell with `args` in folder `cwd`, stdout and stderr to files; returns its pid.
+pid_t Start(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& out,
+            const fs::path& err) {
+    pid_t pid = fork();
+    if (pid == 0) {
+        if (chdir(cwd.c_str()) != 0) _exit(127);
+        int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (o < 0 || e < 0) _exit(127);
+        dup2(o, 1);
+        dup2(e, 2);
+        std::vector<char*> argv;
+        std::string binary = SNELL_BINARY;
+        argv.push_back(binary.data());
+        std::vector<std::string> copy = args;
+        for (std::string& a : copy) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execv(binary.c_str(), argv.data());
+        _exit(127);
+    }
+    return pid;
+}
+
+Outcome Wait(pid_t pid, const fs::path& out, const fs::path& err) {
+    Outcome r;
+    int status = 0;
+    waitpid(pid, &status, 0);
+    r.signalled = WIFSIGNALED(status);
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = Slurp(out);
+    r.err = Slurp(err);
+    return r;
+}
+
+class Cli : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir = fs::temp_directory_path() /
+              ("snell-cli-" + std::to_string(getpid()) + "-" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+
+    Outcome Run(const std::vector<std::string>& args) {
+        pid_t pid = Start(args, dir, dir / "stdout", dir / "stderr");
+        return Wait(pid, dir / "stdout", dir / "stderr");
+    }
+    static std::string Data(const std::string& name) {
+        return (fs::path(SNELL_TEST_DATA) / name).string();
+    }
+    std::string At(const std::string& name) const { return (dir / name).string(); }
+
+    fs::path dir;
+};
+
+render::Image Load(const std::string& path) {
+    render::Image image;
+    std::string error;
+    EXPECT_TRUE(render::ReadImage(path, image, &error)) << error;
+    return image;
+}
+
+TEST_F(Cli, RendersPngAndJsonStats) {
+    // 64x48 is four 32x32 tiles, enough work for both threads.
+    Outcome r = Run({"render", Data("tiny.pov"), "-w", "64", "-h", "48", "-o", At("tiny.png"),
+                     "--stats=json", "--threads", "2"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    render::Image image = Load(At("tiny.png"));
+    EXPECT_EQ(image.width, 64);
+    EXPECT_EQ(image.height, 48);
+    Json j;
+    std::string error;
+    ASSERT_TRUE(JsonReader::Parse(r.out, j, error)) << error << "\n" << r.out;
+    EXPECT_EQ(j["image"]["width"].number, 64);
+    EXPECT_EQ(j["image"]["height"].number, 48);
+    EXPECT_GE(j["rays"]["camera"].number, 64 * 48);
+    EXPECT_EQ(j["nan_samples"].number, 0);
+    EXPECT_EQ(j["threads"].number, 2);
+    EXPECT_GT(j["rays"]["shadow"].number, 0);  // the scene has a shadow-casting light
+    EXPECT_GT(j["peak_rss_bytes"].number, 0);
+    EXPECT_FALSE(j["interrupted"].boolean);
+    // Not everything is dark: the scene lit up.
+    float brightest = 0.0f;
+    for (const glm::vec3& p : image.pixels) brightest = std::max(brightest, p.x);
+    EXPECT_GT(brightest, 0.2f);
+}
+
+TEST_F(Cli, PovRayStyleCommandLine) {
+    Outcome r = Run({Data("tiny.pov"), "+W32", "+H24", "-D", "+O" + At("pov.png")});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    render::Image image = Load(At("pov.png"));
+    EXPECT_EQ(image.width, 32);
+    EXPECT_EQ(image.height, 24);
+    // -D (display) is accepted and ignored with a note.
+    EXPECT_NE(r.err.find("-D"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, PovRayStyleAntiAliasingAndExr) {
+    Outcome r = Run({Data("tiny.pov"), "+W20", "+H16", "+A0.1", "+AM2", "+R2", "+FE",
+                     "+O" + At("aa"), "--stats-file", At("stats.json")});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    ASSERT_TRUE(fs::exists(At("aa.exr"))) << "a name without extension gets the format's";
+    Json j;
+    std::string error;
+    ASSERT_TRUE(JsonReader::Parse(Slurp(At("stats.json")), j, error)) << error;
+    EXPECT_EQ(j["image"]["antialias"].string, "adaptive");
+    EXPECT_EQ(j["image"]["aa_method"].number, 2);
+    EXPECT_EQ(j["image"]["aa_depth"].number, 2);
+    EXPECT_DOUBLE_EQ(j["image"]["aa_threshold"].number, 0.1);
+}
+
+TEST_F(Cli, DefaultOutputIsSceneNameInCurrentFolder) {
+    Outcome r = Run({"render", Data("tiny.pov"), "-w", "8", "-h", "6"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "tiny.png"));
+    EXPECT_EQ(Load(At("tiny.png")).width, 8);
+}
+
+TEST_F(Cli, SameBytesForAnyThreadCount) {
+    for (const char* threads : {"1", "2", "3"}) {
+        Outcome r = Run({"render", Data("tiny.pov"), "-w", "40", "-h", "30", "--aa", "adaptive",
+                         "--threads", threads, "-o", At(std::string("t") + threads + ".png")});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+    }
+    EXPECT_EQ(Slurp(At("t1.png")), Slurp(At("t2.png")));
+    EXPECT_EQ(Slurp(At("t1.png")), Slurp(At("t3.png")));
+}
+
+TEST_F(Cli, TextStatsGoToStderr) {
+    Outcome r =
+        Run({"render", Data("tiny.pov"), "-w", "8", "-h", "6", "--stats", "-o", At("s.png")});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("rays"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("subsystems"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST_F(Cli, UsageErrorsExitWith2) {
+    const std::vector<std::vector<std::string>> bad = {
+        {"render", Data("tiny.pov"), "--aa", "bogus"},
+        {"render", Data("tiny.pov"), "--spp", "4", "--aa", "adaptive"},
+        {"render", Data("tiny.pov"), "-w", "0"},
+        {"render", Data("tiny.pov"), "--aa-method", "3"},
+        {"render", Data("tiny.pov"), "--format", "gif"},
+        {"render", Data("tiny.pov"), "--stats=yaml"},
+        {"render", Data("tiny.pov"), "--start-row", "10", "--end-row", "5"},
+        {"render"},
+    };
+    for (const auto& args : bad) {
+        Outcome r = Run(args);
+        std::string line;
+        for (const std::string& a : args) line += a + " ";
+        EXPECT_EQ(r.exitCode, 2) << line << "\n" << r.err;
+        EXPECT_FALSE(fs::exists(dir / "tiny.png")) << line;
+    }
+}
+
+TEST_F(Cli, SceneErrorsExitWith1) {
+    Outcome missing = Run({"render", At("absent.pov")});
+    EXPECT_EQ(missing.exitCode, 1) << missing.err;
+    Outcome broken = Run({"render", Data("broken.pov"), "-o", At("b.png")});
+    EXPECT_EQ(broken.exitCode, 1) << broken.err;
+    EXPECT_NE(broken.err.find("broken.pov:"), std::string::npos) << broken.err;
+    EXPECT_FALSE(fs::exists(At("b.png")));
+}
+
+TEST_F(Cli, UnwritableOutputExitsWith1) {
+    Outcome r =
+        Run({"render", Data("tiny.pov"), "-w", "8", "-h", "6", "-o", At("no/such/folder/x.png")});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, HelpDocumentsDefaults) {
+    Outcome r = Run({"render", "--help"});
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_NE(r.out.find("640x480"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("160x120"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, CtrlCWritesThePartialImageAndExits130) {
+    // Large and supersampled with one thread: minutes of work, stopped after a moment.
+    pid_t pid = Start({"render", Data("slow.pov"), "-w", "2000", "-h", "1500", "--spp", "64",
+                       "--threads", "1", "-o", At("partial.png")},
+                      dir, dir / "stdout", dir / "stderr");
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    kill(pid, SIGINT);
+    Outcome r = Wait(pid, dir / "stdout", dir / "stderr");
+    ASSERT_FALSE(r.signalled) << "snell died from SIGINT instead of handling it\n" << r.err;
+    EXPECT_EQ(r.exitCode, 130) << r.err;
+    EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+    render::Image image = Load(At("partial.png"));
+    ASSERT_EQ(image.width, 2000);
+    // The first tiles (top left) were finished; the last (bottom right) were not.
+    EXPECT_NE(image.At(5, 5), glm::vec3(0.0f));
+    EXPECT_EQ(image.At(1995, 1495), glm::vec3(0.0f));
+}
+
+}  // namespace
+}  // namespace snell::app
