@@ -173,8 +173,11 @@ bool PovTexelCoordinate(double c, int n, bool once, bool flip, double* out) {
     // The projections test the raw coordinate first (planar_image_map: x < 0 || x > 1),
     // map_pos tests it again after adding EPSILON (so c = 1 exactly is off the map too).
     if (once && !(c >= 0.0 && c <= 1.0)) return false;
+    if (!std::isfinite(c)) return false;
     double size = n;
-    double x = std::fmod(c * size, size) + kPovEpsilon;
+    double scaled = c * size;
+    if (!std::isfinite(scaled)) scaled = Reduce(c) * size;  // |c| near DBL_MAX
+    double x = std::fmod(scaled, size) + kPovEpsilon;
     double xx = x / size;
     if (once && (xx > 1.0 || xx < 0.0)) return false;
     x -= std::trunc(xx) * size;
@@ -183,6 +186,7 @@ bool PovTexelCoordinate(double c, int n, bool once, bool flip, double* out) {
         x += size;
     else if (x >= size)
         x -= size;
+    if (!std::isfinite(x)) return false;
     *out = std::clamp(x, 0.0, std::nextafter(size, 0.0));
     return true;
 }
@@ -411,6 +415,9 @@ std::string ImageTextures::CacheDir() const {
 glm::dvec4 ImageTextures::Impl::Fetch(const Image& image, OIIO::TextureOpt& opt, double s, double t,
                                       float dsdx, float dtdx, float dsdy, float dtdy) const {
     float result[4] = {0, 0, 0, 0};
+    // The one place lookups enter OpenImageIO: nothing non-finite gets past it.
+    for (double v : {s, t, double(dsdx), double(dtdx), double(dsdy), double(dtdy)})
+        if (!std::isfinite(v) || !std::isfinite(static_cast<float>(v))) return glm::dvec4(0.0);
     auto* perthread = ts->get_perthread_info();
     if (!ts->texture(image.handle, perthread, opt, static_cast<float>(s), static_cast<float>(t),
                      dsdx, dtdx, dsdy, dtdy, 4, result)) {

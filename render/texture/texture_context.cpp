@@ -67,41 +67,61 @@ bool TangentFrame(const glm::dvec3& n, glm::dvec3* t1, glm::dvec3* t2) {
     return true;
 }
 
-TextureContext TextureContext::FromWorld(const scene::Transform& worldFromPigment,
-                                         const glm::dvec3& p, const glm::dvec3& dpdx,
-                                         const glm::dvec3& dpdy, const glm::dvec3& n,
-                                         scene::TextureFilter filter, double distanceWidth) {
+namespace {
+
+/// FromWorld for the map p -> linear * p + offset, normals by `normalMatrix`.
+TextureContext MapFromWorld(const glm::dmat3& linear, const glm::dvec3& offset,
+                            const glm::dmat3& normalMatrix, const glm::dvec3& p,
+                            const glm::dvec3& dpdx, const glm::dvec3& dpdy, const glm::dvec3& n,
+                            scene::TextureFilter filter, double distanceWidth) {
     TextureContext ctx;
     ctx.filter = filter;
-    glm::dmat3 pigmentFromWorld(1.0);
-    glm::dmat3 normalMatrix(1.0);
-    glm::dvec3 offset(0.0);
-    if (!worldFromPigment.IsIdentity()) {
-        const glm::dmat4& inv = worldFromPigment.Inverse();
-        pigmentFromWorld = glm::dmat3(inv);
-        offset = glm::dvec3(inv[3]);
-        // Normals map by the inverse transpose of pigmentFromWorld, which is the transpose
-        // of worldFromPigment.
-        normalMatrix = glm::transpose(glm::dmat3(worldFromPigment.Matrix()));
-    }
-    ctx.p = pigmentFromWorld * p + offset;
+    ctx.p = linear * p + offset;
     ctx.n = IsFinite(n) ? normalMatrix * n : glm::dvec3(0.0);
+    if (!IsFinite(ctx.n)) ctx.n = glm::dvec3(0.0);
     if (filter == scene::TextureFilter::Distance) {
         double w = SanitizeWidth(distanceWidth);
         glm::dvec3 t1, t2;
         if (w > 0.0 && TangentFrame(n, &t1, &t2)) {
-            ctx.dpdx = SanitizeDerivative(pigmentFromWorld * (w * t1));
-            ctx.dpdy = SanitizeDerivative(pigmentFromWorld * (w * t2));
+            ctx.dpdx = SanitizeDerivative(linear * (w * t1));
+            ctx.dpdy = SanitizeDerivative(linear * (w * t2));
         } else if (w > 0.0) {
             // No tangent plane: an isotropic cube, scaled by the transform's mean stretch.
-            double det = std::abs(glm::determinant(pigmentFromWorld));
+            double det = std::abs(glm::determinant(linear));
             ctx.distanceWidth = SanitizeWidth(w * std::cbrt(det));
         }
     } else {
-        ctx.dpdx = SanitizeDerivative(pigmentFromWorld * SanitizeDerivative(dpdx));
-        ctx.dpdy = SanitizeDerivative(pigmentFromWorld * SanitizeDerivative(dpdy));
+        ctx.dpdx = SanitizeDerivative(linear * SanitizeDerivative(dpdx));
+        ctx.dpdy = SanitizeDerivative(linear * SanitizeDerivative(dpdy));
     }
     return ctx;
+}
+
+}  // namespace
+
+TextureContext TextureContext::FromWorld(const scene::Transform& worldFromPigment,
+                                         const glm::dvec3& p, const glm::dvec3& dpdx,
+                                         const glm::dvec3& dpdy, const glm::dvec3& n,
+                                         scene::TextureFilter filter, double distanceWidth) {
+    if (worldFromPigment.IsIdentity())
+        return MapFromWorld(glm::dmat3(1.0), glm::dvec3(0.0), glm::dmat3(1.0), p, dpdx, dpdy, n,
+                            filter, distanceWidth);
+    const glm::dmat4& inv = worldFromPigment.Inverse();
+    // Normals map by the inverse transpose of pigmentFromWorld: the transpose of
+    // worldFromPigment, which the Transform already has.
+    return MapFromWorld(glm::dmat3(inv), glm::dvec3(inv[3]),
+                        glm::transpose(glm::dmat3(worldFromPigment.Matrix())), p, dpdx, dpdy, n,
+                        filter, distanceWidth);
+}
+
+TextureContext TextureContext::FromWorld(const glm::dmat4& pigmentFromWorld, const glm::dvec3& p,
+                                         const glm::dvec3& dpdx, const glm::dvec3& dpdy,
+                                         const glm::dvec3& n, scene::TextureFilter filter,
+                                         double distanceWidth) {
+    glm::dmat3 linear(pigmentFromWorld);
+    return MapFromWorld(linear, glm::dvec3(pigmentFromWorld[3]),
+                        glm::transpose(glm::inverse(linear)), p, dpdx, dpdy, n, filter,
+                        distanceWidth);
 }
 
 std::string TextureContext::ToString() const {

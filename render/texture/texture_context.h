@@ -3,6 +3,7 @@
 #include "scene/scene.h"
 #include "scene/transform.h"
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include <string>
@@ -40,6 +41,12 @@ struct TextureContext {
     /// of `n`, mapped into pigment space, so a non-uniformly scaled pattern sees the
     /// world-isotropic footprint correctly stretched. Non-finite inputs are dropped (zeroed).
     static TextureContext FromWorld(const scene::Transform& worldFromPigment, const glm::dvec3& p,
+                                    const glm::dvec3& dpdx, const glm::dvec3& dpdy,
+                                    const glm::dvec3& n, scene::TextureFilter filter,
+                                    double distanceWidth);
+    /// The same with the inverse map given as an affine matrix (for callers that keep their
+    /// own transform type and can hand over its inverse).
+    static TextureContext FromWorld(const glm::dmat4& pigmentFromWorld, const glm::dvec3& p,
                                     const glm::dvec3& dpdx, const glm::dvec3& dpdy,
                                     const glm::dvec3& n, scene::TextureFilter filter,
                                     double distanceWidth);

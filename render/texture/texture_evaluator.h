@@ -13,7 +13,24 @@
 ///
 /// Build one TextureEvaluator per render (it loads every image_map of the scene up front, so a
 /// missing file is an error at build time, not a black pixel later), then call Evaluate() from
-/// any thread for each shaded point with a non-solid pigment.
+/// any thread for each shaded point with a non-solid pigment:
+///
+///   // build time
+///   auto textures = TextureEvaluator::Create(scene, diags);          // null: errors reported
+///   TextureFilter filter = EffectiveTextureFilter(options.textureFilter,
+///                                                 scene.globals.textureFilter);
+///   bool differentials = any pigment p with NeedsDifferentials(p, filter);
+///   // per hit, with worldFromPigment = worldFromObject * object.objectFromTexture *
+///   //                                  texture.objectFromTexture * pigment.textureFromPigment
+///   TextureContext ctx = TextureContext::FromWorld(worldFromPigment, hit.p, hit.dpdx,
+///                                                  hit.dpdy, hit.n, filter, footprintWidth);
+///   scene::Colour c = textures->Evaluate(pigment, ctx, textureStats);   // per-thread stats
+///
+/// dpdx/dpdy are the ray differentials transferred to the hit (change per pixel, already
+/// scaled for the sampling rate); zero when the ray carries none. footprintWidth is only
+/// read for TextureFilter::Distance (ray length times the camera's per-pixel spread angle).
+/// TextureStats maps one to one onto RayStats::textureLookups/filteredLookups/footprintSum;
+/// for a footprint AOV, take the change of footprintSum / filteredLookups over a sample.
 namespace snell::render {
 
 /// Per-thread lookup counters, merged like RayStats (whose textureLookups, filteredLookups

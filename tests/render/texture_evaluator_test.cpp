@@ -242,6 +242,14 @@ TEST_F(TextureEvaluatorTest, FromWorldMapsIntoPigmentSpace) {
     EXPECT_NEAR(glm::dot(c.n, tangentPigment), 0.0, 1e-12);
     EXPECT_NEAR(glm::dot(glm::dvec3(1, 1, 0), tangentWorld), 0.0, 1e-12);
 
+    // The matrix overload agrees.
+    TextureContext m =
+        TextureContext::FromWorld(worldFromPigment.Inverse(), {12, 3, 4}, {2, 0, 0}, {0, 0, 1},
+                                  {1, 1, 0}, TextureFilter::Differentials, 0.0);
+    EXPECT_NEAR(glm::length(m.p - c.p), 0.0, 1e-12);
+    EXPECT_NEAR(glm::length(m.dpdx - c.dpdx), 0.0, 1e-12);
+    EXPECT_NEAR(glm::length(m.n - c.n), 0.0, 1e-12);
+
     // Distance: a world-isotropic footprint in the tangent plane, stretched by the scale.
     TextureContext d = TextureContext::FromWorld(worldFromPigment, {12, 0, 4}, {}, {}, {0, 1, 0},
                                                  TextureFilter::Distance, 1.0);
