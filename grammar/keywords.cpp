@@ -128,7 +128,7 @@ constexpr std::array kReserved = std::to_array<std::string_view>({
 });
 
 constexpr std::array kDirectives = std::to_array<std::string_view>({
-    "break", "case",   "debug",  "declare", "else",  "elseif",  "end",     "error",
+    "break", "case",   "debug",  "declare", "default", "else",  "elseif",  "end",  "error",
     "for",   "if",     "ifdef",  "ifndef",  "include", "local", "macro",   "range",
     "switch", "undef", "version", "warning", "while",
 });

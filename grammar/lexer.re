@@ -70,6 +70,7 @@ constexpr WordToken kColourWords[] = {
 
 constexpr WordToken kDirectiveTokens[] = {
     {"break", Kind::DIR_BREAK},     {"case", Kind::DIR_CASE},     {"debug", Kind::DIR_DEBUG},
+    {"default", Kind::DIR_DEFAULT},
     {"declare", Kind::DIR_DECLARE}, {"else", Kind::DIR_ELSE},     {"elseif", Kind::DIR_ELSEIF},
     {"end", Kind::DIR_END},         {"error", Kind::DIR_ERROR},   {"for", Kind::DIR_FOR},
     {"if", Kind::DIR_IF},           {"ifdef", Kind::DIR_IFDEF},   {"ifndef", Kind::DIR_IFNDEF},
