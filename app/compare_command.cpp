@@ -356,8 +356,6 @@ std::vector<std::string> PovrayArguments(const std::string& exe, const std::stri
     args.push_back("+L" + sceneDir.string());
     for (const std::string& dir : o.input.libraryPaths)
         args.push_back("+L" + fs::absolute(dir, ec).string());
-    for (const std::string& d : o.input.declares)
-        args.push_back("Declare=" + (d.find('=') == std::string::npos ? d + "=1" : d));
     if (o.input.clock != 0) {
         char buf[64];
         std::snprintf(buf, sizeof buf, "+K%.17g", o.input.clock);
@@ -457,6 +455,22 @@ void RunCompare(const CompareOptions& o, CommandState& state) {
             return;
         }
         report.exported = true;
+    } else if (!o.input.declares.empty()) {
+        // POV-Ray's Declare=NAME=VALUE keeps only six significant digits; a wrapper file with
+        // #declare lines passes the values exactly as written.
+        std::string wrapper;
+        for (const std::string& d : o.input.declares) {
+            auto eq = d.find('=');
+            wrapper += "#declare " + d.substr(0, eq) + " = " +
+                       (eq == std::string::npos ? std::string("1") : d.substr(eq + 1)) + ";\n";
+        }
+        wrapper += "#include \"" + povInput + "\"\n";
+        povInput = dirText + "/declares.pov";
+        if (!WriteFileAtomically(povInput, wrapper, &error)) {
+            std::cerr << "snell: error: " << error << "\n";
+            state.exitCode = kSceneError;
+            return;
+        }
     }
     report.povrayInput = povInput;
     const std::string povOutput = dirText + "/povray.exr";

@@ -48,21 +48,26 @@ endif()
 
 # With extensions the export holds POV-Ray's nearest form, so the scene data differs by design.
 if(NOT has_extensions)
-run_snell(dump-scene "${SCENE}")
-set(dump_original "${snell_out}")
-run_snell(dump-scene "${OUT}/export.pov" -L "${scene_dir}")
-set(dump_export "${snell_out}")
-# Source locations differ by construction; everything else must be the same text.
-foreach(var dump_original dump_export)
-    string(REGEX REPLACE "[^ \t\n\\[\\(]+\\.pov:[0-9]+:[0-9]+(-[0-9]+(:[0-9]+)?)?" "@"
-        ${var} "${${var}}")
-endforeach()
-if(NOT dump_original STREQUAL dump_export)
-    file(WRITE "${OUT}/dump_original.txt" "${dump_original}")
-    file(WRITE "${OUT}/dump_export.txt" "${dump_export}")
-    message(FATAL_ERROR "dump-scene differs between the scene and its export: diff "
-        "${OUT}/dump_original.txt ${OUT}/dump_export.txt")
-endif()
+    run_snell(dump-scene "${SCENE}")
+    set(dump_original "${snell_out}")
+    run_snell(dump-scene "${OUT}/export.pov" -L "${scene_dir}")
+    set(dump_export "${snell_out}")
+    # Source locations (`@12:3`, `texture 22:3`, `?` where none) differ by construction.
+    # The export writes a texture's placement by the object (Object::objectFromTexture) and
+    # its own transform as one matrix inside the texture, so the split between the two differs
+    # while their product is the same: the identical re-export above checks that product to
+    # 17 digits. Everything else, numbers printed to 6 digits included, must be the same text.
+    foreach(var dump_original dump_export)
+        string(REGEX REPLACE "@[^ \n]+" "@" ${var} "${${var}}")
+        string(REGEX REPLACE "texture [^ \n]+" "texture" ${var} "${${var}}")
+        string(REGEX REPLACE "\n[ ]*(placed: )?objectFromTexture [^\n]*" "" ${var} "${${var}}")
+    endforeach()
+    if(NOT dump_original STREQUAL dump_export)
+        file(WRITE "${OUT}/dump_original.txt" "${dump_original}")
+        file(WRITE "${OUT}/dump_export.txt" "${dump_export}")
+        message(FATAL_ERROR "dump-scene differs between the scene and its export: diff "
+            "${OUT}/dump_original.txt ${OUT}/dump_export.txt")
+    endif()
 endif()
 
 set(pov_flags +FE +W80 +H60 -D -V -GD -GR -GS -A +WT1 "+L${scene_dir}")

@@ -22,12 +22,14 @@ endif()
 if(err)
     message(STATUS "snell compare printed:\n${err}")
 endif()
+# The numbers as snell printed them (%.6g); string(JSON) would re-print them with 17 digits.
 foreach(key psnr within1 within2 rmse ssim max_diff_8bit masked_pixels snell_seconds
         povray_seconds)
-    string(JSON ${key} ERROR_VARIABLE json_error GET "${json}" ${key})
-    if(json_error)
-        message(FATAL_ERROR "unexpected output of snell compare (${json_error}):\n${json}")
+    string(REGEX MATCH "\"${key}\": ([^,\n]+)" found "${json}")
+    if(NOT found)
+        message(FATAL_ERROR "unexpected output of snell compare (no '${key}'):\n${json}")
     endif()
+    set(${key} "${CMAKE_MATCH_1}")
 endforeach()
 set(summary "PSNR ${psnr} dB (min ${MIN_PSNR}), within 2/255 ${within2} (min ${MIN_WITHIN2}), \
 within 1/255 ${within1}, max diff ${max_diff_8bit}/255, SSIM ${ssim}, masked ${masked_pixels} px; \
