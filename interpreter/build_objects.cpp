@@ -1,6 +1,9 @@
 // Object blocks: the primitives, CSG, object { }, and the modifiers every object takes.
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cmath>
+#include <new>
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -18,6 +21,65 @@ std::uint64_t TreeSize(const scene::Object& o) {
         for (const scene::Object& child : c->children) n += TreeSize(child);
     return n;
 }
+
+/// Allocates straight from the kernel, so freed storage leaves the process at once (malloc
+/// may keep freed blocks of a few megabytes resident).
+template <class T>
+struct PageAllocator {
+    using value_type = T;
+    PageAllocator() = default;
+    template <class U>
+    PageAllocator(const PageAllocator<U>&) {}
+    T* allocate(std::size_t n) {
+        void* p = mmap(nullptr, n * sizeof(T), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
+                       -1, 0);
+        if (p == MAP_FAILED) throw std::bad_alloc();
+        return static_cast<T*>(p);
+    }
+    void deallocate(T* p, std::size_t n) { munmap(p, n * sizeof(T)); }
+    bool operator==(const PageAllocator&) const { return true; }
+};
+
+/// Collects the children of a CSG. A vector that doubles needs its old and new storage at
+/// once when it grows, 1.75 times the final size for a 600k-sphere union; here a large CSG
+/// fills fixed chunks instead, moved once into an exactly sized vector at the end, each chunk
+/// returned to the system as soon as it is emptied: about 1x the final size at the peak.
+class ChildBuffer {
+public:
+    void Push(scene::Object&& o) {
+        if (chunks.empty() && first.size() < kFirst) {
+            first.push_back(std::move(o));
+            return;
+        }
+        if (chunks.empty() || chunks.back().size() == kChunk) {
+            chunks.emplace_back();
+            chunks.back().reserve(kChunk);
+        }
+        chunks.back().push_back(std::move(o));
+    }
+    std::vector<scene::Object> Take() {
+        if (chunks.empty()) return std::move(first);
+        std::size_t total = first.size();
+        for (const Chunk& c : chunks) total += c.size();
+        std::vector<scene::Object> all;
+        all.reserve(total);
+        std::move(first.begin(), first.end(), std::back_inserter(all));
+        std::vector<scene::Object>().swap(first);
+        for (Chunk& c : chunks) {
+            std::move(c.begin(), c.end(), std::back_inserter(all));
+            Chunk().swap(c);
+        }
+        chunks.clear();
+        return all;
+    }
+
+private:
+    static constexpr std::size_t kFirst = 4096;  // small CSGs: an ordinary vector
+    static constexpr std::size_t kChunk = 8192;  // about 1.3 MB of objects
+    using Chunk = std::vector<scene::Object, PageAllocator<scene::Object>>;
+    std::vector<scene::Object> first;
+    std::vector<Chunk> chunks;
+};
 
 /// The object being built. Texture rules (POV-Ray's):
 ///   - pigment/finish/normal directly in an object edit the object's texture (a copy of the
@@ -52,13 +114,14 @@ public:
 
     /// The texture to edit: the object's own (copied once), else a fresh default placed
     /// where the object is now.
-    scene::Texture& EditTexture(Interp& in) {
+    scene::Texture& EditTexture(Interp& in, support::SourceRange at) {
         if (!tex) {
             if (v.object.texture) {
                 tex = std::make_shared<scene::Texture>(*v.object.texture);
             } else {
                 tex = std::make_shared<scene::Texture>(in.defaultTexture ? *in.defaultTexture
                                                                          : *scene::DefaultTexture());
+                tex->range = at;
                 v.object.objectFromTexture = v.object.parentFromObject.Inverted();
             }
         }
@@ -81,7 +144,7 @@ public:
     }
 
     void AttachPigment(Interp& in, const scene::Pigment& p, support::SourceRange at) {
-        scene::Texture& t = EditTexture(in);
+        scene::Texture& t = EditTexture(in, at);
         if (pigmentAt.IsValid() && (t.pigment.kind != p.kind || !(t.pigment.colour == p.colour))) {
             support::Diagnostic d{support::Severity::Warning, at,
                                   "this pigment replaces the one given before", {}};
@@ -92,13 +155,14 @@ public:
         t.pigment = p;
     }
 
-    void AttachFinish(Interp& in, const FinishValue& f) {
-        EditTexture(in).finish = f.finish;
+    void AttachFinish(Interp& in, const FinishValue& f, support::SourceRange at) {
+        EditTexture(in, at).finish = f.finish;
         if (f.ior) finishIor = f.ior;
     }
 
     /// Ends the object: commits the texture and the finish's ior, counts the object.
     Value Complete(Interp& in) {
+        if (csg) std::get<scene::Csg>(v.object.shape).children = children.Take();
         if (tex) v.object.texture = std::move(tex);
         if (finishIor) {
             auto interior = std::make_shared<scene::Interior>(
@@ -106,7 +170,7 @@ public:
             interior->ior = *finishIor;
             v.object.interior = std::move(interior);
         }
-        in.CountObjects(1);
+        in.CountObjects(1, block.nameRange.IsValid() ? block.nameRange : block.range);
         return Value::Block(ValueKind::Object, std::make_shared<ObjectValue>(std::move(v)));
     }
 
@@ -116,14 +180,15 @@ public:
     std::shared_ptr<scene::Texture> tex;
     std::optional<double> finishIor;
     support::SourceRange textureAt, pigmentAt;
+    ChildBuffer children;
 };
 
 bool ObjectState::TakeValue(Interp& in, Stream& s, Token& t) {
     switch (t.value.Kind()) {
         case ValueKind::Texture: AttachTexture(in, t.value.Payload<TextureValue>(), t.range); return true;
         case ValueKind::Pigment: AttachPigment(in, t.value.Payload<scene::Pigment>(), t.range); return true;
-        case ValueKind::Finish: AttachFinish(in, t.value.Payload<FinishValue>()); return true;
-        case ValueKind::Normal: EditTexture(in).hasNormal = true; return true;
+        case ValueKind::Finish: AttachFinish(in, t.value.Payload<FinishValue>(), t.range); return true;
+        case ValueKind::Normal: EditTexture(in, t.range).hasNormal = true; return true;
         case ValueKind::Interior:
             v.object.interior = std::make_shared<scene::Interior>(t.value.Payload<scene::Interior>());
             return true;
@@ -141,7 +206,7 @@ bool ObjectState::TakeValue(Interp& in, Stream& s, Token& t) {
             }
             ObjectValue child = t.value.TakePayload<ObjectValue>();
             for (scene::Light& l : child.lights) v.lights.push_back(std::move(l));
-            std::get<scene::Csg>(v.object.shape).children.push_back(std::move(child.object));
+            children.Push(std::move(child.object));
             return true;
         }
         case ValueKind::Light:
@@ -298,11 +363,12 @@ Value BuildCsg(Interp& in, Stream& s, const grammar::Expr& block, const BlockSta
                                       : scene::CsgOp::Difference;
     st.v.object.shape = std::move(csg);
     ReadBody(in, s, st);
-    const scene::Csg& done = std::get<scene::Csg>(st.v.object.shape);
-    if (done.children.empty() && st.v.lights.empty())
+    Value v = st.Complete(in);
+    const ObjectValue& done = v.Payload<ObjectValue>();
+    if (std::get<scene::Csg>(done.object.shape).children.empty() && done.lights.empty())
         in.Warn(block.nameRange.IsValid() ? block.nameRange : block.range,
                 fmt::format("{} has no objects", name));
-    return st.Complete(in);
+    return v;
 }
 
 /// object { Ident | object-block [modifiers] }
@@ -316,7 +382,7 @@ public:
         // A declared object stays shared: copying it creates new objects.
         bool copied = !t.value.Unique();
         v = t.value.TakePayload<ObjectValue>();
-        if (copied) in.CountObjects(TreeSize(v.object) - 1);
+        if (copied) in.CountObjects(TreeSize(v.object) - 1, t.range);
         v.object.range = block.range;
         hasBase = true;
         return true;

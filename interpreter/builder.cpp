@@ -69,8 +69,22 @@ void UnknownKeyword(Interp& in, const Token& t, const BlockState& state) {
     in.Fail(std::move(d));
 }
 
+namespace {
+bool IsBlockValue(const Value& v) {
+    switch (v.Kind()) {
+        case ValueKind::Float:
+        case ValueKind::Vector:
+        case ValueKind::Colour:
+        case ValueKind::String:
+        case ValueKind::Matrix: return false;
+        default: return true;
+    }
+}
+}  // namespace
+
 void ReadBody(Interp& in, Stream& s, BlockState& state) {
     s.consumer = &state;
+    bool skipArguments = false;
     for (;;) {
         Token t = s.Take();
         if (t.kind == Token::Kind::End) break;
@@ -79,13 +93,21 @@ void ReadBody(Interp& in, Stream& s, BlockState& state) {
                 const KeywordInfo* k = in.registry.FindModifier(t.name, state.where);
                 if (!k) UnknownKeyword(in, t, state);
                 k->modifier(in, s, state, t);
+            } else if (t.value.Is(ValueKind::Error)) {
+                // A failed item, reported already.
+            } else if (skipArguments && !IsBlockValue(t.value)) {
+                // Arguments of the unknown keyword just reported: one error is enough.
+                continue;
             } else if (t.value.Is(ValueKind::Transform) && (state.where & ctx::Transformable)) {
                 state.ApplyTransform(in, t.value.Payload<scene::Transform>(), t.range);
             } else if (!state.TakeValue(in, s, t)) {
-                in.Fail(t.range, fmt::format("unexpected {} in {}", Describe(t), state.Name()));
+                in.Fail(t.range, fmt::format("{} is not allowed in {}", Describe(t), state.Name()));
             }
+            skipArguments = false;
         } catch (const EvalError&) {
-            // Reported already; carry on with the next modifier.
+            // Reported already; carry on with the next modifier, quietly dropping the
+            // arguments of an unknown keyword.
+            skipArguments = t.kind == Token::Kind::Keyword || t.kind == Token::Kind::Word;
         }
     }
     s.consumer = nullptr;
@@ -126,6 +148,14 @@ Value Convert(Interp& in, const Value& v, ArgType type, support::SourceRange ran
 
 Arg ReadArg(Interp& in, Stream& s, ArgType type, std::string_view what) {
     const Token& next = s.Peek();
+    if (next.kind == Token::Kind::Word) {
+        // A value was expected: this is an identifier nobody declared, not a keyword.
+        Token t = s.Take();
+        support::Diagnostic d{support::Severity::Error, t.range,
+                              fmt::format("undeclared identifier '{}'", t.name), {}};
+        Interp::AddSuggestion(d, t.name, in.IdentifierCandidates());
+        in.Fail(std::move(d));
+    }
     if (next.kind != Token::Kind::Value) {
         support::SourceRange at = next.kind == Token::Kind::End ? s.EndRange() : next.range;
         // Leave the token for the body loop: a missing argument should not also swallow

@@ -233,8 +233,8 @@ const Function kFunctions[] = {
          const grammar::Expr& arg = *a.call.args[0];
          if (arg.kind != grammar::Expr::Kind::Ident)
              a.in.Fail(arg.range, "defined() takes an identifier");
-         SymbolId id = a.in.SymbolOf(&arg, arg.text);
-         return Value::Float(a.in.symbols.IsDefined(id) ? 1.0 : 0.0);
+         std::optional<SymbolId> id = a.in.UserSymbol(arg);
+         return Value::Float(!id || a.in.symbols.IsDefined(*id) ? 1.0 : 0.0);
      },
      true},
     {"degrees", 1, 1, Unary<Degrees>, false},

@@ -66,12 +66,22 @@ bool Stream::Advance(Token& out) {
                 return true;
             }
             if (item.kind == grammar::Item::Kind::Expr) {
-                if (in.ExpandItem(*item.expr, out, consumer)) return true;
+                try {
+                    if (in.ExpandItem(*item.expr, out, consumer)) return true;
+                } catch (const EvalError&) {
+                    // Reported already. A placeholder stands in for the value, so the
+                    // consumer fails quietly instead of reporting a missing argument.
+                    out = Token{};
+                    out.kind = Token::Kind::Value;
+                    out.value = Value::ErrorValue();
+                    out.range = item.range;
+                    return true;
+                }
                 continue;
             }
             in.ExecuteDirective(item, *this);
         } catch (const EvalError&) {
-            // Reported already: the item is skipped and the stream goes on.
+            // Reported already: the directive is skipped and the stream goes on.
         }
     }
     out = Token{};
@@ -185,10 +195,12 @@ void Interp::PushMacro(const grammar::Expr& call, const MacroDef& macro) {
         if (v.Is(ValueKind::Error)) throw EvalError{};
         bool hasOrigin = false;
         SymbolId origin = 0;
-        if (a.kind == grammar::Expr::Kind::Ident && FindConstant(a.text) < 0) {
+        if (a.kind == grammar::Expr::Kind::Ident) {
             // POV-Ray passes identifiers by reference; remember whose value this is.
-            origin = SymbolOf(&a, a.text);
-            hasOrigin = true;
+            if (std::optional<SymbolId> id = UserSymbol(a)) {
+                origin = *id;
+                hasOrigin = true;
+            }
         }
         if (n > kInline) {
             moreArgs[i] = std::move(v);
@@ -220,15 +232,18 @@ void Interp::PushMacro(const grammar::Expr& call, const MacroDef& macro) {
 
 bool Interp::ExpandItem(const grammar::Expr& e, Token& out, const BlockState* consumer) {
     using K = grammar::Expr::Kind;
-    if (e.kind == K::Call && FindFunction(e.text) < 0) {
-        const Value* v = symbols.Lookup(SymbolOf(&e, e.text));
-        if (v && v->Is(ValueKind::Macro)) {
-            MacroDef macro = v->Payload<MacroDef>();
-            PushMacro(e, macro);
-            return false;
+    if (e.kind == K::Call) {
+        if (std::optional<SymbolId> id = UserSymbol(e)) {
+            const Value* v = symbols.Lookup(*id);
+            if (v && v->Is(ValueKind::Macro)) {
+                MacroDef macro = v->Payload<MacroDef>();
+                PushMacro(e, macro);
+                return false;
+            }
         }
     }
-    if (e.kind == K::Ident && FindConstant(e.text) < 0 && !symbols.IsDefined(SymbolOf(&e, e.text))) {
+    std::optional<SymbolId> word;
+    if (e.kind == K::Ident && (word = UserSymbol(e)) && !symbols.IsDefined(*word)) {
         // A word nobody declared where keywords go: let the consumer decide (a keyword it
         // knows by name, a misspelt keyword, an undeclared identifier).
         out.kind = Token::Kind::Word;
@@ -463,13 +478,11 @@ void Interp::Include(const grammar::Item& item) {
                                      options.budget.includeDepth));
 
     // Search: the including file's folder, then -L folders, then snell's stdlib.
-    std::vector<std::string> tried;
     std::string found;
     auto consider = [&](const fs::path& candidate) {
         if (!found.empty()) return;
         std::error_code ec;
         if (fs::is_regular_file(candidate, ec)) found = candidate.string();
-        else tried.push_back(candidate.parent_path().string());
     };
     fs::path asked(name);
     if (asked.is_absolute()) {
@@ -483,9 +496,13 @@ void Interp::Include(const grammar::Item& item) {
     if (found.empty()) {
         support::Diagnostic d{support::Severity::Error, item.expr->range,
                               fmt::format("cannot find include file '{}'", name), {}};
-        std::string where;
-        for (const std::string& t : tried) where += (where.empty() ? "" : ", ") + (t.empty() ? std::string(".") : t);
-        if (!where.empty()) d.Note({}, fmt::format("searched: {}", where));
+        if (!asked.is_absolute()) {
+            // Name the places in words: absolute paths would differ from machine to machine.
+            std::string where = "the including file's folder";
+            if (!options.libraryPaths.empty()) where += ", the -L folders";
+            if (!options.stdlibPath.empty()) where += " and snell's stdlib";
+            d.Note({}, fmt::format("searched {}", where));
+        }
         Fail(std::move(d));
     }
     std::error_code ec;

@@ -64,14 +64,22 @@ Interp::~Interp() = default;
 // ------------------------------------------------------------------------------ diagnostics
 
 void Interp::AddMacroNotes(support::Diagnostic& d) const {
+    // Innermost first; runs of the same call site (recursion) collapse into one note.
     int shown = 0;
-    for (auto it = macroStack.rbegin(); it != macroStack.rend(); ++it, ++shown) {
+    for (std::size_t i = macroStack.size(); i-- > 0;) {
+        std::size_t run = 1;
+        while (i >= run && macroStack[i - run].macro == macroStack[i].macro &&
+               macroStack[i - run].callSite == macroStack[i].callSite)
+            ++run;
         if (shown == kMaxMacroNotes) {
-            d.Note({}, fmt::format("({} more macro calls not shown)",
-                                   macroStack.size() - static_cast<std::size_t>(shown)));
+            d.Note({}, fmt::format("({} more macro calls not shown)", i + 1));
             break;
         }
-        d.Note(it->callSite, fmt::format("in macro '{}' called from here", it->macro->name));
+        std::string text = fmt::format("in macro '{}' called from here", macroStack[i].macro->name);
+        if (run > 1) text += fmt::format(" ({} nested calls)", run);
+        d.Note(macroStack[i].callSite, std::move(text));
+        ++shown;
+        i -= run - 1;
     }
 }
 
@@ -146,8 +154,10 @@ std::string Bytes(std::uint64_t b) {
 }
 }  // namespace
 
-void Interp::CountObjects(std::uint64_t n) {
+void Interp::CountObjects(std::uint64_t n, support::SourceRange where) {
     objects += n;
+    if (objects > options.budget.objects || objects * kBytesPerObject > options.budget.memoryBytes)
+        currentItem = where;
     if (objects > options.budget.objects)
         BudgetExceeded(fmt::format("evaluation created more than {} objects (raise with "
                                    "--max-objects)",
@@ -209,14 +219,28 @@ double Interp::EvalFloat(const grammar::Expr& e, std::string_view what) {
     return v.AsFloat();
 }
 
-Value Interp::EvalIdent(const grammar::Expr& e) {
+std::uint32_t Interp::Resolve(const grammar::Expr& e) {
     std::uint32_t r = nodeCache.Find(&e);
-    if (r == NodeCache::kMissing) {
+    if (r != NodeCache::kMissing) return r;
+    if (e.kind == grammar::Expr::Kind::Call) {
+        int f = FindFunction(e.text);
+        r = f >= 0 ? (kTagFunction | static_cast<std::uint32_t>(f)) : (kTagSymbol | symbols.Intern(e.text));
+    } else {
         int c = FindConstant(e.text);
-        r = c >= 0 ? (kTagConstant | static_cast<std::uint32_t>(c))
-                   : (kTagSymbol | symbols.Intern(e.text));
-        nodeCache.Insert(&e, r);
+        r = c >= 0 ? (kTagConstant | static_cast<std::uint32_t>(c)) : (kTagSymbol | symbols.Intern(e.text));
     }
+    nodeCache.Insert(&e, r);
+    return r;
+}
+
+std::optional<SymbolId> Interp::UserSymbol(const grammar::Expr& e) {
+    std::uint32_t r = Resolve(e);
+    if ((r & kTagMask) != kTagSymbol) return std::nullopt;
+    return r & kIdMask;
+}
+
+Value Interp::EvalIdent(const grammar::Expr& e) {
+    std::uint32_t r = Resolve(e);
     if ((r & kTagMask) == kTagConstant) return ConstantValue(static_cast<int>(r & kIdMask), *this);
     const Value* v = symbols.Lookup(r & kIdMask);
     if (!v) {
@@ -495,13 +519,7 @@ Value Interp::EvalColour(const grammar::Expr& e) {
 }
 
 Value Interp::EvalCall(const grammar::Expr& e) {
-    std::uint32_t r = nodeCache.Find(&e);
-    if (r == NodeCache::kMissing) {
-        int f = FindFunction(e.text);
-        r = f >= 0 ? (kTagFunction | static_cast<std::uint32_t>(f))
-                   : (kTagSymbol | symbols.Intern(e.text));
-        nodeCache.Insert(&e, r);
-    }
+    std::uint32_t r = Resolve(e);
     if ((r & kTagMask) == kTagFunction) return CallFunction(static_cast<int>(r & kIdMask), *this, e);
     const Value* v = symbols.Lookup(r & kIdMask);
     if (!v) {

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <memory>
 #include <set>
 #include <string>
@@ -129,8 +130,8 @@ public:
     void CountStep() {
         if (++steps > options.budget.steps) StepsExceeded();
     }
-    /// Accounts for `n` new scene objects.
-    void CountObjects(std::uint64_t n);
+    /// Accounts for `n` new scene objects made by the block at `where`.
+    void CountObjects(std::uint64_t n, support::SourceRange where);
     /// Accounts for a new string of `bytes` (checked against the memory budget).
     void CountString(std::size_t bytes);
     /// Guards native recursion (block and expression nesting, expression-level macro calls):
@@ -163,6 +164,8 @@ public:
 
     // ------------------------------------------------------------------ names
     SymbolId SymbolOf(const void* node, std::string_view name);
+    /// The user symbol an Ident or Call names, or nothing for a built-in (cached per node).
+    std::optional<SymbolId> UserSymbol(const grammar::Expr& e);
     std::vector<std::string_view> IdentifierCandidates() const;
 
     /// "line:col" of a range start (for messages mentioning another place).
@@ -194,6 +197,7 @@ public:
 private:
     friend class Stream;
     [[noreturn]] void StepsExceeded();
+    std::uint32_t Resolve(const grammar::Expr& e);
     Value EvalIdent(const grammar::Expr& e);
     Value EvalCall(const grammar::Expr& e);
     Value EvalColour(const grammar::Expr& e);

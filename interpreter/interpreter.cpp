@@ -105,6 +105,7 @@ void Interp::AddTopLevel(Token& t) {
     static BlockState top(0, TopLevelBlock());
     if (t.kind == Token::Kind::Keyword || t.kind == Token::Kind::Word) UnknownKeyword(*this, t, top);
     switch (t.value.Kind()) {
+        case ValueKind::Error: return;  // reported already
         case ValueKind::Object: {
             ObjectValue v = t.value.TakePayload<ObjectValue>();
             if (!v.object.texture && defaultTexture) v.object.texture = defaultTexture;
