@@ -16,13 +16,6 @@ dvec3 Apply(const double (&a)[3][4], const dvec3& p, double w) {
             a[2][0] * p.x + a[2][1] * p.y + a[2][2] * p.z + w * a[2][3]};
 }
 
-double MaxRowSum(const double (&a)[3][4]) {
-    double best = 0;
-    for (int r = 0; r < 3; ++r)
-        best = std::max(best, std::abs(a[r][0]) + std::abs(a[r][1]) + std::abs(a[r][2]));
-    return best;
-}
-
 }  // namespace
 
 Affine::Affine() {
@@ -33,8 +26,6 @@ Affine::Affine() {
 Affine::Affine(const glm::dmat4& matrix, const glm::dmat4& inverse) {
     Store(matrix, m);
     Store(inverse, inv);
-    conditioning = std::max(1.0, MaxRowSum(m) * MaxRowSum(inv));
-    if (!std::isfinite(conditioning)) conditioning = 1e300;
 }
 
 dvec3 Affine::Point(const dvec3& p) const { return Apply(m, p, 1.0); }
@@ -50,15 +41,31 @@ dvec3 Affine::Normal(const dvec3& n) const {
 }
 
 dvec3 Affine::PointError(const dvec3& p, const dvec3& pErr) const {
-    dvec3 err;
+    // Forward rounding of A p + b with p known to pErr (pbrt-v4's Point3fi transform).
+    dvec3 forward, image = Point(p);
     for (int r = 0; r < 3; ++r) {
         double absP = std::abs(m[r][0] * p.x) + std::abs(m[r][1] * p.y) + std::abs(m[r][2] * p.z) +
                       std::abs(m[r][3]);
         double absE =
             std::abs(m[r][0]) * pErr.x + std::abs(m[r][1]) * pErr.y + std::abs(m[r][2]) * pErr.z;
-        // Forward rounding (pbrt) plus the rounding of mapping a spawned origin back into
-        // object space, amplified by the conditioning of A.
-        err[r] = (Gamma(3) + 1) * absE + Gamma(3) * absP + Gamma(3) * conditioning * absP;
+        forward[r] = (Gamma(3) + 1) * absE + Gamma(3) * absP;
+    }
+    // A ray spawned near the image is mapped back into object space before it is
+    // intersected; that rounding (in object units) is carried back to the world with |A|, so
+    // the offset along the normal also covers it. Without it, a face at an exact object-space
+    // coordinate (a cap, a box face) can be re-hit under a skewed, non-uniform map.
+    dvec3 back;
+    for (int r = 0; r < 3; ++r) {
+        back[r] = Gamma(3) *
+                  (std::abs(inv[r][0]) * (std::abs(image.x) + forward.x) +
+                   std::abs(inv[r][1]) * (std::abs(image.y) + forward.y) +
+                   std::abs(inv[r][2]) * (std::abs(image.z) + forward.z) + std::abs(inv[r][3]));
+    }
+    dvec3 err;
+    for (int r = 0; r < 3; ++r) {
+        err[r] =
+            forward[r] + (1 + Gamma(2)) * (std::abs(m[r][0]) * back.x + std::abs(m[r][1]) * back.y +
+                                           std::abs(m[r][2]) * back.z);
     }
     return err;
 }

@@ -7,11 +7,9 @@
 
 namespace snell::render {
 
-/// An affine map y = A x + b with its inverse, stored as two 3x4 blocks, plus what the error
-/// analysis needs: mapping a point carries its absolute error bound along (pbrt-v4's
-/// Transform on Point3fi), and `conditioning` (|A| |A^-1| in the max norm) bounds how much the
-/// round trip world -> object amplifies rounding, so offsets of spawned rays stay safe under
-/// non-uniform scales.
+/// An affine map y = A x + b with its inverse, stored as two 3x4 blocks. Mapping a point
+/// carries its absolute error bound along (pbrt-v4's Transform on Point3fi), including the
+/// rounding of mapping a spawned ray back, so offsets stay safe under non-uniform scales.
 class Affine {
   public:
     /// The identity.
@@ -35,7 +33,6 @@ class Affine {
     /// A conservative world box around the image of an object-space box.
     Bounds3 MapBounds(const Bounds3& b) const;
 
-    double Conditioning() const { return conditioning; }
     /// True if A = s R with R orthogonal (|s| is returned in *scale).
     bool IsSimilarity(double* scale) const;
     /// True if A is diagonal (axis-aligned scale, possibly negative).
@@ -46,7 +43,6 @@ class Affine {
   private:
     double m[3][4];
     double inv[3][4];
-    double conditioning = 1.0;
 };
 
 }  // namespace snell::render

@@ -47,27 +47,71 @@ int Torus::Roots(const Ray& r, double* out) const {
                         4 * k * k + 2 * m - 4 * R2 * a, 4 * k, 1.0};
     double roots[4], brackets[8];
     int n = RealRoots(coeffs, 4, s0 - sRef, s1 - sRef, roots, brackets);
+    // The quartic factors as (dist^2 - r^2) ((rho + R)^2 + y^2 - r^2); for R > r the second
+    // factor is positive, so the accurate distance function has the quartic's exact sign.
+    // Every root is checked against it (a sign change of the rounded quartic that the distance
+    // does not show is rounding, e.g. the surface a spawned grazing ray just left) and then
+    // refined on it by safeguarded Newton-bisection inside its isolating bracket.
+    auto distance = [&](double s) { return Distance(o + s * u); };
+    double originDistance = Distance(r.o), originSlope = 0;
+    {
+        double rho = std::sqrt(r.o.x * r.o.x + r.o.z * r.o.z);
+        double dist = std::hypot(rho - major, r.o.y);
+        if (rho > 0 && dist > 0) {
+            double scale = (rho - major) / (rho * dist);
+            originSlope = glm::dot(dvec3(scale * r.o.x, r.o.y / dist, scale * r.o.z), u);
+        }
+    }
+    double window = 64 * kMachineEpsilon * (MaxAbsComponent(r.o) + major + minor) /
+                    std::max(std::abs(originSlope), 1e-12);
+    const bool verifiable = major > minor;
     int count = 0;
     for (int i = 0; i < n; ++i) {
-        // Polish on the distance function, which stays well conditioned where the quartic's
-        // coefficients cancel (thin tori, distant rays); never leave the isolating bracket.
-        double s = roots[i], bLo = brackets[2 * i], bHi = brackets[2 * i + 1];
-        for (int iter = 0; iter < 4; ++iter) {
-            dvec3 p = o + s * u;
-            double rho = std::sqrt(p.x * p.x + p.z * p.z);
-            double dist = std::hypot(rho - major, p.y);
-            if (!(rho > 0) || !(dist > 0)) break;
-            double f = dist - minor;
-            double scale = (rho - major) / (rho * dist);
-            dvec3 grad(scale * p.x, p.y / dist, scale * p.z);
-            double df = glm::dot(grad, u);
-            // Grazing: Newton would amplify the error; keep the polynomial's root.
-            if (std::abs(df) < 1e-3) break;
-            double next = s - f / df;
-            if (!(next >= bLo && next <= bHi) || next == s) break;
-            s = next;
+        double s = roots[i], lo = brackets[2 * i], hi = brackets[2 * i + 1];
+        if (verifiable && hi > lo) {
+            double gLo = distance(lo), gHi = distance(hi);
+            if (gLo != 0 && gHi != 0 && (gLo < 0) == (gHi < 0)) continue;
+            s = std::clamp(s, lo, hi);
+            double width = hi - lo;
+            for (int iter = 0; iter < 100 && gLo != 0; ++iter) {
+                dvec3 p = o + s * u;
+                double g = Distance(p);
+                // Below the rounding of the distance itself, iterating only creeps by ULPs.
+                double noise = 4 * kMachineEpsilon * (MaxAbsComponent(p) + major + minor);
+                if (std::abs(g) <= noise) break;
+                if ((g < 0) == (gLo < 0)) {
+                    lo = s;
+                    gLo = g;
+                } else {
+                    hi = s;
+                }
+                // Newton on the distance while it converges; a bisection whenever a step
+                // failed to halve the bracket, so the bracket always shrinks geometrically.
+                double next = 0.5 * (lo + hi);
+                bool halved = hi - lo <= 0.5 * width;
+                width = hi - lo;
+                double rho = std::sqrt(p.x * p.x + p.z * p.z);
+                double dist = std::hypot(rho - major, p.y);
+                if (halved && rho > 0 && dist > 0) {
+                    double scale = (rho - major) / (rho * dist);
+                    double df = glm::dot(dvec3(scale * p.x, p.y / dist, scale * p.z), u);
+                    double newton = df != 0 ? s - g / df : next;
+                    if (newton > lo && newton < hi) next = newton;
+                }
+                if (hi - lo <= 4 * kMachineEpsilon * (std::abs(lo) + std::abs(hi) + outer) ||
+                    next == s)
+                    break;
+                s = next;
+            }
         }
-        out[count++] = (s + sRef) / dl;
+        double along = s + sRef;  // from the ray origin, in object units
+        // A crossing indistinguishable from the origin is the surface the ray starts on (a
+        // spawned ray): it lies ahead only if the ray heads into that surface.
+        if (std::abs(along) <= window && originDistance != 0) {
+            bool away = (originDistance > 0) == (originSlope >= 0);
+            if (away) continue;
+        }
+        out[count++] = along / dl;
     }
     std::sort(out, out + count);
     return count;

@@ -1,15 +1,281 @@
-#include "render/shapes/sphere.h"
+// Property tests of every primitive under random affine maps at scales 1e-6..1e6 (fixed
+// seeds), after pbrt-v4's shapes_test: spawned rays never re-hit the surface they left,
+// Inside() agrees with the parity of Intersect() crossings, hit points lie on the surface
+// within their (ULP-sized) error bounds, and normals point out of the solid.
+
+#include "tests/render/core_test_util.h"
 
 #include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+#include <vector>
 
 namespace snell::render {
 namespace {
 
-TEST(CoreSphere, HitsFromOutside) {
+using testing::MakeObject;
+using testing::RandomDirection;
+using testing::RandomTransform;
+
+using Sampler = std::function<dvec3(std::mt19937_64&)>;
+
+struct ShapeCase {
+    std::string name;
+    scene::Object object;
+    bool closed;   ///< a closed surface: crossings alternate in/out
+    bool convex;   ///< an outgoing ray cannot hit it again
+    Sampler near;  ///< object-space points in or near the solid, to aim rays at
+};
+
+double Uniform(std::mt19937_64& rng, double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+
+Sampler InBox(dvec3 lo, dvec3 hi) {
+    return [=](std::mt19937_64& rng) {
+        return dvec3(Uniform(rng, lo.x, hi.x), Uniform(rng, lo.y, hi.y), Uniform(rng, lo.z, hi.z));
+    };
+}
+
+Sampler NearCircle(double major, double minor) {
+    return [=](std::mt19937_64& rng) {
+        double a = Uniform(rng, 0, 2 * M_PI);
+        dvec3 core(major * std::cos(a), 0, major * std::sin(a));
+        return core +
+               1.5 * minor * dvec3(Uniform(rng, -1, 1), Uniform(rng, -1, 1), Uniform(rng, -1, 1));
+    };
+}
+
+std::vector<ShapeCase> Cases() {
+    std::vector<ShapeCase> c;
+    Sampler unit = InBox(dvec3(-0.8), dvec3(0.8));
+    c.push_back({"sphere", MakeObject(scene::Sphere{{0.1, -0.2, 0.3}, 0.9}), true, true, unit});
+    c.push_back({"box", MakeObject(scene::Box{{-1, -0.5, -0.8}, {0.7, 0.6, 1}}), true, true,
+                 InBox({-1.1, -0.6, -0.9}, {0.8, 0.7, 1.1})});
+    c.push_back({"cylinder", MakeObject(scene::Cylinder{{0, -1, 0}, {0.2, 1, 0.1}, 0.6, false}),
+                 true, true, InBox({-0.5, -1.1, -0.5}, {0.6, 1.1, 0.5})});
+    c.push_back({"open_cylinder", MakeObject(scene::Cylinder{{0, -1, 0}, {0, 1, 0.3}, 0.6, true}),
+                 false, false, InBox({-0.6, -1, -0.6}, {0.6, 1, 0.8})});
+    c.push_back({"cone", MakeObject(scene::Cone{{0, -1, 0}, 0.9, {0, 1, 0}, 0.3, false}), true,
+                 true, InBox({-0.6, -1.1, -0.6}, {0.6, 1.1, 0.6})});
+    c.push_back({"pointed_cone", MakeObject(scene::Cone{{0, -1, 0}, 0.8, {0.1, 1, 0}, 0.0, false}),
+                 true, true, InBox({-0.5, -1, -0.5}, {0.5, 0.8, 0.5})});
+    c.push_back({"open_cone", MakeObject(scene::Cone{{0, -1, 0}, 0.4, {0, 1, 0}, 0.9, true}), false,
+                 false, InBox({-0.7, -1, -0.7}, {0.7, 1, 0.7})});
+    c.push_back({"disc", MakeObject(scene::Disc{{0, 0.2, 0}, {0.3, 1, 0.2}, 1.0, 0.3}), false, true,
+                 InBox({-0.8, -0.2, -0.8}, {0.8, 0.6, 0.8})});
+    c.push_back({"plane", MakeObject(scene::Plane{{0.2, 1, -0.3}, 0.4}), false, true,
+                 InBox({-1, -0.5, -1}, {1, 1, 1})});
+    c.push_back(
+        {"torus", MakeObject(scene::Torus{1.0, 0.3, false}), true, false, NearCircle(1.0, 0.3)});
+    c.push_back({"thin_torus", MakeObject(scene::Torus{1.0, 0.01, false}), true, false,
+                 NearCircle(1.0, 0.01)});
+    return c;
+}
+
+struct Built {
+    std::unique_ptr<RenderScene> scene;
+    const Shape* shape = nullptr;
+    Bounds3 bounds;
+};
+
+Built BuildOne(const scene::Object& object, const scene::Transform& t) {
+    scene::Scene s;
+    scene::Object o = object;
+    o.parentFromObject = t;
+    s.objects.push_back(o);
+    Built b;
+    b.scene = testing::BuildCore(s);
+    const auto& all = b.scene->aggregate.All();
+    if (all.size() == 1) b.shape = dynamic_cast<const Shape*>(all[0]);
+    if (b.shape) b.bounds = b.shape->Bounds();
+    return b;
+}
+
+/// A world point to aim at, in or near the solid.
+dvec3 Target(std::mt19937_64& rng, const ShapeCase& c, const scene::Transform& t) {
+    return t.ApplyPoint(c.near(rng));
+}
+
+double Extent(const Built& b, double scale) {
+    return b.bounds.IsFinite() ? glm::length(b.bounds.Diagonal()) : 4 * scale;
+}
+
+/// A direction in the hemisphere around n (sign +1) or opposite it (sign -1).
+dvec3 HemisphereDirection(std::mt19937_64& rng, const dvec3& n, double sign) {
+    dvec3 w = RandomDirection(rng);
+    return glm::dot(w, n) * sign < 0 ? -w : w;
+}
+
+class ShapeProperties : public ::testing::TestWithParam<double> {};
+
+TEST_P(ShapeProperties, SpawnedRaysNeverRehitTheirSurface) {
+    const double scale = GetParam();
+    for (const ShapeCase& c : Cases()) {
+        for (double anisotropy : {1.0, 3.0}) {
+            std::mt19937_64 rng(4242 + static_cast<int>(anisotropy));
+            for (int trial = 0; trial < 6; ++trial) {
+                scene::Transform t = RandomTransform(rng, scale, anisotropy);
+                Built b = BuildOne(c.object, t);
+                ASSERT_NE(b.shape, nullptr) << c.name;
+                double extent = Extent(b, scale);
+                int spurious = 0, missingExits = 0, hits = 0;
+                for (int i = 0; i < 400; ++i) {
+                    dvec3 target = Target(rng, c, t);
+                    dvec3 origin = target - RandomDirection(rng) * (5 * extent);
+                    Ray ray(origin, glm::normalize(target - origin));
+                    Hit hit;
+                    if (!b.shape->Intersect(ray, &hit, false)) continue;
+                    ++hits;
+                    SurfaceInteraction si = b.shape->Interact(ray, hit, false);
+                    for (double sign : {1.0, -1.0}) {
+                        dvec3 w = HemisphereDirection(rng, si.n, sign);
+                        Ray spawned(OffsetRayOrigin(si.p, si.pErr, si.n, w), w);
+                        Hit again;
+                        bool found = b.shape->Intersect(spawned, &again, false);
+                        double dist = found ? again.t : kInfinity;
+                        if (found && dist < 1e-9 * extent) {
+                            ++spurious;
+                            ADD_FAILURE()
+                                << c.name << " sign " << sign << " dist " << dist << " extent "
+                                << extent << " cos " << glm::dot(w, si.n) << " aniso " << anisotropy
+                                << " parts " << hit.part << "->" << again.part << " t " << hit.t;
+                        }
+                        if (sign > 0 && c.convex && found) ++spurious;
+                        // An inward ray must find the far side of a closed solid.
+                        if (sign < 0 && c.closed && c.convex && !found) ++missingExits;
+                    }
+                }
+                EXPECT_GT(hits, 20) << c.name;
+                EXPECT_EQ(spurious, 0) << c.name << " scale " << scale << " trial " << trial;
+                EXPECT_EQ(missingExits, 0) << c.name << " scale " << scale << " trial " << trial;
+            }
+        }
+    }
+}
+
+TEST_P(ShapeProperties, InsideAgreesWithCrossingParity) {
+    const double scale = GetParam();
+    for (const ShapeCase& c : Cases()) {
+        if (!c.closed) continue;
+        std::mt19937_64 rng(31);
+        for (int trial = 0; trial < 4; ++trial) {
+            scene::Transform t = RandomTransform(rng, scale);
+            Built b = BuildOne(c.object, t);
+            ASSERT_NE(b.shape, nullptr);
+            int disagreements = 0, insideCount = 0;
+            for (int i = 0; i < 400; ++i) {
+                dvec3 p = Target(rng, c, t);
+                Ray ray(p, RandomDirection(rng));
+                // Count crossings by walking from hit to hit (each step a spawned ray).
+                int crossings = 0;
+                for (int step = 0; step < 8; ++step) {
+                    Hit hit;
+                    if (!b.shape->Intersect(ray, &hit, false)) break;
+                    ++crossings;
+                    SurfaceInteraction si = b.shape->Interact(ray, hit, false);
+                    ray = Ray(OffsetRayOrigin(si.p, si.pErr, si.n, ray.d), ray.d);
+                }
+                bool inside = b.shape->Inside(p);
+                insideCount += inside;
+                if (inside != (crossings % 2 == 1)) ++disagreements;
+                // The spans of the solid along the line must agree too.
+                SpanList spans;
+                b.shape->Spans(Ray(p, ray.d), kInfinity, &spans);
+                bool inSpan = false;
+                for (const Span& s : spans) inSpan = inSpan || (s.in.t < 0 && s.out.t > 0);
+                if (inSpan != inside) ++disagreements;
+            }
+            EXPECT_EQ(disagreements, 0) << c.name << " scale " << scale;
+            EXPECT_GT(insideCount, 0) << c.name;
+        }
+    }
+}
+
+TEST_P(ShapeProperties, HitPointsLieOnTheSurfaceWithinTheirErrorBounds) {
+    const double scale = GetParam();
+    for (const ShapeCase& c : Cases()) {
+        if (!c.closed) continue;
+        std::mt19937_64 rng(8);
+        for (int trial = 0; trial < 4; ++trial) {
+            scene::Transform t = RandomTransform(rng, scale);
+            Built b = BuildOne(c.object, t);
+            ASSERT_NE(b.shape, nullptr);
+            double extent = Extent(b, scale);
+            int bad = 0, tested = 0;
+            for (int i = 0; i < 400; ++i) {
+                dvec3 target = Target(rng, c, t);
+                dvec3 origin = target - RandomDirection(rng) * (5 * extent);
+                Ray ray(origin, glm::normalize(target - origin));
+                Hit hit;
+                if (!b.shape->Intersect(ray, &hit, false)) continue;
+                SurfaceInteraction si = b.shape->Interact(ray, hit, false);
+                ++tested;
+                // Error bounds are ULP-sized relative to the coordinates involved.
+                double magnitude = MaxAbsComponent(si.p) + MaxAbsComponent(origin) + extent;
+                if (MaxComponent(si.pErr) > 1e-12 * magnitude) ++bad;
+                // Stepping a few error bounds along the outward normal leaves the solid,
+                // stepping against it enters: the point is on the surface, n faces out.
+                double delta = 4 * glm::dot(Abs(si.n), si.pErr) + 1e-13 * magnitude;
+                if (b.shape->Inside(si.p + delta * si.n)) ++bad;
+                if (!b.shape->Inside(si.p - delta * si.n)) ++bad;
+            }
+            EXPECT_GT(tested, 20) << c.name;
+            // Edges of boxes, cylinders and cones can put p - delta n outside; allow a few.
+            EXPECT_LE(bad, tested / 50) << c.name << " scale " << scale;
+        }
+    }
+}
+
+std::string ScaleName(const ::testing::TestParamInfo<double>& info) {
+    static const char* const kNames[] = {"1em6", "1em3", "1", "1e3", "1e6"};
+    return std::string("scale_") + kNames[info.index];
+}
+
+INSTANTIATE_TEST_SUITE_P(Scales, ShapeProperties, ::testing::Values(1e-6, 1e-3, 1.0, 1e3, 1e6),
+                         ScaleName);
+
+TEST(CoreSphere, DistantSphereHitsStayAccurate) {
+    // numerics.md: a unit sphere 1e8 away. The naive quadratic loses ~0.87 of the radius;
+    // the geometric discriminant keeps the hit on the surface to a few ULPs.
+    Sphere s(dvec3(0, 0, 1e8), 1.0);
+    for (double y : {0.0, 0.5, 0.9, 0.999}) {
+        Ray r(dvec3(0, y, 0), dvec3(0, 0, 1));
+        Hit hit;
+        ASSERT_TRUE(s.Intersect(r, &hit, false)) << y;
+        double expected = 1e8 - std::sqrt(1.0 - y * y);
+        EXPECT_NEAR(hit.t, expected, 4 * 1e8 * kMachineEpsilon) << y;
+        SurfaceInteraction si = s.Interact(r, hit, false);
+        EXPECT_NEAR(glm::length(si.p - dvec3(0, 0, 1e8)), 1.0, 1e-7);
+    }
+}
+
+TEST(CoreSphere, TangentAndEdgeRays) {
     Sphere s(dvec3(0.0), 1.0);
     Hit hit;
-    EXPECT_TRUE(s.Intersect(Ray(dvec3(0, 0, -5), dvec3(0, 0, 1)), &hit, false));
-    EXPECT_DOUBLE_EQ(hit.t, 4.0);
+    // Exactly tangent: a single touching hit, no NaN.
+    EXPECT_TRUE(s.Intersect(Ray(dvec3(1, 0, -5), dvec3(0, 0, 1)), &hit, false));
+    EXPECT_NEAR(hit.t, 5.0, 1e-12);
+    Hit miss;
+    EXPECT_FALSE(s.Intersect(Ray(dvec3(1 + 1e-12, 0, -5), dvec3(0, 0, 1)), &miss, false));
+    // Zero direction: no hit, no NaN.
+    Hit none;
+    EXPECT_FALSE(s.Intersect(Ray(dvec3(0, 0, -5), dvec3(0.0)), &none, false));
+}
+
+TEST(CoreBox, ZeroThicknessBoxAndAxisParallelRays) {
+    Box flat(dvec3(-1, 0, -1), dvec3(1, 0, 1));  // a zero-thickness square
+    Hit hit;
+    ASSERT_TRUE(flat.Intersect(Ray(dvec3(0.3, 2, 0.2), dvec3(0, -1, 0)), &hit, false));
+    EXPECT_DOUBLE_EQ(hit.t, 2.0);
+    Box unit(dvec3(-1), dvec3(1));
+    // Direction components exactly 0 with the origin on a slab plane (0 * inf).
+    Hit edge;
+    EXPECT_TRUE(unit.Intersect(Ray(dvec3(1, 0.5, -3), dvec3(0, 0, 1)), &edge, false));
+    EXPECT_DOUBLE_EQ(edge.t, 2.0);
+    Hit outside;
+    EXPECT_FALSE(unit.Intersect(Ray(dvec3(1.0000001, 0.5, -3), dvec3(0, 0, 1)), &outside, false));
 }
 
 }  // namespace
