@@ -1,4 +1,5 @@
 # Fails if a scene in tests/povray/scenes/ is not listed in tests/povray/scenes.txt.
+cmake_minimum_required(VERSION 3.25)
 file(GLOB scenes RELATIVE "${SCENES}" "${SCENES}/*.pov")
 set(missing "")
 foreach(file IN LISTS scenes)

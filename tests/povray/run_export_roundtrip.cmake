@@ -5,6 +5,7 @@
 #  2. POV-Ray renders export.pov without error; for scenes without snell extensions, POV-Ray's
 #     picture of the export must match its picture of the original (this checks snell's reading
 #     of the language against POV-Ray's, independent of snell's renderer).
+cmake_minimum_required(VERSION 3.25)
 if(NOT EXISTS "${SCENE}")
     message(FATAL_ERROR "scene file missing: ${SCENE} (listed in tests/povray/scenes.txt)")
 endif()

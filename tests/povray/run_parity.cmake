@@ -1,6 +1,7 @@
 # One POV-Ray parity test: `snell compare` at 160x120 with anti-aliasing off, then the
 # thresholds. Run by ctest as `cmake -DSNELL=... -DSCENE=... -DOUT=... -P run_parity.cmake`.
 # On failure the images (snell, povray, diff, side_by_side) stay in OUT and their paths print.
+cmake_minimum_required(VERSION 3.25)
 if(NOT EXISTS "${SCENE}")
     message(FATAL_ERROR "scene file missing: ${SCENE} (listed in tests/povray/scenes.txt)")
 endif()
