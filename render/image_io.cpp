@@ -1,16 +1,30 @@
 #include "render/image_io.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <dlfcn.h>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <mutex>
 #include <system_error>
 #include <unistd.h>
+#include <vector>
+#include <zlib.h>
+
+// PNG and PPM, the formats every render writes, are encoded here (zlib only); EXR, TIFF and any
+// other file go through OpenImageIO in a module loaded on first use (image_io_oiio.cpp says
+// why). The module's path is known at build time; SNELL_OIIO_MODULE overrides it.
+#ifndef SNELL_OIIO_MODULE_PATH
+#define SNELL_OIIO_MODULE_PATH ""
+#endif
 
 namespace snell::render {
 
@@ -23,55 +37,360 @@ std::string Lower(std::string s) {
     return s;
 }
 
-/// OpenImageIO's name for the writer of a format.
-const char* OiioFormatName(ImageFormat format) {
-    switch (format) {
-        case ImageFormat::Png:
-            return "png";
-        case ImageFormat::Exr:
-            return "openexr";
-        case ImageFormat::Ppm:
-            return "pnm";
-        case ImageFormat::Tiff:
-            return "tiff";
-        case ImageFormat::FromExtension:
-            break;
+bool Fail(std::string* error, std::string message) {
+    if (error) *error = std::move(message);
+    return false;
+}
+
+/// How the values of a file map to linear light.
+enum class Curve { Linear, Srgb, Power };
+
+/// Decoded file content before the transfer curve: values in [0, 1] for integer files.
+struct RawImage {
+    int width = 0;
+    int height = 0;
+    std::vector<float> rgb;
+    Curve curve = Curve::Srgb;
+    float gamma = 1.0f;  ///< for Curve::Power: linear = value^gamma
+};
+
+// ------------------------------------------------------------------ the OpenImageIO module
+
+using WriteFn = int (*)(const char*, const char*, int, int, int, const void*, const char*, char*,
+                        int);
+using ReadFn = int (*)(const char*, int*, int*, float**, int*, float*, char*, int);
+using FreeFn = void (*)(float*);
+
+struct OiioModule {
+    WriteFn write = nullptr;
+    ReadFn read = nullptr;
+    FreeFn free = nullptr;
+    std::string error;
+};
+
+/// Loads the module once per process; later calls return the same result.
+const OiioModule& Oiio() {
+    static OiioModule module;
+    static std::once_flag once;
+    std::call_once(once, [] {
+        std::vector<std::string> candidates;
+        if (const char* env = std::getenv("SNELL_OIIO_MODULE"); env && *env)
+            candidates.push_back(env);
+        std::error_code ec;
+        fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+        if (!ec) {
+            candidates.push_back((exe.parent_path() / "libsnell_oiio.so").string());
+            candidates.push_back(
+                (exe.parent_path().parent_path() / "lib" / "snell" / "libsnell_oiio.so").string());
+        }
+        if (*SNELL_OIIO_MODULE_PATH) candidates.push_back(SNELL_OIIO_MODULE_PATH);
+        std::string tried;
+        for (const std::string& path : candidates) {
+            if (!fs::exists(path, ec)) continue;
+            void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+            if (!handle) {
+                tried += std::string(" (") + dlerror() + ")";
+                continue;
+            }
+            module.write = reinterpret_cast<WriteFn>(dlsym(handle, "snell_oiio_write"));
+            module.read = reinterpret_cast<ReadFn>(dlsym(handle, "snell_oiio_read"));
+            module.free = reinterpret_cast<FreeFn>(dlsym(handle, "snell_oiio_free"));
+            if (module.write && module.read && module.free) return;
+            module = {};
+            tried += " (" + path + " lacks the snell_oiio_* functions)";
+        }
+        module.error = "the OpenImageIO module (libsnell_oiio.so) could not be loaded" + tried +
+                       "; set SNELL_OIIO_MODULE to its path";
+    });
+    return module;
+}
+
+bool OiioWrite(const std::string& path, const char* formatName, int width, int height, int type,
+               const void* data, const char* colorSpace, std::string* error) {
+    const OiioModule& m = Oiio();
+    if (!m.write) return Fail(error, m.error);
+    char message[1024] = "";
+    if (m.write(path.c_str(), formatName, width, height, type, data, colorSpace, message,
+                sizeof message))
+        return true;
+    return Fail(error, message);
+}
+
+bool OiioRead(const std::string& path, RawImage& raw, std::string* error) {
+    const OiioModule& m = Oiio();
+    if (!m.read) return Fail(error, m.error);
+    char message[1024] = "";
+    float* pixels = nullptr;
+    int curve = 1;
+    if (!m.read(path.c_str(), &raw.width, &raw.height, &pixels, &curve, &raw.gamma, message,
+                sizeof message))
+        return Fail(error, message);
+    raw.rgb.assign(pixels, pixels + static_cast<std::size_t>(raw.width) * raw.height * 3);
+    m.free(pixels);
+    raw.curve = curve == 0 ? Curve::Linear : curve == 2 ? Curve::Power : Curve::Srgb;
+    return true;
+}
+
+// ------------------------------------------------------------------ PNG (zlib only)
+
+void PutBe32(std::string& out, std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((v >> shift) & 0xff);
+}
+
+std::uint32_t GetBe32(const unsigned char* p) {
+    return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) |
+           std::uint32_t(p[3]);
+}
+
+void PutChunk(std::string& out, const char type[4], const std::string& data) {
+    PutBe32(out, static_cast<std::uint32_t>(data.size()));
+    std::string body = std::string(type, 4) + data;
+    out += body;
+    PutBe32(out, static_cast<std::uint32_t>(
+                     crc32(0, reinterpret_cast<const Bytef*>(body.data()), body.size())));
+}
+
+unsigned char Paeth(int a, int b, int c) {
+    int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+    return static_cast<unsigned char>(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
+}
+
+/// PNG bytes of an RGB image with 8 or 16-bit big-endian samples in `samples`. Each row gets
+/// the filter (none, sub, up, paeth) with the smallest sum of absolute values, the usual
+/// heuristic for photographic content.
+bool EncodePng(int width, int height, bool sixteen, const std::vector<unsigned char>& samples,
+               std::string& png, std::string* error) {
+    std::size_t bpp = sixteen ? 6 : 3, rowBytes = bpp * width;
+    std::vector<unsigned char> filtered((rowBytes + 1) * height);
+    std::vector<unsigned char> candidate(rowBytes);
+    for (int y = 0; y < height; ++y) {
+        const unsigned char* row = &samples[rowBytes * y];
+        const unsigned char* up = y > 0 ? &samples[rowBytes * (y - 1)] : nullptr;
+        unsigned char* out = &filtered[(rowBytes + 1) * y];
+        long best = -1;
+        for (int f : {0, 1, 2, 4}) {
+            long cost = 0;
+            for (std::size_t i = 0; i < rowBytes; ++i) {
+                int a = i >= bpp ? row[i - bpp] : 0, b = up ? up[i] : 0;
+                int c = i >= bpp && up ? up[i - bpp] : 0;
+                int predictor = f == 0 ? 0 : f == 1 ? a : f == 2 ? b : Paeth(a, b, c);
+                candidate[i] = static_cast<unsigned char>(row[i] - predictor);
+                cost += candidate[i] < 128 ? candidate[i] : 256 - candidate[i];
+            }
+            if (best < 0 || cost < best) {
+                best = cost;
+                out[0] = static_cast<unsigned char>(f);
+                std::memcpy(out + 1, candidate.data(), rowBytes);
+            }
+        }
     }
-    return "png";
+    uLongf size = compressBound(filtered.size());
+    std::string compressed(size, '\0');
+    if (compress2(reinterpret_cast<Bytef*>(compressed.data()), &size, filtered.data(),
+                  filtered.size(), 6) != Z_OK)
+        return Fail(error, "PNG compression failed");
+    compressed.resize(size);
+
+    png.assign("\x89PNG\r\n\x1a\n", 8);
+    std::string header;
+    PutBe32(header, static_cast<std::uint32_t>(width));
+    PutBe32(header, static_cast<std::uint32_t>(height));
+    header += static_cast<char>(sixteen ? 16 : 8);
+    header += std::string("\x02\x00\x00\x00", 4);  // RGB, deflate, adaptive filters, no interlace
+    PutChunk(png, "IHDR", header);
+    PutChunk(png, "sRGB", std::string(1, '\0'));  // perceptual intent: the values are sRGB
+    std::string gamma;
+    PutBe32(gamma, 45455);  // for readers that know only gAMA
+    PutChunk(png, "gAMA", gamma);
+    PutChunk(png, "tEXt", std::string("Software\0snell", 14));
+    PutChunk(png, "IDAT", compressed);
+    PutChunk(png, "IEND", "");
+    return true;
+}
+
+/// Decodes non-interlaced 8/16-bit grey, grey+alpha, RGB and RGBA PNGs. Returns false with
+/// `unsupported` set for other kinds (palettes, interlacing, 1-4 bit), which go to OpenImageIO.
+bool DecodePng(const std::string& file, RawImage& raw, bool& unsupported, std::string* error) {
+    unsupported = false;
+    const unsigned char* p = reinterpret_cast<const unsigned char*>(file.data());
+    std::size_t n = file.size(), pos = 8;
+    int depth = 0, colourType = 0, interlace = 0;
+    bool haveHeader = false, srgb = false;
+    double fileGamma = 0.0;
+    std::string idat;
+    while (pos + 12 <= n) {
+        std::uint32_t length = GetBe32(p + pos);
+        if (length > n - pos - 12) return Fail(error, "truncated PNG chunk");
+        std::string type(reinterpret_cast<const char*>(p + pos + 4), 4);
+        const unsigned char* data = p + pos + 8;
+        std::uint32_t crc = GetBe32(data + length);
+        if (crc32(0, p + pos + 4, length + 4) != crc) return Fail(error, "PNG CRC mismatch");
+        if (type == "IHDR" && length >= 13) {
+            raw.width = static_cast<int>(GetBe32(data));
+            raw.height = static_cast<int>(GetBe32(data + 4));
+            depth = data[8];
+            colourType = data[9];
+            interlace = data[12];
+            haveHeader = true;
+        } else if (type == "sRGB") {
+            srgb = true;
+        } else if (type == "gAMA" && length >= 4) {
+            fileGamma = GetBe32(data) / 100000.0;
+        } else if (type == "IDAT") {
+            idat.append(reinterpret_cast<const char*>(data), length);
+        } else if (type == "IEND") {
+            break;
+        }
+        pos += 12 + length;
+    }
+    if (!haveHeader || idat.empty() || pos + 12 > n) return Fail(error, "truncated or damaged PNG");
+    int channels = colourType == 0   ? 1
+                   : colourType == 2 ? 3
+                   : colourType == 4 ? 2
+                   : colourType == 6 ? 4
+                                     : 0;
+    if (channels == 0 || (depth != 8 && depth != 16) || interlace != 0 || raw.width <= 0 ||
+        raw.height <= 0) {
+        unsupported = true;
+        return false;
+    }
+    std::size_t bytesPerSample = depth / 8, bpp = channels * bytesPerSample;
+    std::size_t rowBytes = bpp * raw.width;
+    if (rowBytes > (std::size_t(1) << 31) / raw.height) return Fail(error, "PNG too large");
+    std::vector<unsigned char> data((rowBytes + 1) * raw.height);
+    uLongf size = data.size();
+    if (uncompress(data.data(), &size, reinterpret_cast<const Bytef*>(idat.data()), idat.size()) !=
+            Z_OK ||
+        size != data.size())
+        return Fail(error, "damaged PNG image data");
+
+    std::vector<unsigned char> prev(rowBytes, 0), cur(rowBytes);
+    raw.rgb.resize(static_cast<std::size_t>(raw.width) * raw.height * 3);
+    double scale = 1.0 / (depth == 16 ? 65535.0 : 255.0);
+    for (int y = 0; y < raw.height; ++y) {
+        const unsigned char* in = &data[(rowBytes + 1) * y];
+        int filter = in[0];
+        for (std::size_t i = 0; i < rowBytes; ++i) {
+            int a = i >= bpp ? cur[i - bpp] : 0, b = prev[i], c = i >= bpp ? prev[i - bpp] : 0;
+            int predictor = filter == 0   ? 0
+                            : filter == 1 ? a
+                            : filter == 2 ? b
+                            : filter == 3 ? (a + b) / 2
+                            : filter == 4 ? Paeth(a, b, c)
+                                          : -1;
+            if (predictor < 0) return Fail(error, "bad PNG filter");
+            cur[i] = static_cast<unsigned char>(in[1 + i] + predictor);
+        }
+        for (int x = 0; x < raw.width; ++x)
+            for (int ch = 0; ch < 3; ++ch) {
+                int source = channels >= 3 ? ch : 0;
+                const unsigned char* s = &cur[x * bpp + source * bytesPerSample];
+                unsigned v = depth == 16 ? (unsigned(s[0]) << 8) | s[1] : s[0];
+                raw.rgb[(static_cast<std::size_t>(y) * raw.width + x) * 3 + ch] =
+                    static_cast<float>(v * scale);
+            }
+        std::swap(prev, cur);
+    }
+    raw.curve = Curve::Srgb;
+    if (!srgb && fileGamma > 0.0 && std::abs(fileGamma - 0.45455) > 1e-4) {
+        raw.curve = Curve::Power;
+        raw.gamma = static_cast<float>(1.0 / fileGamma);
+    }
+    return true;
+}
+
+// ------------------------------------------------------------------ PPM
+
+std::string EncodePpm(int width, int height, bool sixteen,
+                      const std::vector<unsigned char>& samples) {
+    std::string out = "P6\n" + std::to_string(width) + " " + std::to_string(height) + "\n" +
+                      (sixteen ? "65535" : "255") + "\n";
+    out.append(reinterpret_cast<const char*>(samples.data()), samples.size());
+    return out;
+}
+
+bool DecodePpm(const std::string& file, RawImage& raw, std::string* error) {
+    std::size_t pos = 2;
+    auto number = [&](long& v) {
+        for (;;) {
+            while (pos < file.size() && std::isspace(static_cast<unsigned char>(file[pos]))) ++pos;
+            if (pos < file.size() && file[pos] == '#') {
+                while (pos < file.size() && file[pos] != '\n') ++pos;
+                continue;
+            }
+            break;
+        }
+        std::size_t start = pos;
+        while (pos < file.size() && std::isdigit(static_cast<unsigned char>(file[pos]))) ++pos;
+        if (pos == start || pos - start > 9) return false;
+        v = std::stol(file.substr(start, pos - start));
+        return true;
+    };
+    long w = 0, h = 0, maxValue = 0;
+    if (!number(w) || !number(h) || !number(maxValue) || w <= 0 || h <= 0 || maxValue <= 0 ||
+        maxValue > 65535 || pos >= file.size())
+        return Fail(error, "bad PPM header");
+    ++pos;  // the single whitespace byte before the samples
+    int channels = file[1] == '6' ? 3 : 1;
+    std::size_t bytes = maxValue > 255 ? 2 : 1;
+    std::size_t need = static_cast<std::size_t>(w) * h * channels * bytes;
+    if (w > 1 << 16 || h > 1 << 16 || file.size() - pos < need) return Fail(error, "truncated PPM");
+    const unsigned char* s = reinterpret_cast<const unsigned char*>(file.data()) + pos;
+    raw.width = static_cast<int>(w);
+    raw.height = static_cast<int>(h);
+    raw.rgb.resize(static_cast<std::size_t>(w) * h * 3);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(w) * h; ++i)
+        for (int ch = 0; ch < 3; ++ch) {
+            std::size_t k = (i * channels + (channels == 3 ? ch : 0)) * bytes;
+            unsigned v = bytes == 2 ? (unsigned(s[k]) << 8) | s[k + 1] : s[k];
+            raw.rgb[i * 3 + ch] = static_cast<float>(v / static_cast<double>(maxValue));
+        }
+    raw.curve = Curve::Srgb;
+    return true;
+}
+
+// ------------------------------------------------------------------ files
+
+bool ReadFile(const std::string& path, std::string& bytes) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+    return !in.bad();
+}
+
+/// Writes all of `bytes` and closes, reporting any short write (a full disk, a size limit).
+bool WriteFile(const std::string& path, const std::string& bytes, std::string* error) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) return Fail(error, std::strerror(errno));
+    errno = 0;
+    bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+    int writeErrno = errno;
+    bool closed = std::fclose(f) == 0;
+    if (written && closed) return true;
+    int code = !written && writeErrno ? writeErrno : errno;
+    return Fail(error, code ? std::strerror(code) : "short write");
+}
+
+bool ReadRaw(const std::string& path, RawImage& raw, std::string* error) {
+    std::string bytes;
+    if (!ReadFile(path, bytes)) return Fail(error, "cannot open file");
+    if (bytes.size() >= 8 && bytes.compare(0, 8, "\x89PNG\r\n\x1a\n", 8) == 0) {
+        bool unsupported = false;
+        if (DecodePng(bytes, raw, unsupported, error)) return true;
+        if (!unsupported) return false;
+    } else if (bytes.size() > 2 && bytes[0] == 'P' && (bytes[1] == '6' || bytes[1] == '5')) {
+        return DecodePpm(bytes, raw, error);
+    }
+    return OiioRead(path, raw, error);
 }
 
 /// A name in the target's folder (so the rename is atomic on one file system) that no other
 /// writer in this or another process uses at the same time.
 fs::path TemporaryPath(const fs::path& target) {
     static std::atomic<unsigned> counter{0};
-    fs::path dir = target.parent_path();
     std::string name = "." + target.filename().string() + ".snell-" + std::to_string(getpid()) +
                        "-" + std::to_string(counter++) + ".tmp";
-    return dir.empty() ? fs::path(name) : dir / name;
-}
-
-bool Fail(std::string* error, std::string message) {
-    if (error) *error = std::move(message);
-    return false;
-}
-
-/// True if `path` holds exactly the `n` channel values of `data` (all formats written here are
-/// lossless for the type they are written in).
-bool ReadsBackAs(const std::string& path, int width, int height, OIIO::TypeDesc type,
-                 const void* data, std::size_t n) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) {
-        OIIO::geterror();  // clear the message, the caller words its own
-        return false;
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width != width || spec.height != height || spec.nchannels != 3) return false;
-    std::vector<unsigned char> back(n * type.size());
-    if (!in->read_image(0, 0, 0, 3, type, back.data())) {
-        in->geterror();
-        return false;
-    }
-    return std::memcmp(back.data(), data, back.size()) == 0;
+    return target.parent_path().empty() ? fs::path(name) : target.parent_path() / name;
 }
 
 }  // namespace
@@ -81,7 +400,7 @@ ImageFormat ParseImageFormat(const std::string& name) {
     if (!n.empty() && n[0] == '.') n.erase(0, 1);
     if (n == "png") return ImageFormat::Png;
     if (n == "exr" || n == "openexr") return ImageFormat::Exr;
-    if (n == "ppm" || n == "pnm" || n == "pgm") return ImageFormat::Ppm;
+    if (n == "ppm" || n == "pnm") return ImageFormat::Ppm;
     if (n == "tif" || n == "tiff") return ImageFormat::Tiff;
     return ImageFormat::FromExtension;
 }
@@ -123,129 +442,110 @@ unsigned QuantizeSrgb(double linear, unsigned maxValue) {
 
 bool WriteImage(const std::string& path, const Image& image, const WriteOptions& options,
                 std::string* error) {
+    auto fail = [&](const std::string& why) {
+        return Fail(error, "cannot write '" + path + "': " + why);
+    };
     if (image.width <= 0 || image.height <= 0 ||
         image.pixels.size() != static_cast<std::size_t>(image.width) * image.height)
-        return Fail(error, "cannot write '" + path + "': the image is empty or inconsistent");
+        return fail("the image is empty or inconsistent");
     ImageFormat format =
         options.format == ImageFormat::FromExtension ? FormatOfPath(path) : options.format;
     if (format == ImageFormat::FromExtension) format = ImageFormat::Png;
     bool sixteen = options.bits == 16 && format != ImageFormat::Exr;
-
-    OIIO::TypeDesc type = format == ImageFormat::Exr ? OIIO::TypeDesc::FLOAT
-                          : sixteen                  ? OIIO::TypeDesc::UINT16
-                                                     : OIIO::TypeDesc::UINT8;
-    OIIO::ImageSpec spec(image.width, image.height, 3, type);
-    spec.attribute("oiio:ColorSpace", format == ImageFormat::Exr ? "Linear" : "sRGB");
-    spec.attribute("Software", "snell");
-    if (format == ImageFormat::Exr) spec.attribute("compression", "zip");
-
-    // Encode before opening anything, so a failure leaves no file behind.
-    std::vector<float> linear;
-    std::vector<std::uint16_t> encoded16;
-    std::vector<std::uint8_t> encoded8;
-    const void* data = nullptr;
     std::size_t n = image.pixels.size() * 3;
+
+    // Encode before creating any file, so a failure here leaves nothing behind.
+    std::vector<float> linear;
+    std::vector<unsigned char> samples;   // 8-bit, or 16-bit big-endian (PNG, PPM)
+    std::vector<std::uint16_t> native16;  // 16-bit in memory order (TIFF via the module)
     if (format == ImageFormat::Exr) {
         linear.resize(n);
         for (std::size_t i = 0; i < image.pixels.size(); ++i)
             for (int c = 0; c < 3; ++c) linear[i * 3 + c] = image.pixels[i][c];
-        data = linear.data();
-    } else if (sixteen) {
-        encoded16.resize(n);
-        for (std::size_t i = 0; i < image.pixels.size(); ++i)
-            for (int c = 0; c < 3; ++c)
-                encoded16[i * 3 + c] =
-                    static_cast<std::uint16_t>(QuantizeSrgb(image.pixels[i][c], 65535));
-        data = encoded16.data();
     } else {
-        encoded8.resize(n);
+        samples.resize(n * (sixteen ? 2 : 1));
+        if (sixteen && format == ImageFormat::Tiff) native16.resize(n);
         for (std::size_t i = 0; i < image.pixels.size(); ++i)
-            for (int c = 0; c < 3; ++c)
-                encoded8[i * 3 + c] =
-                    static_cast<std::uint8_t>(QuantizeSrgb(image.pixels[i][c], 255));
-        data = encoded8.data();
+            for (int c = 0; c < 3; ++c) {
+                unsigned q = QuantizeSrgb(image.pixels[i][c], sixteen ? 65535 : 255);
+                std::size_t k = i * 3 + c;
+                if (!sixteen) {
+                    samples[k] = static_cast<unsigned char>(q);
+                } else {
+                    samples[2 * k] = static_cast<unsigned char>(q >> 8);
+                    samples[2 * k + 1] = static_cast<unsigned char>(q & 0xff);
+                    if (!native16.empty()) native16[k] = static_cast<std::uint16_t>(q);
+                }
+            }
     }
 
     fs::path target(path);
     fs::path temp = TemporaryPath(target);
-    auto out = OIIO::ImageOutput::create(OiioFormatName(format));
-    if (!out) return Fail(error, "cannot write '" + path + "': " + OIIO::geterror());
-    if (!out->open(temp.string(), spec)) {
-        std::string why = out->geterror();
-        std::error_code ec;
-        fs::remove(temp, ec);
-        return Fail(error, "cannot write '" + path + "': " + why);
+    std::string why;
+    bool ok = false;
+    if (format == ImageFormat::Png || format == ImageFormat::Ppm) {
+        std::string bytes;
+        if (format == ImageFormat::Ppm)
+            bytes = EncodePpm(image.width, image.height, sixteen, samples);
+        else if (!EncodePng(image.width, image.height, sixteen, samples, bytes, &why))
+            return fail(why);
+        ok = WriteFile(temp.string(), bytes, &why);
+    } else {
+        const void* data = format == ImageFormat::Exr ? static_cast<const void*>(linear.data())
+                           : sixteen                  ? static_cast<const void*>(native16.data())
+                                                      : static_cast<const void*>(samples.data());
+        int type = format == ImageFormat::Exr ? 2 : sixteen ? 1 : 0;
+        ok = OiioWrite(temp.string(), format == ImageFormat::Exr ? "openexr" : "tiff", image.width,
+                       image.height, type, data, format == ImageFormat::Exr ? "Linear" : "sRGB",
+                       &why);
+        if (ok) {
+            // OpenImageIO's writers do not all notice a short write (a full disk, a file-size
+            // limit) and close "successfully": reading the file back is the one sure check.
+            RawImage back;
+            std::string ignored;
+            ok = OiioRead(temp.string(), back, &ignored) && back.width == image.width &&
+                 back.height == image.height;
+            if (ok && format == ImageFormat::Exr)
+                ok = std::memcmp(back.rgb.data(), linear.data(), n * sizeof(float)) == 0;
+            if (!ok) why = "the written file does not read back (disk full or file too large?)";
+        }
     }
-    bool ok = out->write_image(type, data);
-    std::string why = ok ? std::string() : out->geterror();
-    bool closed = out->close();
-    if (ok && !closed) why = out->geterror();
-    ok = ok && closed;
-    out.reset();
-
     std::error_code ec;
-    if (ok && !ReadsBackAs(temp.string(), image.width, image.height, type, data, n)) {
-        // OpenImageIO's PNG writer, for one, does not notice a short write (a full disk, a
-        // file-size limit) and closes "successfully": only reading the file back tells.
-        ok = false;
-        why = "the written file does not read back (disk full or file too large?)";
-    }
     if (!ok) {
         fs::remove(temp, ec);
-        return Fail(error, "cannot write '" + path + "': " + (why.empty() ? "write failed" : why));
+        return fail(why.empty() ? "write failed" : why);
     }
     fs::rename(temp, target, ec);
     if (ec) {
         std::error_code ignored;
         fs::remove(temp, ignored);
-        return Fail(error, "cannot write '" + path + "': " + ec.message());
+        return fail(ec.message());
     }
     return true;
 }
 
 bool ReadImage(const std::string& path, Image& image, std::string* error) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) return Fail(error, "cannot read '" + path + "': " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    int channels = spec.nchannels;
-    if (spec.width <= 0 || spec.height <= 0 || channels <= 0)
-        return Fail(error, "cannot read '" + path + "': no pixels");
-    std::vector<float> data(static_cast<std::size_t>(spec.width) * spec.height * channels);
-    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))
-        return Fail(error, "cannot read '" + path + "': " + in->geterror());
-
-    // Integer files hold encoded values; which curve depends on what the file says.
-    bool floating = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
-                    spec.format.basetype == OIIO::TypeDesc::HALF ||
-                    spec.format.basetype == OIIO::TypeDesc::DOUBLE;
-    std::string space = Lower(spec.get_string_attribute("oiio:ColorSpace"));
-    float gamma = spec.get_float_attribute("oiio:Gamma", 0.0f);
-    enum class Curve { None, Srgb, Power } curve = Curve::Srgb;
-    if (floating || space == "linear" || space == "scene_linear")
-        curve = Curve::None;
-    else if (space.rfind("gamma", 0) == 0 && gamma > 0.0f)
-        curve = Curve::Power;
-    auto decode = [&](float v) -> float {
-        switch (curve) {
-            case Curve::None:
-                return v;
-            case Curve::Power:
-                return v > 0 ? std::pow(v, gamma) : 0.0f;
-            case Curve::Srgb:
-                break;
+    RawImage raw;
+    std::string why;
+    if (!ReadRaw(path, raw, &why)) return Fail(error, "cannot read '" + path + "': " + why);
+    image.width = raw.width;
+    image.height = raw.height;
+    image.pixels.resize(static_cast<std::size_t>(raw.width) * raw.height);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+        for (int c = 0; c < 3; ++c) {
+            float v = raw.rgb[i * 3 + c];
+            switch (raw.curve) {
+                case Curve::Linear:
+                    break;
+                case Curve::Srgb:
+                    v = static_cast<float>(DecodeSrgb(v));
+                    break;
+                case Curve::Power:
+                    v = v > 0.0f ? std::pow(v, raw.gamma) : 0.0f;
+                    break;
+            }
+            image.pixels[i][c] = v;
         }
-        return static_cast<float>(DecodeSrgb(v));
-    };
-
-    image.width = spec.width;
-    image.height = spec.height;
-    image.pixels.assign(static_cast<std::size_t>(spec.width) * spec.height, glm::vec3(0.0f));
-    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-        const float* p = &data[i * channels];
-        // Grey (and grey + alpha) files replicate their one channel; alpha is dropped.
-        glm::vec3 c = channels >= 3 ? glm::vec3(p[0], p[1], p[2]) : glm::vec3(p[0]);
-        image.pixels[i] = {decode(c.x), decode(c.y), decode(c.z)};
-    }
     return true;
 }
 

@@ -209,6 +209,54 @@ TEST_F(ImageFiles, FailedWriteKeepsTheOldFile) {
     }
 }
 
+TEST_F(ImageFiles, ReadsGreyAndAlphaPngsFromOtherWriters) {
+    // The native PNG reader against OpenImageIO's writer: grey 8-bit and RGBA 16-bit.
+    {
+        auto out = OIIO::ImageOutput::create("png");
+        OIIO::ImageSpec spec(3, 2, 1, OIIO::TypeDesc::UINT8);
+        unsigned char grey[6] = {0, 60, 120, 188, 240, 255};
+        ASSERT_TRUE(out->open(Path("grey.png"), spec));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, grey));
+        out->close();
+    }
+    {
+        auto out = OIIO::ImageOutput::create("png");
+        OIIO::ImageSpec spec(2, 1, 4, OIIO::TypeDesc::UINT16);
+        // Opaque: OpenImageIO treats memory as premultiplied and would divide by alpha.
+        std::uint16_t rgba[8] = {48192, 0, 65535, 65535, 0, 65535, 48192, 65535};
+        ASSERT_TRUE(out->open(Path("rgba.png"), spec));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, rgba));
+        out->close();
+    }
+    Image grey, rgba;
+    std::string error;
+    ASSERT_TRUE(ReadImage(Path("grey.png"), grey, &error)) << error;
+    ASSERT_EQ(grey.width, 3);
+    EXPECT_NEAR(grey.At(0, 1).x, 0.5f, 0.003f);  // 188 decodes to linear 0.5
+    EXPECT_EQ(grey.At(0, 1).x, grey.At(0, 1).z);
+    ASSERT_TRUE(ReadImage(Path("rgba.png"), rgba, &error)) << error;
+    EXPECT_NEAR(rgba.At(0, 0).x, 0.5f, 1e-4f);
+    EXPECT_EQ(rgba.At(0, 0).y, 0.0f);
+    EXPECT_EQ(rgba.At(1, 0).y, 1.0f);
+}
+
+TEST_F(ImageFiles, DamagedPngIsAnErrorNotACrash) {
+    std::string error;
+    ASSERT_TRUE(WriteImage(Path("whole.png"), Ramp(64, 64), {}, &error)) << error;
+    std::string bytes = ReadBytes(Path("whole.png"));
+    for (std::size_t keep :
+         {std::size_t(8), std::size_t(40), bytes.size() / 2, bytes.size() - 13}) {
+        std::ofstream(Path("cut.png"), std::ios::binary) << bytes.substr(0, keep);
+        Image image;
+        EXPECT_FALSE(ReadImage(Path("cut.png"), image, &error)) << keep;
+    }
+    std::string flipped = bytes;
+    flipped[bytes.size() / 2] ^= 0x55;  // inside the image data: the CRC catches it
+    std::ofstream(Path("flip.png"), std::ios::binary) << flipped;
+    Image image;
+    EXPECT_FALSE(ReadImage(Path("flip.png"), image, &error));
+}
+
 TEST_F(ImageFiles, ReadingAMissingFileFails) {
     Image image;
     std::string error;
