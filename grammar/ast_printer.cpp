@@ -410,7 +410,9 @@ private:
             for (std::size_t i = 0; i < item.branches.size(); ++i) {
                 const Branch& b = item.branches[i];
                 if (i) out += ',';
-                Open(BranchKindName(b.kind), b.range);
+                Open("Branch", b.range);
+                Key("kind");
+                out += Quote(BranchKindName(b.kind));
                 Exprs("exprs", b.exprs);
                 Key("body");
                 Items(b.body);

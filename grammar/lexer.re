@@ -154,15 +154,20 @@ bool Lexer::Push(char kind, Cursor start, std::string name) {
     return true;
 }
 
-// Closes the innermost bracket of this kind, dropping any unclosed ones opened inside it
-// (`sphere { foo( }`): the lexical stack then stays in step with what the user meant.
+// Closes the innermost bracket of this kind. Unclosed parentheses and brackets opened inside it
+// are forgotten (`sphere { foo( }`), but an unclosed block or directive is kept: in
+// `union { #if (1) }` the '}' closes the union and the #if is what end of file reports.
 void Lexer::Pop(char kind) {
+    lastCloserUnmatched = false;
     for (std::size_t i = open.size(); i-- > 0;) {
-        if (open[i].kind == kind) {
-            open.resize(i);
-            return;
-        }
+        if (open[i].kind != kind) continue;
+        std::size_t kept = i;
+        for (std::size_t j = i + 1; j < open.size(); ++j)
+            if (open[j].kind == '{' || open[j].kind == '#') open[kept++] = std::move(open[j]);
+        open.resize(kept);
+        return;
     }
+    lastCloserUnmatched = true;
 }
 
 // Skips `( ... )` with nested parentheses and strings if it comes next, else the rest of the
@@ -287,7 +292,7 @@ Token Lexer::LexString(Cursor start) {
     Cursor badRun = nullptr;  // start of a run of invalid bytes being skipped
     auto flushBad = [&](Cursor at) {
         if (!badRun) return;
-        diags.Error(Range(badRun, at), "invalid bytes in string (not UTF-8 text)");
+        diags.Error(Range(badRun, at), "invalid bytes in string (control characters or invalid UTF-8)");
         badRun = nullptr;
     };
     while (true) {

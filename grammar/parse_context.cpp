@@ -70,20 +70,7 @@ void ParseContext::SyntaxError(Location where, std::string_view unexpected,
     // After a lexer error that ended the input, or past the error limit, the parser's
     // complaints about the missing rest would only be noise.
     if (lexer.EndedByError() || diags.ShouldStop()) return;
-    if (atEnd) {
-        if (const OpenBracket* open = lexer.InnermostOpen()) {
-            std::string closer = open->kind == '{'   ? "'}'"
-                                 : open->kind == '(' ? "')'"
-                                 : open->kind == '[' ? "']'"
-                                                     : "'#end'";
-            std::string what = open->kind == '#' ? "'#" + open->name + "'"
-                               : open->kind == '{' && !open->name.empty()
-                                   ? "'" + open->name + "'"
-                                   : "'" + std::string(1, open->kind) + "'";
-            diags.Error(open->range, "expected " + closer + " to close " + what + " opened here");
-            return;
-        }
-    }
+    if (atEnd && ReportUnclosed()) return;
 
     std::string message = "unexpected ";
     std::string token(unexpected);
@@ -122,12 +109,35 @@ void ParseContext::SyntaxError(Location where, std::string_view unexpected,
         words.push_back(Article(name));
     }
     if (expressionPossible) words.push_back("an expression");
-    if (token == "'}'" && !has("'}'")) {
+    if (token == "'}'" && lexer.LastCloserUnmatched()) {
         message += " without a matching '{'";
     } else if (!words.empty() && words.size() <= 4) {
         message += ", expected " + JoinAlternatives(words);
     }
     diags.Error(range, message);
+}
+
+bool ParseContext::ReportUnclosed() {
+    const OpenBracket* open = lexer.InnermostOpen();
+    if (!open || reportedUnclosed) return false;
+    std::string closer = open->kind == '{'   ? "'}'"
+                         : open->kind == '(' ? "')'"
+                         : open->kind == '[' ? "']'"
+                                             : "'#end'";
+    std::string what = open->kind == '#' ? "'#" + open->name + "'"
+                       : open->kind == '{' && !open->name.empty()
+                           ? "'" + open->name + "'"
+                           : "'" + std::string(1, open->kind) + "'";
+    diags.Error(open->range, "expected " + closer + " to close " + what + " opened here");
+    reportedUnclosed = true;
+    return true;
+}
+
+void ParseContext::Abandoned() {
+    // Bison stays quiet about an error at end of file shortly after another one; but if the
+    // parse was abandoned there with something still open, that is worth saying.
+    if (lexer.EndedByError() || diags.ShouldStop()) return;
+    ReportUnclosed();
 }
 
 template <typename T>
@@ -391,17 +401,21 @@ BranchList ParseContext::AddBranch(BranchList list, Branch::Kind kind, Location 
 }
 
 ItemNode ParseContext::Finish(ItemNode item) {
-    CheckDepth(item, item.value->range);
+    if (item.value) CheckDepth(item, item.value->range);
     return item;
 }
 
+// A null item is one that error recovery dropped.
 BodyNode ParseContext::Append(BodyNode body, ItemNode item) {
+    if (!item.value) return body;
     body.Absorb(item);
     body.value.push_back(std::move(*item.value));
     return body;
 }
 
-void ParseContext::AddTopLevel(ItemNode item) { out.items.push_back(std::move(*item.value)); }
+void ParseContext::AddTopLevel(ItemNode item) {
+    if (item.value) out.items.push_back(std::move(*item.value));
+}
 
 std::unique_ptr<File> Parse(const support::SourceManager& sources, support::FileId file,
                             support::Diagnostics& diags, const ParseLimits& limits) {
@@ -412,7 +426,7 @@ std::unique_ptr<File> Parse(const support::SourceManager& sources, support::File
     try {
         ParseContext ctx(sources, file, diags, limits, *result);
         BisonParser parser(ctx);
-        parser.parse();
+        if (parser.parse() != 0) ctx.Abandoned();
     } catch (const std::exception& e) {
         diags.Error({file, 0, 0}, std::string("internal parser error: ") + e.what());
     }

@@ -47,6 +47,8 @@ public:
     /// True when lexing ended because of an error that makes further syntax errors noise
     /// (nesting limit, unterminated comment, error limit, binary file).
     bool EndedByError() const { return endedByError; }
+    /// True when the last closing bracket had no opener of its kind.
+    bool LastCloserUnmatched() const { return lastCloserUnmatched; }
 
 private:
     using Cursor = const unsigned char*;
@@ -81,6 +83,7 @@ private:
     std::string lastWord;  ///< the previous token if it was a word, for naming brackets
     bool done = false;
     bool endedByError = false;
+    bool lastCloserUnmatched = false;
 };
 
 /// Everything the grammar actions need: the lexer, the diagnostics, and the node builders that
@@ -98,6 +101,8 @@ public:
     /// Reports a syntax error described by bison (lookahead, expected tokens).
     void SyntaxError(Location where, std::string_view unexpected,
                      const std::vector<std::string>& expected, bool atEnd);
+    /// Called when bison gave up (at end of file after an error).
+    void Abandoned();
 
     // Expression builders. Each takes its children by value (bison's automove) and returns the
     // new node with its depth checked.
@@ -143,12 +148,15 @@ public:
 private:
     template <typename T>
     void CheckDepth(Node<T>& node, support::SourceRange range);
+    /// "expected '}' to close 'sphere' opened here" for the innermost open bracket, once.
+    bool ReportUnclosed();
 
     support::FileId fileId;
     const ParseLimits& limits;
     File& out;
     int maxDepth;
     const support::SourceManager& sources;
+    bool reportedUnclosed = false;
 };
 
 }  // namespace snell::grammar

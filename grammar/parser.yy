@@ -206,6 +206,15 @@ directive:
       if (otherwise) ctx.SetElse($$, std::move(*otherwise));
   }
 | DIR_BREAK                     { $$ = ctx.Directive(Item::Kind::Break, @1); }
+// A broken directive head (`#if (1` then a newline) is reported once; the body is still
+// parsed so that its #end does not cascade, and the directive is dropped.
+| DIR_IF error items elseifs elsepart DIR_END { }
+| DIR_IFDEF error items elsepart DIR_END { }
+| DIR_IFNDEF error items elsepart DIR_END { }
+| DIR_WHILE error items DIR_END { }
+| DIR_FOR error items DIR_END   { }
+| DIR_SWITCH error cases elsepart DIR_END { }
+| DIR_MACRO error items DIR_END { }
 | DIR_DEFAULT LBRACE items RBRACE {
       $$ = ctx.Directive(Item::Kind::Default, @1);
       ctx.SetBody($$, $3);
@@ -235,6 +244,7 @@ elseifs:
       cond.push_back($4);
       $$ = ctx.AddBranch($1, Branch::Kind::If, @2, std::move(cond), $6);
   }
+| elseifs DIR_ELSEIF error items { $$ = $1; }
 ;
 
 elsepart:
@@ -260,6 +270,8 @@ cases:
       bounds.push_back($6);
       $$ = ctx.AddBranch($1, Branch::Kind::Range, @2, std::move(bounds), $8);
   }
+| cases DIR_CASE error items    { $$ = $1; }
+| cases DIR_RANGE error items   { $$ = $1; }
 ;
 
 params:

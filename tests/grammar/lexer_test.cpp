@@ -90,8 +90,8 @@ TEST(Lexer, UnterminatedStringAtEndOfFile) {
 
 TEST(Lexer, InvalidUtf8InsideAStringIsOneErrorPerRun) {
     Parsed p("#debug \"a\xFF\xFE" "b\xC0\"");
-    EXPECT_EQ(p.Messages(), (Strings{"1:10: error: invalid bytes in string (not UTF-8 text)",
-                                     "1:13: error: invalid bytes in string (not UTF-8 text)"}));
+    EXPECT_EQ(p.Messages(), (Strings{"1:10: error: invalid bytes in string (control characters or invalid UTF-8)",
+                                     "1:13: error: invalid bytes in string (control characters or invalid UTF-8)"}));
     EXPECT_EQ(p.file->items.at(0).expr->text, "ab");
 }
 
