@@ -82,10 +82,12 @@ TEST_P(Golden, MatchesExpectedOutput) {
     fs::remove(errFile);
 
     if (update) {
-        if (!out.empty() || !hasErr) WriteFile(dir / (name + ".out"), out);
+        // Keep exactly the streams that have text (stdout also when nothing was printed at all).
+        const bool writeOut = !out.empty() || err.empty();
+        if (writeOut) WriteFile(dir / (name + ".out"), out);
+        else if (hasOut) fs::remove(dir / (name + ".out"));
         if (!err.empty()) WriteFile(dir / (name + ".err"), err);
-        if (err.empty() && hasErr) fs::remove(dir / (name + ".err"));
-        if (out.empty() && hasOut && hasErr) fs::remove(dir / (name + ".out"));
+        else if (hasErr) fs::remove(dir / (name + ".err"));
         return;
     }
     EXPECT_EQ(exitCode, expectedExit) << "stderr:\n" << err;
@@ -93,6 +95,72 @@ TEST_P(Golden, MatchesExpectedOutput) {
     if (hasErr) EXPECT_EQ(err, ReadFile(dir / (name + ".err"))) << "stderr of " << name;
     if (!hasErr) EXPECT_EQ(err, "") << "unexpected diagnostics for " << name;
 }
+
+// The #debug output of every `check` case that succeeds must be exactly what POV-Ray 3.7
+// prints for the same file: the golden files are checked against the reference, not only
+// against snell's own earlier output. Cases using snell extensions say `// povray: skip`.
+class PovrayDebug : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PovrayDebug, MatchesPovray) {
+    const std::string name = GetParam();
+    const fs::path dir = SNELL_LANG_DIR;
+    const std::string scene = ReadFile(dir / (name + ".scene"));
+    const std::string command = Header(scene, "test", "dump-scene");
+    // --declare N=V becomes POV-Ray's Declare=N=V.
+    std::string povArgs;
+    std::istringstream words(command.substr(5));
+    for (std::string w; words >> w;) povArgs += w == "--declare" ? " Declare=" : w + " ";
+    const fs::path tmp = fs::temp_directory_path() / ("snell-povdebug-" + name);
+    const std::string cmd = "cd '" + dir.string() + "' && HOME='" +
+                            fs::temp_directory_path().string() + "' povray '+I" + name +
+                            ".scene' +W1 +H1 -D -V '+O" + tmp.string() + ".png' '+L" +
+                            SNELL_LANG_DIR "/../../stdlib' " + povArgs + " > '" + tmp.string() +
+                            ".log' 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << "povray failed on " << name << ":\n"
+                                           << ReadFile(tmp.string() + ".log");
+    // POV-Ray prints the debug stream after its "[Parsing...]" banner and before its first
+    // own message (a warning, statistics or the render banner).
+    std::istringstream log(ReadFile(tmp.string() + ".log"));
+    std::string line, povray;
+    bool inParse = false;
+    while (std::getline(log, line)) {
+        if (!inParse) {
+            inParse = line.find("[Parsing...]") != std::string::npos;
+            continue;
+        }
+        if (line.rfind("File '", 0) == 0 || line.rfind("====", 0) == 0 ||
+            line.rfind("----", 0) == 0 || line.rfind("Parse Warning", 0) == 0 ||
+            line.rfind("Possible Parse", 0) == 0)
+            break;
+        povray += line + "\n";
+    }
+    fs::remove(tmp.string() + ".log");
+    fs::remove(tmp.string() + ".png");
+    std::string expected = ReadFile(dir / (name + ".out"));
+    expected = expected.substr(0, expected.find(name + ".scene: ok\n"));
+    EXPECT_EQ(povray, expected) << "POV-Ray's #debug output differs for " << name;
+}
+
+// Successful `check` cases that are plain POV-Ray (no `// povray: skip`).
+std::vector<std::string> PovrayCases() {
+    std::vector<std::string> names;
+    const fs::path dir = SNELL_LANG_DIR;
+    for (const std::string& name : Cases()) {
+        const std::string scene = ReadFile(dir / (name + ".scene"));
+        if (Header(scene, "test", "dump-scene").rfind("check", 0) == 0 &&
+            Header(scene, "povray", "") != "skip" && !fs::exists(dir / (name + ".err")))
+            names.push_back(name);
+    }
+    return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Lang, PovrayDebug, ::testing::ValuesIn(PovrayCases()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             std::string n = info.param;
+                             for (char& c : n)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return n;
+                         });
 
 INSTANTIATE_TEST_SUITE_P(Lang, Golden, ::testing::ValuesIn(Cases()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
