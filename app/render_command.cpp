@@ -85,7 +85,8 @@ class InterruptScope {
 /// One line on a terminal, rewritten in place: tiles done, percentage, ETA.
 class ProgressLine {
   public:
-    explicit ProgressLine(bool enabled) : enabled(enabled), start(Clock::now()) {}
+    ProgressLine(bool enabled, std::size_t tiles)
+        : enabled(enabled), tiles(tiles), start(Clock::now()) {}
 
     void Update(double fraction) {
         if (!enabled) return;
@@ -95,17 +96,20 @@ class ProgressLine {
         lastPrint = elapsed;
         char buf[128];
         double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
-        std::snprintf(buf, sizeof buf, "\rrendering %5.1f%%  elapsed %.1f s  ETA %.1f s   ",
+        std::snprintf(buf, sizeof buf,
+                      "\rrendering: %zu/%zu tiles (%.0f%%), elapsed %.1f s, ETA %.1f s   ",
+                      static_cast<std::size_t>(std::lround(fraction * tiles)), tiles,
                       100.0 * fraction, elapsed, eta);
         std::cerr << buf << std::flush;
         shown = true;
     }
     void Finish() {
-        if (shown) std::cerr << "\r" << std::string(60, ' ') << "\r" << std::flush;
+        if (shown) std::cerr << "\r" << std::string(72, ' ') << "\r" << std::flush;
     }
 
   private:
     bool enabled;
+    std::size_t tiles;
     Clock::time_point start;
     std::mutex mutex;
     double lastPrint = -1.0;
@@ -231,6 +235,25 @@ bool WriteText(const std::string& path, const std::string& text, std::string* er
     return true;
 }
 
+/// LoadScene, with `image_width` and `image_height` set to the render size (scenes write
+/// `right x*image_width/image_height`; LoadScene leaves POV-Ray's 160x120 defaults).
+std::optional<scene::Scene> LoadSceneAtSize(const SceneInput& input, int width, int height,
+                                            support::SourceManager& sources,
+                                            support::Diagnostics& diags) {
+    diags.SetErrorLimit(static_cast<std::size_t>(std::max(1, input.errorLimit)));
+    diags.SetWarningsSuppressed(input.quiet);
+    std::string error;
+    support::FileId file = sources.Load(input.file, {}, &error);
+    if (file == 0) {
+        diags.Error({}, error);
+        return std::nullopt;
+    }
+    interp::Options options = input.InterpreterOptions();
+    options.imageWidth = width;
+    options.imageHeight = height;
+    return interp::Evaluate(sources, file, diags, options);
+}
+
 int Run(const RenderOptions& o, const CLI::App& command) {
     Clock::time_point start = Clock::now();
     render::RenderSettings settings = Settings(o, command);
@@ -243,7 +266,8 @@ int Run(const RenderOptions& o, const CLI::App& command) {
     support::SourceManager sources;
     support::Diagnostics diags(sources, &std::cerr);
     Clock::time_point parseStart = Clock::now();
-    std::optional<scene::Scene> scene = LoadScene(o.input, sources, diags);
+    std::optional<scene::Scene> scene =
+        LoadSceneAtSize(o.input, settings.width, settings.height, sources, diags);
     double parseSeconds = SecondsSince(parseStart);
     if (!scene) return kSceneError;
 
@@ -256,9 +280,22 @@ int Run(const RenderOptions& o, const CLI::App& command) {
     std::unique_ptr<render::Tracer> tracer = render::Tracer::Build(*scene, traceOptions, diags);
     if (!tracer || diags.ErrorCount() > 0) return kSceneError;
 
-    ProgressLine progress(!o.noProgress && isatty(STDERR_FILENO));
+    auto span = [](int first, int last, int size) {
+        return static_cast<std::size_t>((last < 0 ? size - 1 : last) - std::max(first, 0) + 1);
+    };
+    auto count = [&](std::size_t pixels) {
+        std::size_t t = static_cast<std::size_t>(settings.tileSize);
+        return (pixels + t - 1) / t;
+    };
+    std::size_t tiles = count(span(settings.startCol, settings.endCol, settings.width)) *
+                        count(span(settings.startRow, settings.endRow, settings.height));
+    ProgressLine progress(!o.noProgress && isatty(STDERR_FILENO), tiles);
     render::RenderResult result;
+    std::string error;
+    bool written = false;
+    double writeSeconds = 0.0;
     {
+        // Covers the write too: a Ctrl-C there must not leave the temporary file behind.
         InterruptScope interrupt;
         try {
             result = render::RenderImage(*tracer, settings, &gCancel,
@@ -268,16 +305,15 @@ int Run(const RenderOptions& o, const CLI::App& command) {
             std::cerr << "snell: error: rendering failed: " << e.what() << "\n";
             return kSceneError;
         }
-    }
-    progress.Finish();
+        progress.Finish();
 
-    Clock::time_point writeStart = Clock::now();
-    render::WriteOptions writeOptions;
-    writeOptions.format = format;
-    writeOptions.bits = o.bits;
-    std::string error;
-    bool written = render::WriteImage(outputPath, result.image, writeOptions, &error);
-    double writeSeconds = SecondsSince(writeStart);
+        Clock::time_point writeStart = Clock::now();
+        render::WriteOptions writeOptions;
+        writeOptions.format = format;
+        writeOptions.bits = o.bits;
+        written = render::WriteImage(outputPath, result.image, writeOptions, &error);
+        writeSeconds = SecondsSince(writeStart);
+    }
     if (!written) std::cerr << "snell: error: " << error << "\n";
     if (result.interrupted)
         std::cerr << "snell: interrupted: " << result.tilesDone << " of " << result.tilesTotal

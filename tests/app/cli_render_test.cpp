@@ -165,6 +165,19 @@ TEST_F(Cli, DefaultOutputIsSceneNameInCurrentFolder) {
     EXPECT_EQ(Load(At("tiny.png")).width, 8);
 }
 
+TEST_F(Cli, ImageWidthAndHeightAreTheRenderSize) {
+    // aspect.pov sets right = x*image_width/image_height: at 80x40 the sphere is round (28
+    // pixels both ways) only if the interpreter saw 80 and 40, not POV-Ray's 160x120 defaults.
+    Outcome r = Run({"render", Data("aspect.pov"), "-w", "80", "-h", "40", "-o", At("a.png")});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    render::Image image = Load(At("a.png"));
+    int columns = 0, rows = 0;
+    for (int x = 0; x < image.width; ++x) columns += image.At(x, 20).x > 0.5f ? 1 : 0;
+    for (int y = 0; y < image.height; ++y) rows += image.At(40, y).x > 0.5f ? 1 : 0;
+    EXPECT_NEAR(columns, 28, 2);
+    EXPECT_NEAR(rows, 28, 2);
+}
+
 TEST_F(Cli, SameBytesForAnyThreadCount) {
     for (const char* threads : {"1", "2", "3"}) {
         Outcome r = Run({"render", Data("tiny.pov"), "-w", "40", "-h", "30", "--aa", "adaptive",
