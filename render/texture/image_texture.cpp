@@ -33,6 +33,11 @@ constexpr long long kHalfAbovePixels = 4LL << 20;
 constexpr double kExactBoxTexels = 2.0;
 /// Alpha below this is treated as fully transparent when un-premultiplying.
 constexpr double kMinAlpha = 1e-6;
+/// OpenImageIO's MIP filters, given one pixel's derivatives, average over about 1.25 times the
+/// pixel's box: against 32-40x supersampled point lookups (horizon plane at two tilts, random
+/// footprints of 2.5-40 texels) the error is lowest with the derivatives scaled by 0.75-0.85,
+/// and 0.8 beats 1.0 by 10-15% in every case.
+constexpr float kOiioWidthScale = 0.8f;
 
 enum class Transfer { Linear, Srgb, Power };
 
@@ -505,6 +510,7 @@ ImageSample ImageTextures::Lookup(int id, const ImageLookup& q) const {
                                  ? OIIO::TextureOpt::InterpBicubic
                                  : OIIO::TextureOpt::InterpBilinear;
             opt.anisotropic = 16;
+            opt.swidth = opt.twidth = kOiioWidthScale;
             premul = impl->Fetch(image, opt, s, t, dsdx, dtdx, dsdy, dtdy);
         }
     }
