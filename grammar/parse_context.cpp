@@ -109,8 +109,15 @@ void ParseContext::SyntaxError(Location where, std::string_view unexpected,
         words.push_back(Article(name));
     }
     if (expressionPossible) words.push_back("an expression");
-    if (token == "'}'" && lexer.LastCloserUnmatched()) {
-        message += " without a matching '{'";
+    bool closer = token == "'}'" || token == "')'" || token == "']'" || token == "'#end'";
+    bool directive = token.rfind("'#", 0) == 0;
+    if (closer && lexer.LastCloserUnmatched()) {
+        message += token == "'}'"   ? " without a matching '{'"
+                   : token == "')'" ? " without a matching '('"
+                   : token == "']'" ? " without a matching '['"
+                                    : " without an open #if, #while, #for, #switch or #macro";
+    } else if (directive && bodyPossible && !has("'#end'")) {
+        // `#else` where no #if is open: what could come instead is "anything", so say nothing.
     } else if (!words.empty() && words.size() <= 4) {
         message += ", expected " + JoinAlternatives(words);
     }

@@ -58,6 +58,22 @@ class ParseContext;
 namespace snell::grammar {
 namespace {
 BisonParser::symbol_type yylex(ParseContext& ctx) { return ctx.lexer.Next(); }
+
+const char* ColourWordName(ColourPart part) {
+    switch (part) {
+        case ColourPart::Rgb: return "rgb";
+        case ColourPart::Rgbf: return "rgbf";
+        case ColourPart::Rgbt: return "rgbt";
+        case ColourPart::Rgbft: return "rgbft";
+        case ColourPart::Red: return "red";
+        case ColourPart::Green: return "green";
+        case ColourPart::Blue: return "blue";
+        case ColourPart::Filter: return "filter";
+        case ColourPart::Transmit: return "transmit";
+        case ColourPart::Base: break;
+    }
+    return "color";
+}
 }  // namespace
 }  // namespace snell::grammar
 }
@@ -121,6 +137,11 @@ file:
 items:
   %empty            { }
 | items item        { $$ = ctx.Append($1, $2); }
+// `image_map { ... filter all 0.5 }`: a colour word followed by a keyword is not a colour
+// part but two bare words.
+| items cword KEYWORD {
+      $$ = ctx.Append(ctx.Append($1, ctx.Keyword(ColourWordName($2), @2)), ctx.Keyword($3, @3));
+  }
 | items COMMA       { $$ = $1; }
 | items SEMI        { $$ = $1; }
 | items error       { $$ = $1; }

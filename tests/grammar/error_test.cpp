@@ -89,6 +89,19 @@ TEST(Errors, ClosingBraceWithoutOpener) {
     EXPECT_EQ(p.file->items.size(), 2u);
 }
 
+TEST(Errors, StrayClosers) {
+    EXPECT_EQ(Parsed("#end").Messages(),
+              Strings{"1:1: error: unexpected '#end' without an open #if, #while, #for, #switch "
+                      "or #macro"});
+    EXPECT_EQ(Parsed(") x").Messages(),
+              Strings{"1:1: error: unexpected ')' without a matching '('"});
+    EXPECT_EQ(Parsed("x ]").Messages(),
+              Strings{"1:3: error: unexpected ']' without a matching '['"});
+    EXPECT_EQ(Parsed("#else x").Messages(), Strings{"1:1: error: unexpected '#else'"});
+    EXPECT_EQ(Parsed("#if (1) #else #else #end").Messages(),
+              Strings{"1:15: error: unexpected '#else', expected '#end' or an expression"});
+}
+
 TEST(Errors, MissingEndInsideABlockPointsAtTheDirective) {
     EXPECT_EQ(Parsed("union { #if (1) sphere { 0, 1 } }").Messages(),
               (Strings{"1:33: error: unexpected '}', expected '#end' or an expression",
@@ -109,7 +122,7 @@ TEST(Errors, RecoveryReportsEachMistakeOnceAndKeepsTheRest) {
     EXPECT_EQ(p.Messages(),
               (Strings{"1:14: error: unexpected '}', expected an expression",
                        "2:13: error: unexpected '}', expected '>', ',' or an expression",
-                       "3:15: error: unexpected ')', expected '}' or an expression"}));
+                       "3:15: error: unexpected ')' without a matching '('"}));
     EXPECT_EQ(p.Dump(),
               "1:1 Block sphere\n"
               "2:1 Block box\n"

@@ -352,6 +352,20 @@ TEST(Parser, SeparatorsAreNotStored) {
               "  1:17 Number 1\n");
 }
 
+TEST(Parser, ColourWordBeforeAKeywordIsABareWord) {
+    EXPECT_EQ(DumpClean("image_map { png \"a.png\" filter all 0.5 transmit 2, 0.3 }"),
+              "1:1 Block image_map\n"
+              "  1:13 Keyword png\n"
+              "  1:17 String \"a.png\"\n"
+              "  1:25 Keyword filter\n"
+              "  1:32 Keyword all\n"
+              "  1:36 Number 0.5\n"
+              "  1:40 Colour\n"
+              "    1:40 Transmit\n"
+              "      1:49 Number 2\n"
+              "  1:52 Number 0.3\n");
+}
+
 TEST(Parser, MapEntries) {
     EXPECT_EQ(DumpClean("color_map { [0 rgb 1] [0.5, 1 color Red] }"),
               "1:1 Block color_map\n"
