@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "render/image_io.h"
+
 namespace snell::app {
 
 bool PixelMask::Included(int x, int y) const {
@@ -12,22 +14,11 @@ bool PixelMask::Included(int x, int y) const {
     return true;
 }
 
-double LinearToSrgb(double v) {
-    if (!(v > 0)) return 0.0;  // negatives and NaN
-    if (v >= 1) return 1.0;
-    return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
-}
-
-double SrgbToLinear(double v) {
-    v = std::clamp(v, 0.0, 1.0);
-    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
-}
-
-int Quantize8(double linear) {
-    return static_cast<int>(std::lround(LinearToSrgb(linear) * 255.0));
-}
-
 namespace {
+
+double LinearToSrgb(double linear) { return render::EncodeSrgb(linear); }
+double SrgbToLinear(double encoded) { return render::DecodeSrgb(encoded); }
+int Quantize8(double linear) { return static_cast<int>(render::QuantizeSrgb(linear, 255)); }
 
 double Component(const glm::vec3& v, int c) { return static_cast<double>(v[c]); }
 

@@ -5,6 +5,8 @@
 
 #include "render/render_driver.h"
 
+/// The sRGB curve and 8-bit quantisation are render/image_io.h's (EncodeSrgb, QuantizeSrgb), the
+/// ones WriteImage uses, so "within k/255" counts exactly the codes the PNG files hold.
 /// Image error metrics shared by `snell compare` (against POV-Ray), `snell converge` (against a
 /// converged reference) and the tests. Two value spaces:
 ///  - display: linear values clamped to [0,1] and sRGB-encoded, what a PNG viewer shows; PSNR,
@@ -43,12 +45,6 @@ struct ImageMetrics {
     double relMse = 0.0;     ///< linear: mean of (test - ref)^2 / (ref^2 + 0.01)
     double rmseLinear = 0.0;  ///< linear values, unclamped
 };
-
-/// sRGB transfer functions (IEC 61966-2-1), for values in [0,1].
-double LinearToSrgb(double linear);
-double SrgbToLinear(double encoded);
-/// The 8-bit value a PNG writer stores for a linear value: clamp, sRGB-encode, round.
-int Quantize8(double linear);
 
 /// All metrics of `test` against `reference` (same size required: returns false otherwise).
 bool CompareImages(const render::Image& test, const render::Image& reference,

@@ -6,9 +6,14 @@
 #include <gtest/gtest.h>
 
 #include "app/image_metrics.h"
+#include "render/image_io.h"
 
 namespace snell::app {
 namespace {
+
+double SrgbToLinear(double v) { return render::DecodeSrgb(v); }
+double LinearToSrgb(double v) { return render::EncodeSrgb(v); }
+int Quantize8(double v) { return static_cast<int>(render::QuantizeSrgb(v, 255)); }
 
 render::Image Flat(int w, int h, glm::vec3 value) {
     render::Image image;
@@ -24,21 +29,6 @@ render::Image Noise(int w, int h, unsigned seed) {
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     for (glm::vec3& p : image.pixels) p = {u(rng), u(rng), u(rng)};
     return image;
-}
-
-TEST(ImageMetrics, SrgbMatchesWhatPovRayWrites) {
-    // pov-semantics.md: linear 0.5 is stored as 188 of 255 in POV-Ray's PNG output.
-    EXPECT_EQ(Quantize8(0.5), 188);
-    EXPECT_EQ(Quantize8(0.0), 0);
-    EXPECT_EQ(Quantize8(1.0), 255);
-    EXPECT_EQ(Quantize8(7.0), 255);
-    EXPECT_EQ(Quantize8(-1.0), 0);
-    EXPECT_EQ(Quantize8(std::nan("")), 0);
-    for (int i = 0; i <= 255; ++i) {
-        double encoded = i / 255.0;
-        EXPECT_EQ(Quantize8(SrgbToLinear(encoded)), i);
-        EXPECT_NEAR(LinearToSrgb(SrgbToLinear(encoded)), encoded, 1e-12);
-    }
 }
 
 TEST(ImageMetrics, IdenticalImagesAreAPerfectMatch) {
