@@ -109,3 +109,19 @@ endforeach()
 add_test(NAME povray.manifest_complete
     COMMAND ${CMAKE_COMMAND} -DSCENES=${SNELL_PARITY_SCENES} "-DNAMES=${manifest_names}"
         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_manifest.cmake)
+
+# The command-line paths of compare/export-pov that the scene suite does not take, and the
+# export round trip of an example that uses an extension (fresnel schlick).
+add_test(NAME povray.compare_cli
+    COMMAND ${CMAKE_COMMAND} -DSNELL=$<TARGET_FILE:snell>
+        -DACNE=${PROJECT_SOURCE_DIR}/examples/acne.scene
+        -DOUT=${SNELL_POVRAY_OUT}/compare_cli -DPOVRAY=${SNELL_POVRAY_EXECUTABLE}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/run_compare_cli.cmake)
+add_test(NAME povray.export.example_fresnel_schlick
+    COMMAND ${CMAKE_COMMAND} -DSNELL=$<TARGET_FILE:snell>
+        -DSCENE=${PROJECT_SOURCE_DIR}/examples/fresnel.scene
+        -DOUT=${SNELL_POVRAY_OUT}/export/example_fresnel_schlick
+        -DPOVRAY=${SNELL_POVRAY_EXECUTABLE}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/run_export_roundtrip.cmake)
+set_tests_properties(povray.compare_cli povray.export.example_fresnel_schlick PROPERTIES
+    ENVIRONMENT "HOME=${SNELL_POVRAY_TEST_HOME}" TIMEOUT 300 LABELS povray)

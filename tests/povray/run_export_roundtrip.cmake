@@ -27,7 +27,7 @@ endfunction()
 # exports can be compared.
 function(read_body path var)
     file(READ "${path}" text)
-    string(REGEX REPLACE "(^|\n)//[^\n]*" "\\1" text "${text}")
+    string(REGEX REPLACE "\n//[^\n]*" "" text "\n${text}")
     set(${var} "${text}" PARENT_SCOPE)
 endfunction()
 
