@@ -43,6 +43,7 @@ class TileRenderer {
           image(result.image),
           counts(settings.keepSampleCounts ? &result.sampleCounts : nullptr),
           gamma(settings.displayGamma),
+          threshold(static_cast<float>(settings.aaThreshold)),
           invWidth(1.0 / settings.width),
           invHeight(1.0 / settings.height) {}
 
@@ -123,11 +124,16 @@ class TileRenderer {
             return static_cast<std::size_t>(y - t.y0 + 1) * w + (x - t.x0 + 1);
         };
         std::vector<glm::vec3> colour(static_cast<std::size_t>(w) * (t.Height() + 1));
+        std::vector<glm::vec3> encoded(colour.size());  // gamma-encoded, kept with colour
         std::vector<char> done(colour.size(), 0);
+        auto set = [&](std::size_t i, const glm::vec3& c) {
+            colour[i] = c;
+            encoded[i] = gamma.Encode(c);
+        };
 
         auto supersample = [&](int x, int y) {
             std::size_t i = at(x, y);
-            colour[i] = SupersampleGrid(x, y, colour[i]);
+            set(i, SupersampleGrid(x, y, colour[i]));
             done[i] = 1;
             ++result->supersampled;
             if (x >= t.x0 && y >= t.y0)
@@ -135,19 +141,18 @@ class TileRenderer {
         };
 
         for (int x = t.x0; x <= t.x1; ++x) {
-            colour[at(x, t.y0 - 1)] = Sample(x, t.y0 - 1, 1.0);
+            set(at(x, t.y0 - 1), Sample(x, t.y0 - 1, 1.0));
             done[at(x, t.y0 - 1)] = 1;
         }
         for (int y = t.y0; y <= t.y1; ++y) {
-            colour[at(t.x0 - 1, y)] = Sample(t.x0 - 1, y, 1.0);
+            set(at(t.x0 - 1, y), Sample(t.x0 - 1, y, 1.0));
             done[at(t.x0 - 1, y)] = 1;
             for (int x = t.x0; x <= t.x1; ++x) {
                 std::size_t cur = at(x, y), left = at(x - 1, y), top = at(x, y - 1);
-                colour[cur] = Sample(x, y, 1.0);
+                set(cur, Sample(x, y, 1.0));
                 Count(x, y, 1);
-                glm::dvec3 gc = gamma.Encode(colour[cur]);
-                bool leftDiff = ColourDistance(gamma.Encode(colour[left]), gc) >= s.aaThreshold;
-                bool topDiff = ColourDistance(gamma.Encode(colour[top]), gc) >= s.aaThreshold;
+                bool leftDiff = ColourDistance(encoded[left], encoded[cur]) >= threshold;
+                bool topDiff = ColourDistance(encoded[top], encoded[cur]) >= threshold;
                 if (leftDiff && !done[left]) supersample(x - 1, y);
                 if (topDiff && !done[top]) supersample(x, y - 1);
                 if (leftDiff || topDiff) supersample(x, y);
@@ -186,23 +191,27 @@ class TileRenderer {
     void RenderRecursive(const Rect& t) {
         int w = t.Width() + 1;
         std::vector<glm::vec3> corner(static_cast<std::size_t>(w) * (t.Height() + 1));
+        std::vector<glm::vec3> cornerEncoded(corner.size());
         for (int y = t.y0; y <= t.y1 + 1; ++y)
-            for (int x = t.x0; x <= t.x1 + 1; ++x)
-                corner[static_cast<std::size_t>(y - t.y0) * w + (x - t.x0)] =
-                    Sample(x - 0.5, y - 0.5, 1.0);
+            for (int x = t.x0; x <= t.x1 + 1; ++x) {
+                std::size_t i = static_cast<std::size_t>(y - t.y0) * w + (x - t.x0);
+                corner[i] = Sample(x - 0.5, y - 0.5, 1.0);
+                cornerEncoded[i] = gamma.Encode(corner[i]);
+            }
 
         int sub = 1 << s.aaDepth;
         Subdivision buf(sub + 1, s.jitter / (sub + 1));
         for (int y = t.y0; y <= t.y1; ++y)
             for (int x = t.x0; x <= t.x1; ++x) {
-                auto c = [&](int dx, int dy) {
-                    return corner[static_cast<std::size_t>(y - t.y0 + dy) * w + (x - t.x0 + dx)];
+                auto c = [&](int bx, int by, int dx, int dy) {
+                    std::size_t i = static_cast<std::size_t>(y - t.y0 + dy) * w + (x - t.x0 + dx);
+                    buf.Set(bx, by, corner[i], cornerEncoded[i]);
                 };
                 buf.Begin(x, y, sub);
-                buf.Set(0, 0, c(0, 0));
-                buf.Set(0, sub, c(0, 1));
-                buf.Set(sub, 0, c(1, 0));
-                buf.Set(sub, sub, c(1, 1));
+                c(0, 0, 0, 0);
+                c(0, sub, 0, 1);
+                c(sub, 0, 1, 0);
+                c(sub, sub, 1, 1);
                 std::uint64_t before = result->samples;
                 image.At(x, y) = Subdivide(buf, x, y, 0.5, 0, 0, sub, s.aaDepth - 1);
                 std::uint64_t extra = result->samples - before;
@@ -219,6 +228,7 @@ class TileRenderer {
             : size(size),
               jitterScale(jitterScale),
               colour(static_cast<std::size_t>(size) * size),
+              encoded(colour.size()),
               stamp(colour.size(), 0) {}
         void Begin(int px, int py, int sub) {
             ++generation;
@@ -226,16 +236,19 @@ class TileRenderer {
             originY = static_cast<std::int64_t>(py) * sub;
         }
         bool Has(int bx, int by) const { return stamp[Index(bx, by)] == generation; }
-        void Set(int bx, int by, const glm::vec3& c) {
+        void Set(int bx, int by, const glm::vec3& c, const glm::vec3& e) {
             colour[Index(bx, by)] = c;
+            encoded[Index(bx, by)] = e;
             stamp[Index(bx, by)] = generation;
         }
         const glm::vec3& Get(int bx, int by) const { return colour[Index(bx, by)]; }
+        const glm::vec3& Encoded(int bx, int by) const { return encoded[Index(bx, by)]; }
         std::size_t Index(int bx, int by) const { return static_cast<std::size_t>(by) * size + bx; }
 
         int size;
         double jitterScale;
         std::vector<glm::vec3> colour;
+        std::vector<glm::vec3> encoded;
         std::vector<std::uint32_t> stamp;
         std::uint32_t generation = 0;
         std::int64_t originX = 0, originY = 0;  ///< lattice coordinates of the pixel's corner
@@ -251,7 +264,8 @@ class TileRenderer {
             x += jit.x * buf.jitterScale;
             y += jit.y * buf.jitterScale;
         }
-        buf.Set(bx, by, Sample(x, y, spacing));
+        glm::vec3 c = Sample(x, y, spacing);
+        buf.Set(bx, by, c, gamma.Encode(c));
     }
 
     glm::vec3 Subdivide(Subdivision& buf, double x, double y, double d, int bx, int by, int step,
@@ -262,11 +276,12 @@ class TileRenderer {
         const glm::vec3& c22 = buf.Get(bx + step, by + step);
         bool split = false;
         if (level > 0) {
-            glm::dvec3 g[4] = {gamma.Encode(c00), gamma.Encode(c02), gamma.Encode(c20),
-                               gamma.Encode(c22)};
+            const glm::vec3* g[4] = {&buf.Encoded(bx, by), &buf.Encoded(bx, by + step),
+                                     &buf.Encoded(bx + step, by),
+                                     &buf.Encoded(bx + step, by + step)};
             for (int a = 0; a < 4 && !split; ++a)
                 for (int b = a + 1; b < 4 && !split; ++b)
-                    split = ColourDistance(g[a], g[b]) >= s.aaThreshold;
+                    split = ColourDistance(*g[a], *g[b]) >= threshold;
         }
         if (!split) return (c00 + c02 + c20 + c22) * 0.25f;
 
@@ -289,6 +304,7 @@ class TileRenderer {
     Image& image;
     std::vector<std::uint32_t>* counts;
     AaGamma gamma;
+    float threshold;  ///< POV-Ray compares in single precision too
     double invWidth, invHeight;
     TileResult* result = nullptr;
 };

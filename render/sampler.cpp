@@ -40,12 +40,10 @@ glm::dvec2 StratifiedOffset(int px, int py, int i, int j, int k, double jitter) 
     return {(i + 0.5 + jitter * r.x) * inv - 0.5, (j + 0.5 + jitter * r.y) * inv - 0.5};
 }
 
-AaGamma::AaGamma(double gamma) : inverse(gamma > 0 ? 1.0 / gamma : 1.0) {}
+AaGamma::AaGamma(double gamma) : inverse(gamma > 0 ? static_cast<float>(1.0 / gamma) : 1.0f) {}
 
-glm::dvec3 AaGamma::Encode(const glm::vec3& linear) const {
-    auto one = [this](float c) {
-        return c > 0.0f ? std::pow(static_cast<double>(c), inverse) : 0.0;
-    };
+glm::vec3 AaGamma::Encode(const glm::vec3& linear) const {
+    auto one = [this](float c) { return c > 0.0f ? std::pow(c, inverse) : 0.0f; };
     return {one(linear.x), one(linear.y), one(linear.z)};
 }
 

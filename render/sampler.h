@@ -32,19 +32,19 @@ glm::dvec2 StratifiedOffset(int px, int py, int i, int j, int k, double jitter);
 
 /// The colour POV-Ray compares against the anti-aliasing threshold: each linear channel
 /// encoded with 1/gamma (POV-Ray 3.7's Antialias_Gamma, 2.5 by default). Negative channels
-/// count as 0.
+/// count as 0. Single precision, as POV-Ray's colours are.
 class AaGamma {
   public:
     explicit AaGamma(double gamma);
-    glm::dvec3 Encode(const glm::vec3& linear) const;
+    glm::vec3 Encode(const glm::vec3& linear) const;
 
   private:
-    double inverse;
+    float inverse;
 };
 
 /// |dr| + |dg| + |db| of two gamma-encoded colours (POV-Ray's Colour_Distance for rgb).
-inline double ColourDistance(const glm::dvec3& a, const glm::dvec3& b) {
-    glm::dvec3 d = a - b;
+inline float ColourDistance(const glm::vec3& a, const glm::vec3& b) {
+    glm::vec3 d = a - b;
     return (d.x < 0 ? -d.x : d.x) + (d.y < 0 ? -d.y : d.y) + (d.z < 0 ? -d.z : d.z);
 }
 

@@ -137,10 +137,10 @@ TEST(DriverAa, FlatImageIsNeverSupersampled) {
 }
 
 TEST(DriverAa, ColourDistanceIsSumOfAbsoluteDifferences) {
-    EXPECT_DOUBLE_EQ(ColourDistance({0.1, 0.5, 0.9}, {0.2, 0.3, 0.9}), 0.1 + 0.2);
+    EXPECT_FLOAT_EQ(ColourDistance({0.1f, 0.5f, 0.9f}, {0.2f, 0.3f, 0.9f}), 0.3f);
     AaGamma g(2.5);
-    EXPECT_NEAR(g.Encode(glm::vec3(0.5f)).x, std::pow(0.5, 0.4), 1e-7);
-    EXPECT_EQ(g.Encode(glm::vec3(-1.0f)).x, 0.0);
+    EXPECT_NEAR(g.Encode(glm::vec3(0.5f)).x, std::pow(0.5, 0.4), 1e-6);
+    EXPECT_EQ(g.Encode(glm::vec3(-1.0f)).x, 0.0f);
 }
 
 TEST(DriverAa, PartialWindowRendersOnlyItsPixels) {
