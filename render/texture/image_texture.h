@@ -16,6 +16,9 @@
 /// into a cache directory, keyed by the file's path, size, time stamp and the working gamma.
 /// Decoding before MIP-mapping matters: averaging sRGB codes would darken every filtered
 /// lookup. The TextureSystem then streams tiles of those copies on demand.
+///
+/// All of that lives in the module libsnell_texture_oiio.so, loaded with dlopen on the first
+/// Load(): OpenImageIO is not linked into snell, and scenes without image maps never load it.
 namespace snell::render {
 
 /// Where cached MIP maps go and how images are decoded.

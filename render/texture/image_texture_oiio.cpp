@@ -1,4 +1,9 @@
-#include "render/texture/image_texture.h"
+// The OpenImageIO side of image textures, built as a module (libsnell_texture_oiio.so) that
+// image_texture.cpp loads with dlopen when a scene first needs an image: Debian 12's
+// libOpenImageIO drags in about 260 shared libraries (~0.2 s of start-up and ~120 MB per run),
+// which scenes without image maps should not pay. See image_texture.h for what it does.
+
+#include "render/texture/image_texture_backend.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -215,7 +220,8 @@ int BoxTexels(double centre, double half, double* first, double weights[3]) {
 
 }  // namespace
 
-struct ImageTextures::Impl {
+class OiioBackend final : public ImageTextureBackend {
+  public:
     struct Image {
         std::string source;
         std::string cacheFile;
@@ -232,7 +238,7 @@ struct ImageTextures::Impl {
     OIIO::TextureSystem* ts = nullptr;
     std::vector<Image> images;
 
-    explicit Impl(ImageTextureOptions o) : options(std::move(o)) {
+    explicit OiioBackend(ImageTextureOptions o) : options(std::move(o)) {
         cacheCandidates = CacheDirCandidates(options.cacheDir);
         // The process-wide shared system. A private one would be cleaner, but OpenImageIO 2.4
         // frees it through the wrong type in TextureSystem::destroy (AddressSanitizer reports
@@ -242,19 +248,31 @@ struct ImageTextures::Impl {
         ts->attribute("automip", 1);  // only as a fallback; the cached files carry MIP levels
         ts->attribute("gray_to_rgb", 1);
     }
-    ~Impl() {
+    ~OiioBackend() override {
         // Release our hold on the shared system (it outlives us; see the constructor).
         if (ts) OIIO::TextureSystem::destroy(ts);
     }
 
+    int Load(const std::string& path, std::string* error) override;
+    int Width(int id) const override { return images.at(id).width; }
+    int Height(int id) const override { return images.at(id).height; }
+    glm::dvec3 MeanRgb(int id) const override { return images.at(id).meanRgb; }
+    double MeanAlpha(int id) const override { return images.at(id).meanAlpha; }
+    const std::string& CacheFile(int id) const override { return images.at(id).cacheFile; }
+    std::string CacheDir() const override {
+        return cacheDir.empty() ? cacheCandidates.front() : cacheDir;
+    }
+    ImageSample Lookup(int id, const ImageLookup& lookup) const override;
+
+  private:
     bool BuildCache(const std::string& source, const std::string& target, std::string* error);
     bool Open(Image& image, std::string* error);
     glm::dvec4 Fetch(const Image& image, OIIO::TextureOpt& opt, double s, double t, float dsdx,
                      float dtdx, float dsdy, float dtdy) const;
 };
 
-bool ImageTextures::Impl::BuildCache(const std::string& source, const std::string& target,
-                                     std::string* error) {
+bool OiioBackend::BuildCache(const std::string& source, const std::string& target,
+                             std::string* error) {
     OIIO::ImageSpec readConfig;
     // Read straight alpha: colour decoding applies to unpremultiplied values.
     readConfig.attribute("oiio:UnassociatedAlpha", 1);
@@ -340,7 +358,7 @@ bool ImageTextures::Impl::BuildCache(const std::string& source, const std::strin
     return true;
 }
 
-bool ImageTextures::Impl::Open(Image& image, std::string* error) {
+bool OiioBackend::Open(Image& image, std::string* error) {
     image.handle = ts->get_texture_handle(OIIO::ustring(image.cacheFile));
     if (!image.handle || !ts->good(image.handle)) {
         *error = ts->geterror();
@@ -362,12 +380,7 @@ bool ImageTextures::Impl::Open(Image& image, std::string* error) {
     return true;
 }
 
-ImageTextures::ImageTextures(ImageTextureOptions options)
-    : impl(std::make_unique<Impl>(std::move(options))) {}
-
-ImageTextures::~ImageTextures() = default;
-
-int ImageTextures::Load(const std::string& path, std::string* error) {
+int OiioBackend::Load(const std::string& path, std::string* error) {
     std::error_code ec;
     fs::path canonical = fs::canonical(path, ec);
     if (ec || !fs::is_regular_file(canonical, ec)) {
@@ -379,46 +392,36 @@ int ImageTextures::Load(const std::string& path, std::string* error) {
     auto stamp = fs::last_write_time(canonical, ec).time_since_epoch().count();
     std::string key = std::string(kCacheVersion) + "|" + canonical.string() + "|" +
                       std::to_string(size) + "|" + std::to_string(stamp) + "|" +
-                      std::to_string(impl->options.workingGamma);
-    if (impl->cacheDir.empty() && !UsableCacheDir(impl->cacheCandidates, &impl->cacheDir, error))
-        return -1;
-    Impl::Image image;
+                      std::to_string(options.workingGamma);
+    if (cacheDir.empty() && !UsableCacheDir(cacheCandidates, &cacheDir, error)) return -1;
+    Image image;
     image.source = canonical.string();
     image.cacheFile =
-        (fs::path(impl->cacheDir) / (canonical.stem().string() + "-" + Hex(Fnv1a(key)) + ".exr"))
+        (fs::path(cacheDir) / (canonical.stem().string() + "-" + Hex(Fnv1a(key)) + ".exr"))
             .string();
     std::string why;
     bool cached = fs::exists(image.cacheFile, ec);
-    if (!cached || !impl->Open(image, &why)) {
+    if (!cached || !Open(image, &why)) {
         if (cached) {
             // A stale or foreign file under our name: forget it and rebuild.
-            impl->ts->invalidate(OIIO::ustring(image.cacheFile), true);
+            ts->invalidate(OIIO::ustring(image.cacheFile), true);
         }
-        if (!impl->BuildCache(image.source, image.cacheFile, &why)) {
+        if (!BuildCache(image.source, image.cacheFile, &why)) {
             *error = "cannot load image file '" + path + "': " + why;
             return -1;
         }
-        if (cached) impl->ts->invalidate(OIIO::ustring(image.cacheFile), true);
-        if (!impl->Open(image, &why)) {
+        if (cached) ts->invalidate(OIIO::ustring(image.cacheFile), true);
+        if (!Open(image, &why)) {
             *error = "cannot load image file '" + path + "': " + why;
             return -1;
         }
     }
-    impl->images.push_back(std::move(image));
-    return static_cast<int>(impl->images.size()) - 1;
+    images.push_back(std::move(image));
+    return static_cast<int>(images.size()) - 1;
 }
 
-int ImageTextures::Width(int id) const { return impl->images.at(id).width; }
-int ImageTextures::Height(int id) const { return impl->images.at(id).height; }
-glm::dvec3 ImageTextures::MeanRgb(int id) const { return impl->images.at(id).meanRgb; }
-double ImageTextures::MeanAlpha(int id) const { return impl->images.at(id).meanAlpha; }
-const std::string& ImageTextures::CacheFile(int id) const { return impl->images.at(id).cacheFile; }
-std::string ImageTextures::CacheDir() const {
-    return impl->cacheDir.empty() ? impl->cacheCandidates.front() : impl->cacheDir;
-}
-
-glm::dvec4 ImageTextures::Impl::Fetch(const Image& image, OIIO::TextureOpt& opt, double s, double t,
-                                      float dsdx, float dtdx, float dsdy, float dtdy) const {
+glm::dvec4 OiioBackend::Fetch(const Image& image, OIIO::TextureOpt& opt, double s, double t,
+                              float dsdx, float dtdx, float dsdy, float dtdy) const {
     float result[4] = {0, 0, 0, 0};
     // The one place lookups enter OpenImageIO: nothing non-finite gets past it.
     for (double v : {s, t, double(dsdx), double(dtdx), double(dsdy), double(dtdy)})
@@ -435,8 +438,8 @@ glm::dvec4 ImageTextures::Impl::Fetch(const Image& image, OIIO::TextureOpt& opt,
     return r;
 }
 
-ImageSample ImageTextures::Lookup(int id, const ImageLookup& q) const {
-    const Impl::Image& image = impl->images.at(id);
+ImageSample OiioBackend::Lookup(int id, const ImageLookup& q) const {
+    const Image& image = images.at(id);
     const double w = image.width, h = image.height;
     glm::dvec4 premul(0.0);
     ImageSample sample;
@@ -464,7 +467,7 @@ ImageSample ImageTextures::Lookup(int id, const ImageLookup& q) const {
                                  ? OIIO::TextureOpt::InterpBicubic
                                  : OIIO::TextureOpt::InterpBilinear;
         }
-        premul = impl->Fetch(image, opt, s, t, 0, 0, 0, 0);
+        premul = Fetch(image, opt, s, t, 0, 0, 0, 0);
     } else {
         // OpenImageIO's (s, t) has t pointing down the image: t = 1 - v.
         double s = q.wraps.u == ImageWrap::Periodic ? Reduce(q.u) : q.u;
@@ -499,9 +502,8 @@ ImageSample ImageTextures::Lookup(int id, const ImageLookup& q) const {
             int nj = BoxTexels(t * h, ht * h, &j0, wj);
             for (int j = 0; j < nj; ++j)
                 for (int i = 0; i < ni; ++i)
-                    premul +=
-                        wi[i] * wj[j] *
-                        impl->Fetch(image, opt, (i0 + i + 0.5) / w, (j0 + j + 0.5) / h, 0, 0, 0, 0);
+                    premul += wi[i] * wj[j] *
+                              Fetch(image, opt, (i0 + i + 0.5) / w, (j0 + j + 0.5) / h, 0, 0, 0, 0);
         } else {
             opt.mipmode = q.mode == ImageFilterMode::Anisotropic
                               ? OIIO::TextureOpt::MipModeAniso
@@ -511,7 +513,7 @@ ImageSample ImageTextures::Lookup(int id, const ImageLookup& q) const {
                                  : OIIO::TextureOpt::InterpBilinear;
             opt.anisotropic = 16;
             opt.swidth = opt.twidth = kOiioWidthScale;
-            premul = impl->Fetch(image, opt, s, t, dsdx, dtdx, dsdy, dtdy);
+            premul = Fetch(image, opt, s, t, dsdx, dtdx, dsdy, dtdy);
         }
     }
     sample.alpha = std::clamp(premul.a, 0.0, 1.0);
@@ -525,3 +527,19 @@ ImageSample ImageTextures::Lookup(int id, const ImageLookup& q) const {
 }
 
 }  // namespace snell::render
+
+extern "C" {
+
+/// The module's one entry point: a backend for the options, or null (message in *error).
+__attribute__((visibility("default"))) snell::render::ImageTextureBackend*
+snell_texture_create_backend(const snell::render::ImageTextureOptions* options,
+                             std::string* error) {
+    try {
+        return new snell::render::OiioBackend(*options);
+    } catch (const std::exception& e) {
+        *error = e.what();
+        return nullptr;
+    }
+}
+
+}  // extern "C"

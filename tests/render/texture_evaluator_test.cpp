@@ -159,6 +159,34 @@ TEST_F(TextureEvaluatorTest, MissingImageIsAnErrorAtTheImageMapsRange) {
     EXPECT_EQ(later.ErrorCount(), 2u);
 }
 
+/// True if the OpenImageIO texture module is mapped into this process.
+bool TextureModuleLoaded() {
+    std::ifstream maps("/proc/self/maps");
+    std::string line;
+    while (std::getline(maps, line))
+        if (line.find("libsnell_texture_oiio.so") != std::string::npos) return true;
+    return false;
+}
+
+TEST_F(TextureEvaluatorTest, LoadsOpenImageIOOnlyForScenesWithImageMaps) {
+    // ctest runs each test in a process of its own; a run of the whole binary may have loaded
+    // the module in an earlier test, and then there is nothing left to observe here.
+    if (TextureModuleLoaded()) GTEST_SKIP() << "module loaded by an earlier test in this process";
+    support::Diagnostics diags(sources);
+    auto checkerOnly =
+        TextureEvaluator::Create(SceneWith({Checker(Rgb(1, 1, 1), Rgb(0, 0, 0))}), diags, options);
+    ASSERT_NE(checkerOnly, nullptr);
+    TextureStats stats;
+    checkerOnly->Evaluate(Checker(Rgb(1, 1, 1), Rgb(0, 0, 0)),
+                          Context({0.2, 0.3, 0.4}, TextureFilter::Differentials, {1, 0, 0}), stats);
+    EXPECT_FALSE(TextureModuleLoaded());
+    WriteRandomPng(dir / "m.png", 4, 4, 24);
+    auto withImage = TextureEvaluator::Create(
+        SceneWith({ImagePigment(Map("m.png", (dir / "m.png").string()))}), diags, options);
+    ASSERT_NE(withImage, nullptr);
+    EXPECT_TRUE(TextureModuleLoaded());
+}
+
 TEST_F(TextureEvaluatorTest, SolidAndCheckerPigmentsWithStatistics) {
     support::Diagnostics diags(sources);
     auto evaluator = TextureEvaluator::Create(SceneWith({}), diags, options);
