@@ -10,6 +10,9 @@ namespace {
 constexpr int kBuckets = 12;
 constexpr std::size_t kMaxLeaf = 4;
 constexpr int kMaxDepth = 60;
+// Cost of visiting a node relative to testing one primitive (spheres and boxes are cheap to
+// test): larger values make fuller leaves and half as many nodes for the sphereflake.
+constexpr double kTraversalCost = 4.0;
 
 dvec3 SafeReciprocal(const dvec3& d) { return {1.0 / d.x, 1.0 / d.y, 1.0 / d.z}; }
 
@@ -112,7 +115,7 @@ std::uint32_t Bvh::BuildRange(std::vector<Item>& items, std::size_t begin, std::
             if (costs[i] < costs[best]) best = i;
         double area = bounds.HalfArea();
         double leafCost = static_cast<double>(count);
-        double splitCost = 0.5 + (area > 0 ? costs[best] / area : 0.0);
+        double splitCost = kTraversalCost + (area > 0 ? costs[best] / area : 0.0);
         if (count <= kMaxLeaf && leafCost <= splitCost) return makeLeaf();
         auto it = std::partition(items.begin() + begin, items.begin() + end,
                                  [&](const Item& item) { return bucketOf(item) <= best; });

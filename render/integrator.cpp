@@ -43,6 +43,9 @@ dvec3 WhittedIntegrator::Li(const RayDifferential& ray, double weight, int level
     stats.maxDepth = std::max(stats.maxDepth, newLevel);
     if (!found) return scene.background;
     SurfaceInteraction si = hit.shape->Interact(ray, hit, false);
+    // The teaching mode reproduces a naive tracer: its hit point is o + t d, not the point
+    // re-projected onto the surface, and that rounding is what makes acne.
+    if (!scene.offset.robust) si.p = ray(hit.t);
     return Shade(ray, si, weight, newLevel, interiors, stats);
 }
 
@@ -231,6 +234,7 @@ dvec3 WhittedIntegrator::LightThrough(const SurfaceInteraction& si, const dvec3&
         const Material& mat = scene.materials[hit.shape->material];
         if (mat.opaque) return dvec3(0.0);
         SurfaceInteraction occ = hit.shape->Interact(shadow, hit, false);
+        if (!scene.offset.robust) occ.p = shadow(hit.t);
         if (mat.HasPattern()) ++stats.textureLookups;
         filter *= mat.Evaluate(occ.p).Transmitted();
         if (IsBlack(filter)) return dvec3(0.0);

@@ -11,6 +11,14 @@ double Torus::Distance(const dvec3& p) const {
     return std::hypot(rho - major, p.y) - minor;
 }
 
+double Torus::Slope(const dvec3& p, const dvec3& u) const {
+    double rho = std::sqrt(p.x * p.x + p.z * p.z);
+    double dist = std::hypot(rho - major, p.y);
+    if (!(rho > 0) || !(dist > 0)) return 0;
+    double scale = (rho - major) / (rho * dist);
+    return glm::dot(dvec3(scale * p.x, p.y / dist, scale * p.z), u);
+}
+
 int Torus::Roots(const Ray& r, double* out) const {
     double dl = glm::length(r.d);
     if (!(dl > 0) || !std::isfinite(dl)) return 0;
@@ -45,62 +53,79 @@ int Torus::Roots(const Ray& r, double* out) const {
     double c = o.x * o.x + o.z * o.z;
     double coeffs[5] = {DifferenceOfProducts(m, m, 4 * R2, c), 4 * k * m - 8 * R2 * b,
                         4 * k * k + 2 * m - 4 * R2 * a, 4 * k, 1.0};
-    double roots[4], brackets[8];
-    int n = RealRoots(coeffs, 4, s0 - sRef, s1 - sRef, roots, brackets);
-    // The quartic factors as (dist^2 - r^2) ((rho + R)^2 + y^2 - r^2); for R > r the second
-    // factor is positive, so the accurate distance function has the quartic's exact sign.
-    // Every root is checked against it (a sign change of the rounded quartic that the distance
-    // does not show is rounding, e.g. the surface a spawned grazing ray just left) and then
-    // refined on it by safeguarded Newton-bisection inside its isolating bracket.
+    double sLo = s0 - sRef, sHi = s1 - sRef;
     auto distance = [&](double s) { return Distance(o + s * u); };
-    double originDistance = Distance(r.o), originSlope = 0;
-    {
-        double rho = std::sqrt(r.o.x * r.o.x + r.o.z * r.o.z);
-        double dist = std::hypot(rho - major, r.o.y);
-        if (rho > 0 && dist > 0) {
-            double scale = (rho - major) / (rho * dist);
-            originSlope = glm::dot(dvec3(scale * r.o.x, r.o.y / dist, scale * r.o.z), u);
+
+    // Brackets of the crossings. The quartic factors as (dist^2 - r^2)((rho + R)^2 + y^2 - r^2)
+    // and for R > r the second factor is positive: between consecutive critical points of the
+    // quartic (its derivative is well conditioned there) there is at most one crossing, and
+    // the accurate distance to the tube has the exact sign at the ends. So the quartic only
+    // splits the range, the distance decides: a grazing dip that the rounded quartic cannot
+    // resolve is still found, and a sign change that is only rounding (the surface a spawned
+    // ray just left) is not. A spindle torus (R <= r) falls back to the quartic's own roots.
+    double cuts[6], brackets[8];
+    int nBrackets = 0;
+    if (major > minor) {
+        double dc[4] = {coeffs[1], 2 * coeffs[2], 3 * coeffs[3], 4 * coeffs[4]};
+        double crit[3];
+        int nCrit = RealRoots(dc, 3, sLo, sHi, crit);
+        int nCuts = 0;
+        cuts[nCuts++] = sLo;
+        for (int i = 0; i < nCrit; ++i)
+            if (crit[i] > cuts[nCuts - 1] && crit[i] < sHi) cuts[nCuts++] = crit[i];
+        cuts[nCuts++] = sHi;
+        double gPrev = distance(cuts[0]);
+        for (int i = 0; i + 1 < nCuts; ++i) {
+            double gNext = distance(cuts[i + 1]);
+            if ((gPrev < 0) != (gNext < 0) || gNext == 0) {
+                brackets[2 * nBrackets] = cuts[i];
+                brackets[2 * nBrackets + 1] = cuts[i + 1];
+                ++nBrackets;
+            }
+            gPrev = gNext;
         }
+    } else {
+        double roots[4];
+        int n = RealRoots(coeffs, 4, sLo, sHi, roots, brackets);
+        nBrackets = n;
+        for (int i = 0; i < n; ++i) brackets[2 * i] = brackets[2 * i + 1] = roots[i];
     }
+
+    double originDistance = Distance(r.o), originSlope = Slope(r.o, u);
     double window = 64 * kMachineEpsilon * (MaxAbsComponent(r.o) + major + minor) /
                     std::max(std::abs(originSlope), 1e-12);
-    const bool verifiable = major > minor;
     int count = 0;
-    for (int i = 0; i < n; ++i) {
-        double s = roots[i], lo = brackets[2 * i], hi = brackets[2 * i + 1];
-        if (verifiable && hi > lo) {
-            double gLo = distance(lo), gHi = distance(hi);
-            if (gLo != 0 && gHi != 0 && (gLo < 0) == (gHi < 0)) continue;
-            s = std::clamp(s, lo, hi);
+    for (int i = 0; i < nBrackets; ++i) {
+        double lo = brackets[2 * i], hi = brackets[2 * i + 1];
+        double s = 0.5 * (lo + hi);
+        if (hi > lo) {
+            // Safeguarded Newton-bisection on the distance: Newton while it halves the
+            // bracket, bisection otherwise, until the bracket is a few ULPs wide.
+            double gLo = distance(lo);
             double width = hi - lo;
-            for (int iter = 0; iter < 100 && gLo != 0; ++iter) {
+            for (int iter = 0; iter < 200; ++iter) {
                 dvec3 p = o + s * u;
                 double g = Distance(p);
-                // Below the rounding of the distance itself, iterating only creeps by ULPs.
-                double noise = 4 * kMachineEpsilon * (MaxAbsComponent(p) + major + minor);
-                if (std::abs(g) <= noise) break;
+                if (g == 0) break;
                 if ((g < 0) == (gLo < 0)) {
                     lo = s;
                     gLo = g;
                 } else {
                     hi = s;
                 }
-                // Newton on the distance while it converges; a bisection whenever a step
-                // failed to halve the bracket, so the bracket always shrinks geometrically.
+                if (hi - lo <= 2 * kMachineEpsilon * (std::abs(lo) + std::abs(hi) + outer)) {
+                    s = 0.5 * (lo + hi);
+                    break;
+                }
                 double next = 0.5 * (lo + hi);
                 bool halved = hi - lo <= 0.5 * width;
                 width = hi - lo;
-                double rho = std::sqrt(p.x * p.x + p.z * p.z);
-                double dist = std::hypot(rho - major, p.y);
-                if (halved && rho > 0 && dist > 0) {
-                    double scale = (rho - major) / (rho * dist);
-                    double df = glm::dot(dvec3(scale * p.x, p.y / dist, scale * p.z), u);
-                    double newton = df != 0 ? s - g / df : next;
+                double df = Slope(p, u);
+                if (halved && df != 0) {
+                    double newton = s - g / df;
                     if (newton > lo && newton < hi) next = newton;
                 }
-                if (hi - lo <= 4 * kMachineEpsilon * (std::abs(lo) + std::abs(hi) + outer) ||
-                    next == s)
-                    break;
+                if (next == s) break;
                 s = next;
             }
         }

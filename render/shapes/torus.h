@@ -5,9 +5,9 @@
 namespace snell::render {
 
 /// POV-Ray's torus around the y axis (major radius in the xz plane, minor radius of the
-/// tube). The quartic is set up around the point of the ray closest to the centre (small
-/// coefficients), its roots isolated robustly inside the bounding box (see RealRoots), then
-/// polished by Newton steps on the well-conditioned distance to the tube and re-projected.
+/// tube). The quartic, set up around the point of the ray closest to the centre (small
+/// coefficients), only splits the ray at its critical points; the crossings are bracketed and
+/// refined on the well-conditioned distance to the tube, and hit points re-projected.
 class Torus final : public Shape {
   public:
     Torus(double major, double minor) : major(major), minor(minor) {}
@@ -26,6 +26,8 @@ class Torus final : public Shape {
   private:
     /// Signed distance to the tube surface (negative inside).
     double Distance(const dvec3& p) const;
+    /// Derivative of Distance along unit u at p (0 on the core circle or the axis).
+    double Slope(const dvec3& p, const dvec3& u) const;
     double major, minor;
 };
 

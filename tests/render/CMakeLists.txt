@@ -1,8 +1,11 @@
 # render_tests: the ray-tracing core's tests (core_*) and the render driver's (driver_*).
 add_executable(render_tests
+    core_bvh_test.cpp
     core_csg_test.cpp
+    core_features_test.cpp
     core_integrator_test.cpp
     core_shapes_test.cpp
+    core_torus_test.cpp
     # render driver
     driver_aa_test.cpp
     driver_cancel_test.cpp
