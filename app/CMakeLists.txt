@@ -1,6 +1,7 @@
 # The snell binary. Command files are split by concern; the library lets tests link commands.
 add_library(snell_app STATIC
     check_command.cpp
+    os_util.cpp
     pov_args.cpp
     scene_input.cpp
     ${SNELL_APP_EXTRA_SOURCES}

@@ -235,25 +235,6 @@ bool WriteText(const std::string& path, const std::string& text, std::string* er
     return true;
 }
 
-/// LoadScene, with `image_width` and `image_height` set to the render size (scenes write
-/// `right x*image_width/image_height`; LoadScene leaves POV-Ray's 160x120 defaults).
-std::optional<scene::Scene> LoadSceneAtSize(const SceneInput& input, int width, int height,
-                                            support::SourceManager& sources,
-                                            support::Diagnostics& diags) {
-    diags.SetErrorLimit(static_cast<std::size_t>(std::max(1, input.errorLimit)));
-    diags.SetWarningsSuppressed(input.quiet);
-    std::string error;
-    support::FileId file = sources.Load(input.file, {}, &error);
-    if (file == 0) {
-        diags.Error({}, error);
-        return std::nullopt;
-    }
-    interp::Options options = input.InterpreterOptions();
-    options.imageWidth = width;
-    options.imageHeight = height;
-    return interp::Evaluate(sources, file, diags, options);
-}
-
 int Run(const RenderOptions& o, const CLI::App& command) {
     Clock::time_point start = Clock::now();
     render::RenderSettings settings = Settings(o, command);

@@ -61,8 +61,10 @@ interp::Options SceneInput::InterpreterOptions() const {
     return options;
 }
 
-std::optional<scene::Scene> LoadScene(const SceneInput& input, support::SourceManager& sources,
-                                      support::Diagnostics& diags) {
+namespace {
+
+std::optional<scene::Scene> Load(const SceneInput& input, const interp::Options& options,
+                                 support::SourceManager& sources, support::Diagnostics& diags) {
     diags.SetErrorLimit(static_cast<std::size_t>(std::max(1, input.errorLimit)));
     diags.SetWarningsSuppressed(input.quiet);
     std::string error;
@@ -71,7 +73,23 @@ std::optional<scene::Scene> LoadScene(const SceneInput& input, support::SourceMa
         diags.Error({}, error);
         return std::nullopt;
     }
-    return interp::Evaluate(sources, file, diags, input.InterpreterOptions());
+    return interp::Evaluate(sources, file, diags, options);
+}
+
+}  // namespace
+
+std::optional<scene::Scene> LoadScene(const SceneInput& input, support::SourceManager& sources,
+                                      support::Diagnostics& diags) {
+    return Load(input, input.InterpreterOptions(), sources, diags);
+}
+
+std::optional<scene::Scene> LoadSceneAtSize(const SceneInput& input, int width, int height,
+                                            support::SourceManager& sources,
+                                            support::Diagnostics& diags) {
+    interp::Options options = input.InterpreterOptions();
+    options.imageWidth = width;
+    options.imageHeight = height;
+    return Load(input, options, sources, diags);
 }
 
 }  // namespace snell::app

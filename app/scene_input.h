@@ -36,6 +36,12 @@ struct SceneInput {
 std::optional<scene::Scene> LoadScene(const SceneInput& input, support::SourceManager& sources,
                                       support::Diagnostics& diags);
 
+/// LoadScene with `image_width` and `image_height` set to the render size (scenes write
+/// `right x*image_width/image_height`; LoadScene leaves POV-Ray's 160x120 defaults).
+std::optional<scene::Scene> LoadSceneAtSize(const SceneInput& input, int width, int height,
+                                            support::SourceManager& sources,
+                                            support::Diagnostics& diags);
+
 /// Where snell's stdlib/ lives: $SNELL_STDLIB, else next to the binary's install prefix, else
 /// the source tree it was built from.
 std::string StdlibPath();
