@@ -12,6 +12,7 @@ target_link_libraries(snell_app PUBLIC snell_interpreter snell_grammar snell_sce
     CLI11::CLI11 PRIVATE snell_options)
 include(${CMAKE_CURRENT_SOURCE_DIR}/render_sources.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/compare_sources.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/converge_sources.cmake OPTIONAL)
 
 add_executable(snell main.cpp)
 target_link_libraries(snell PRIVATE snell_app snell_options)

@@ -23,5 +23,7 @@ void RegisterCheckCommands(CLI::App& app, CommandState& state);
 void RegisterRenderCommand(CLI::App& app, CommandState& state);
 /// `snell compare` (snell against POV-Ray 3.7) and `snell export-pov`.
 void RegisterCompareCommands(CLI::App& app, CommandState& state);
+/// `snell converge` (error against run time of the sampling and texture-filter settings).
+void RegisterConvergeCommand(CLI::App& app, CommandState& state);
 
 }  // namespace snell::app

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     RegisterCheckCommands(app, state);
     RegisterRenderCommand(app, state);
     RegisterCompareCommands(app, state);
+    RegisterConvergeCommand(app, state);
 
     std::vector<std::string> names;
     for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());

@@ -9,3 +9,12 @@ target_compile_definitions(app_tests PRIVATE
     SNELL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(app_tests snell)
 gtest_discover_tests(app_tests PROPERTIES TIMEOUT 120)
+
+# `snell converge` end to end (a --quick run) and its SVG plotter.
+add_executable(converge_test converge_test.cpp)
+target_link_libraries(converge_test PRIVATE snell_app snell_options GTest::gtest_main)
+target_compile_definitions(converge_test PRIVATE
+    SNELL_BINARY="$<TARGET_FILE:snell>"
+    SNELL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(converge_test snell)
+gtest_discover_tests(converge_test PROPERTIES TIMEOUT 120)
