@@ -14,6 +14,8 @@ namespace {
 // built-in function names are deliberately absent: they are plain identifiers that the
 // interpreter resolves. The colour words (rgb, red, filter...) have their own tokens and are
 // not listed; `array` is listed but also gets its own token (the lexer checks it first).
+// Do not add `function`: `function(x, y) { ... }` parses only while it is an identifier (a
+// keyword followed by '(' is a bare keyword and a parenthesised expression: `scale (1 + k)`).
 constexpr std::array kReserved = std::to_array<std::string_view>({
     "adc_bailout",
     "agate",

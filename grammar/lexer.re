@@ -104,6 +104,8 @@ Lexer::Lexer(const support::SourceManager& sources, support::FileId file,
     : file(file), diags(diags), limits(limits) {
     std::string_view text = sources.Text(file);
     // The sentinel contract: the view comes from a std::string, so text.data()[size] == '\0'.
+    // An unknown file id gives an empty view with no data; lex a literal "" instead.
+    if (text.data() == nullptr) text = "";
     base = reinterpret_cast<Cursor>(text.data());
     cursor = base;
     limit = base + text.size();
@@ -340,10 +342,16 @@ Token Lexer::LexString(Cursor start) {
                 ++cursor;
                 continue;
             }
-            diags.Warning(Range(cursor, cursor + 1 + length),
-                          "unknown escape sequence '\\" +
-                              std::string(cursor + 1, cursor + 1 + length) +
-                              "' (kept as written)");
+            // A file of Windows paths could otherwise bury everything else in warnings.
+            if (++escapeWarnings <= kMaxEscapeWarnings) {
+                diags.Warning(Range(cursor, cursor + 1 + length),
+                              "unknown escape sequence '\\" +
+                                  std::string(cursor + 1, cursor + 1 + length) +
+                                  "' (kept as written)" +
+                                  (escapeWarnings == kMaxEscapeWarnings
+                                       ? "; further ones in this file are not reported"
+                                       : ""));
+            }
             // Kept as written so that Windows paths such as "C:\scenes" survive.
             value.append(cursor, cursor + 1 + length);
             cursor += 1 + length;

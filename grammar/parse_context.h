@@ -84,6 +84,8 @@ private:
     bool done = false;
     bool endedByError = false;
     bool lastCloserUnmatched = false;
+    int escapeWarnings = 0;
+    static constexpr int kMaxEscapeWarnings = 10;
 };
 
 /// Everything the grammar actions need: the lexer, the diagnostics, and the node builders that

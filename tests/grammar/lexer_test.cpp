@@ -72,6 +72,24 @@ TEST(Lexer, UnknownEscapeWarnsAndIsKeptAsWritten) {
     EXPECT_EQ(DeclaredValue(p).text, "C:\\scenes\\x");
 }
 
+TEST(Lexer, UnknownEscapeWarningsAreCapped) {
+    std::string text;
+    for (int i = 0; i < 50; ++i) text += "#debug \"\\q\"\n";
+    Parsed p(text);
+    ASSERT_EQ(p.diags.WarningCount(), 10u);
+    EXPECT_EQ(p.Messages().back(),
+              "10:9: warning: unknown escape sequence '\\q' (kept as written); further ones in "
+              "this file are not reported");
+    EXPECT_EQ(p.file->items.size(), 50u);
+}
+
+TEST(Lexer, UnknownFileIdIsAnEmptyFile) {
+    support::SourceManager sources;
+    support::Diagnostics diags(sources);
+    auto file = Parse(sources, 42, diags);
+    EXPECT_TRUE(file->items.empty());
+}
+
 TEST(Lexer, UnterminatedStringEndsAtTheNewlineAndLexingGoesOn) {
     Parsed p("#declare S = \"never closed\nsphere { 0, 1 }\n");
     EXPECT_EQ(p.Messages(), Strings{"1:14: error: unterminated string"});

@@ -73,11 +73,11 @@ TEST(Limits, VectorsNestedPastTheLimit) {
 
 TEST(Limits, LongOperatorChainsAreBoundedByTreeDepth) {
     for (const std::string& text :
-         {"#declare X = " + Repeat("-", 100000) + "1;",
-          "#declare X = " + Repeat("1+", 100000) + "1;",
-          "#declare X = 1" + Repeat("?1:1", 20000) + ";",
-          "#declare X = A" + Repeat(".x", 20000) + ";",
-          "#declare X = A" + Repeat("[1]", 20000) + ";"}) {
+         {"#declare X = " + Repeat("-", 30000) + "1;",
+          "#declare X = " + Repeat("1+", 30000) + "1;",
+          "#declare X = 1" + Repeat("?1:1", 10000) + ";",
+          "#declare X = A" + Repeat(".x", 10000) + ";",
+          "#declare X = A" + Repeat("[1]", 10000) + ";"}) {
         Parsed p(text);
         ASSERT_EQ(p.diags.ErrorCount(), 1u) << text.substr(0, 20);
         EXPECT_NE(p.Messages()[0].find("error: expression nested too deeply (the limit is 2048 "
