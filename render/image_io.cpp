@@ -142,69 +142,130 @@ std::uint32_t GetBe32(const unsigned char* p) {
            std::uint32_t(p[3]);
 }
 
-void PutChunk(std::string& out, const char type[4], const std::string& data) {
-    PutBe32(out, static_cast<std::uint32_t>(data.size()));
-    std::string body = std::string(type, 4) + data;
-    out += body;
-    PutBe32(out, static_cast<std::uint32_t>(
-                     crc32(0, reinterpret_cast<const Bytef*>(body.data()), body.size())));
-}
-
 unsigned char Paeth(int a, int b, int c) {
     int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
     return static_cast<unsigned char>(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
 }
 
-/// PNG bytes of an RGB image with 8 or 16-bit big-endian samples in `samples`. Each row gets
-/// the filter (none, sub, up, paeth) with the smallest sum of absolute values, the usual
-/// heuristic for photographic content.
-bool EncodePng(int width, int height, bool sixteen, const std::vector<unsigned char>& samples,
-               std::string& png, std::string* error) {
-    std::size_t bpp = sixteen ? 6 : 3, rowBytes = bpp * width;
-    std::vector<unsigned char> filtered((rowBytes + 1) * height);
-    std::vector<unsigned char> candidate(rowBytes);
-    for (int y = 0; y < height; ++y) {
-        const unsigned char* row = &samples[rowBytes * y];
-        const unsigned char* up = y > 0 ? &samples[rowBytes * (y - 1)] : nullptr;
-        unsigned char* out = &filtered[(rowBytes + 1) * y];
+/// The sRGB-quantised samples of row `y`: 8-bit, or 16-bit big-endian as PNG and PPM store them.
+void QuantizeRow(const Image& image, int y, bool sixteen, unsigned char* out) {
+    const glm::vec3* row = &image.pixels[static_cast<std::size_t>(y) * image.width];
+    for (int x = 0; x < image.width; ++x)
+        for (int c = 0; c < 3; ++c) {
+            unsigned q = QuantizeSrgb(row[x][c], sixteen ? 65535 : 255);
+            if (sixteen) {
+                *out++ = static_cast<unsigned char>(q >> 8);
+                *out++ = static_cast<unsigned char>(q & 0xff);
+            } else {
+                *out++ = static_cast<unsigned char>(q);
+            }
+        }
+}
+
+/// fwrite that remembers the first failure (a full disk, a file-size limit) and its errno.
+class FileSink {
+  public:
+    explicit FileSink(std::FILE* f) : file(f) {}
+    void Write(const void* data, std::size_t n) {
+        if (errorCode == 0 && std::fwrite(data, 1, n, file) != n) errorCode = errno ? errno : EIO;
+    }
+    void Write(const std::string& bytes) { Write(bytes.data(), bytes.size()); }
+    /// Closes the file; false with `error` if anything failed.
+    bool Close(std::string* error) {
+        if (std::fclose(file) != 0 && errorCode == 0) errorCode = errno ? errno : EIO;
+        if (errorCode == 0) return true;
+        return Fail(error, std::strerror(errorCode));
+    }
+
+  private:
+    std::FILE* file;
+    int errorCode = 0;
+};
+
+void WriteChunk(FileSink& out, const char type[4], const unsigned char* data, std::size_t n) {
+    std::string head;
+    PutBe32(head, static_cast<std::uint32_t>(n));
+    head.append(type, 4);
+    out.Write(head);
+    out.Write(data, n);
+    uLong crc = crc32(0, reinterpret_cast<const Bytef*>(type), 4);
+    crc = crc32(crc, data, static_cast<uInt>(n));
+    std::string tail;
+    PutBe32(tail, static_cast<std::uint32_t>(crc));
+    out.Write(tail);
+}
+
+void WriteChunk(FileSink& out, const char type[4], const std::string& data) {
+    WriteChunk(out, type, reinterpret_cast<const unsigned char*>(data.data()), data.size());
+}
+
+/// Streams an RGB PNG: rows are quantised, filtered and deflated one at a time, so writing
+/// needs no copy of the image. Each row gets the filter (none, sub, up, paeth) with the
+/// smallest sum of absolute values, the usual heuristic for photographic content.
+bool WritePng(FileSink& out, const Image& image, bool sixteen, std::string* error) {
+    out.Write(std::string("\x89PNG\r\n\x1a\n", 8));
+    std::string header;
+    PutBe32(header, static_cast<std::uint32_t>(image.width));
+    PutBe32(header, static_cast<std::uint32_t>(image.height));
+    header += static_cast<char>(sixteen ? 16 : 8);
+    header += std::string("\x02\x00\x00\x00", 4);  // RGB, deflate, adaptive filters, no interlace
+    WriteChunk(out, "IHDR", header);
+    WriteChunk(out, "sRGB", std::string(1, '\0'));  // perceptual intent: the values are sRGB
+    std::string gamma;
+    PutBe32(gamma, 45455);  // for readers that know only gAMA
+    WriteChunk(out, "gAMA", gamma);
+    WriteChunk(out, "tEXt", std::string("Software\0snell", 14));
+
+    z_stream z{};
+    if (deflateInit(&z, 6) != Z_OK) return Fail(error, "PNG compression failed");
+    std::size_t bpp = sixteen ? 6 : 3, rowBytes = bpp * image.width;
+    std::vector<unsigned char> previous(rowBytes, 0), row(rowBytes), filtered(rowBytes + 1),
+        candidate(rowBytes), buffer(1 << 16);
+    z.next_out = buffer.data();
+    z.avail_out = static_cast<uInt>(buffer.size());
+    auto pump = [&](int flush) {
+        for (;;) {
+            int rc = deflate(&z, flush);
+            if (rc == Z_STREAM_ERROR) return false;
+            if (z.avail_out == 0 || (flush == Z_FINISH && rc == Z_STREAM_END)) {
+                std::size_t n = buffer.size() - z.avail_out;
+                if (n > 0) WriteChunk(out, "IDAT", buffer.data(), n);
+                z.next_out = buffer.data();
+                z.avail_out = static_cast<uInt>(buffer.size());
+                if (rc == Z_STREAM_END) return true;
+                continue;
+            }
+            if (flush != Z_FINISH && z.avail_in == 0) return true;
+        }
+    };
+    bool ok = true;
+    for (int y = 0; y < image.height && ok; ++y) {
+        QuantizeRow(image, y, sixteen, row.data());
         long best = -1;
         for (int f : {0, 1, 2, 4}) {
             long cost = 0;
             for (std::size_t i = 0; i < rowBytes; ++i) {
-                int a = i >= bpp ? row[i - bpp] : 0, b = up ? up[i] : 0;
-                int c = i >= bpp && up ? up[i - bpp] : 0;
+                int a = i >= bpp ? row[i - bpp] : 0, b = y > 0 ? previous[i] : 0;
+                int c = i >= bpp && y > 0 ? previous[i - bpp] : 0;
                 int predictor = f == 0 ? 0 : f == 1 ? a : f == 2 ? b : Paeth(a, b, c);
                 candidate[i] = static_cast<unsigned char>(row[i] - predictor);
                 cost += candidate[i] < 128 ? candidate[i] : 256 - candidate[i];
             }
             if (best < 0 || cost < best) {
                 best = cost;
-                out[0] = static_cast<unsigned char>(f);
-                std::memcpy(out + 1, candidate.data(), rowBytes);
+                filtered[0] = static_cast<unsigned char>(f);
+                std::memcpy(filtered.data() + 1, candidate.data(), rowBytes);
             }
         }
+        z.next_in = filtered.data();
+        z.avail_in = static_cast<uInt>(filtered.size());
+        ok = pump(Z_NO_FLUSH);
+        std::swap(previous, row);
     }
-    uLongf size = compressBound(filtered.size());
-    std::string compressed(size, '\0');
-    if (compress2(reinterpret_cast<Bytef*>(compressed.data()), &size, filtered.data(),
-                  filtered.size(), 6) != Z_OK)
-        return Fail(error, "PNG compression failed");
-    compressed.resize(size);
-
-    png.assign("\x89PNG\r\n\x1a\n", 8);
-    std::string header;
-    PutBe32(header, static_cast<std::uint32_t>(width));
-    PutBe32(header, static_cast<std::uint32_t>(height));
-    header += static_cast<char>(sixteen ? 16 : 8);
-    header += std::string("\x02\x00\x00\x00", 4);  // RGB, deflate, adaptive filters, no interlace
-    PutChunk(png, "IHDR", header);
-    PutChunk(png, "sRGB", std::string(1, '\0'));  // perceptual intent: the values are sRGB
-    std::string gamma;
-    PutBe32(gamma, 45455);  // for readers that know only gAMA
-    PutChunk(png, "gAMA", gamma);
-    PutChunk(png, "tEXt", std::string("Software\0snell", 14));
-    PutChunk(png, "IDAT", compressed);
-    PutChunk(png, "IEND", "");
+    ok = ok && pump(Z_FINISH);
+    deflateEnd(&z);
+    if (!ok) return Fail(error, "PNG compression failed");
+    WriteChunk(out, "IEND", std::string());
     return true;
 }
 
@@ -301,12 +362,14 @@ bool DecodePng(const std::string& file, RawImage& raw, bool& unsupported, std::s
 
 // ------------------------------------------------------------------ PPM
 
-std::string EncodePpm(int width, int height, bool sixteen,
-                      const std::vector<unsigned char>& samples) {
-    std::string out = "P6\n" + std::to_string(width) + " " + std::to_string(height) + "\n" +
-                      (sixteen ? "65535" : "255") + "\n";
-    out.append(reinterpret_cast<const char*>(samples.data()), samples.size());
-    return out;
+void WritePpm(FileSink& out, const Image& image, bool sixteen) {
+    out.Write("P6\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n" +
+              (sixteen ? "65535" : "255") + "\n");
+    std::vector<unsigned char> row(static_cast<std::size_t>(image.width) * (sixteen ? 6 : 3));
+    for (int y = 0; y < image.height; ++y) {
+        QuantizeRow(image, y, sixteen, row.data());
+        out.Write(row.data(), row.size());
+    }
 }
 
 bool DecodePpm(const std::string& file, RawImage& raw, std::string* error) {
@@ -356,19 +419,6 @@ bool ReadFile(const std::string& path, std::string& bytes) {
     if (!in) return false;
     bytes.assign(std::istreambuf_iterator<char>(in), {});
     return !in.bad();
-}
-
-/// Writes all of `bytes` and closes, reporting any short write (a full disk, a size limit).
-bool WriteFile(const std::string& path, const std::string& bytes, std::string* error) {
-    std::FILE* f = std::fopen(path.c_str(), "wb");
-    if (!f) return Fail(error, std::strerror(errno));
-    errno = 0;
-    bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-    int writeErrno = errno;
-    bool closed = std::fclose(f) == 0;
-    if (written && closed) return true;
-    int code = !written && writeErrno ? writeErrno : errno;
-    return Fail(error, code ? std::strerror(code) : "short write");
 }
 
 bool ReadRaw(const std::string& path, RawImage& raw, std::string* error) {
@@ -454,46 +504,43 @@ bool WriteImage(const std::string& path, const Image& image, const WriteOptions&
     bool sixteen = options.bits == 16 && format != ImageFormat::Exr;
     std::size_t n = image.pixels.size() * 3;
 
-    // Encode before creating any file, so a failure here leaves nothing behind.
-    std::vector<float> linear;
-    std::vector<unsigned char> samples;   // 8-bit, or 16-bit big-endian (PNG, PPM)
-    std::vector<std::uint16_t> native16;  // 16-bit in memory order (TIFF via the module)
-    if (format == ImageFormat::Exr) {
-        linear.resize(n);
-        for (std::size_t i = 0; i < image.pixels.size(); ++i)
-            for (int c = 0; c < 3; ++c) linear[i * 3 + c] = image.pixels[i][c];
-    } else {
-        samples.resize(n * (sixteen ? 2 : 1));
-        if (sixteen && format == ImageFormat::Tiff) native16.resize(n);
-        for (std::size_t i = 0; i < image.pixels.size(); ++i)
-            for (int c = 0; c < 3; ++c) {
-                unsigned q = QuantizeSrgb(image.pixels[i][c], sixteen ? 65535 : 255);
-                std::size_t k = i * 3 + c;
-                if (!sixteen) {
-                    samples[k] = static_cast<unsigned char>(q);
-                } else {
-                    samples[2 * k] = static_cast<unsigned char>(q >> 8);
-                    samples[2 * k + 1] = static_cast<unsigned char>(q & 0xff);
-                    if (!native16.empty()) native16[k] = static_cast<std::uint16_t>(q);
-                }
-            }
-    }
-
     fs::path target(path);
     fs::path temp = TemporaryPath(target);
     std::string why;
     bool ok = false;
     if (format == ImageFormat::Png || format == ImageFormat::Ppm) {
-        std::string bytes;
+        std::FILE* f = std::fopen(temp.string().c_str(), "wb");
+        if (!f) return fail(std::strerror(errno));
+        FileSink out(f);
+        ok = true;
         if (format == ImageFormat::Ppm)
-            bytes = EncodePpm(image.width, image.height, sixteen, samples);
-        else if (!EncodePng(image.width, image.height, sixteen, samples, bytes, &why))
-            return fail(why);
-        ok = WriteFile(temp.string(), bytes, &why);
+            WritePpm(out, image, sixteen);
+        else
+            ok = WritePng(out, image, sixteen, &why);
+        ok = out.Close(ok ? &why : nullptr) && ok;
     } else {
+        // OpenImageIO takes whole images: float for EXR, 8/16-bit sRGB in memory order for TIFF.
+        std::vector<float> linear;
+        std::vector<unsigned char> samples8;
+        std::vector<std::uint16_t> samples16;
+        if (format == ImageFormat::Exr) {
+            linear.resize(n);
+            for (std::size_t i = 0; i < image.pixels.size(); ++i)
+                for (int c = 0; c < 3; ++c) linear[i * 3 + c] = image.pixels[i][c];
+        } else if (sixteen) {
+            samples16.resize(n);
+            for (std::size_t i = 0; i < n; ++i)
+                samples16[i] =
+                    static_cast<std::uint16_t>(QuantizeSrgb(image.pixels[i / 3][i % 3], 65535));
+        } else {
+            samples8.resize(n);
+            for (std::size_t i = 0; i < n; ++i)
+                samples8[i] =
+                    static_cast<unsigned char>(QuantizeSrgb(image.pixels[i / 3][i % 3], 255));
+        }
         const void* data = format == ImageFormat::Exr ? static_cast<const void*>(linear.data())
-                           : sixteen                  ? static_cast<const void*>(native16.data())
-                                                      : static_cast<const void*>(samples.data());
+                           : sixteen                  ? static_cast<const void*>(samples16.data())
+                                                      : static_cast<const void*>(samples8.data());
         int type = format == ImageFormat::Exr ? 2 : sixteen ? 1 : 0;
         ok = OiioWrite(temp.string(), format == ImageFormat::Exr ? "openexr" : "tiff", image.width,
                        image.height, type, data, format == ImageFormat::Exr ? "Linear" : "sRGB",
