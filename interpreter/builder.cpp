@@ -31,6 +31,13 @@ std::string Describe(const Token& t) {
     return "something else";
 }
 
+std::string Describe(const Value& v) {
+    Token t;
+    t.kind = Token::Kind::Value;
+    t.value = v;
+    return Describe(t);
+}
+
 void UnknownKeyword(Interp& in, const Token& t, const BlockState& state) {
     std::vector<const KeywordInfo*> elsewhere = in.registry.Named(t.name);
     support::Diagnostic d{support::Severity::Error, t.range, "", {}};

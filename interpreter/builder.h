@@ -54,6 +54,8 @@ void ReadBody(Interp& in, Stream& s, BlockState& state);
 
 /// How a token reads in a message: "a float", "keyword 'translate'", "the end of the block".
 std::string Describe(const Token& t);
+/// How a value reads in a message: "a float", "a 3-component vector", "an object".
+std::string Describe(const Value& v);
 
 enum class ArgType { Float, Vector, Colour };
 

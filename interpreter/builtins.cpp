@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
+#include "interpreter/builder.h"
 #include "interpreter/evaluator.h"
 #include "scene/transform.h"
 
@@ -84,7 +85,7 @@ struct Args {
 
     [[noreturn]] void Wrong(std::size_t i, std::string_view expected) const {
         in.Fail(Range(i), fmt::format("argument {} of '{}' must be {}, not {}", i + 1,
-                                      call.text, expected, KindName(v[i].Kind())));
+                                      call.text, expected, Describe(v[i])));
     }
     double F(std::size_t i) const {
         if (!v[i].Is(ValueKind::Float)) Wrong(i, "a float");
@@ -428,8 +429,9 @@ Value CallFunction(int index, Interp& in, const grammar::Expr& call) {
             : f.minArgs == f.maxArgs
                 ? fmt::format("{}", f.minArgs)
                 : fmt::format("{} or {}", f.minArgs, f.maxArgs);
+        bool singular = f.minArgs == 1 && (f.maxArgs == 1 || f.maxArgs < 0);
         in.Fail(call.range, fmt::format("'{}' takes {} argument{}, not {}", f.name, expected,
-                                        expected == "1" ? "" : "s", n));
+                                        singular ? "" : "s", n));
     }
     Args a{in, call, {}};
     if (!f.lazy) {

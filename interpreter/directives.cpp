@@ -112,6 +112,8 @@ void Interp::PopFrame() {
 
 void Interp::FinishFrame() {
     std::size_t fi = frames.size() - 1;
+    // Every loop round costs a step, so even `#for (I, 0, 1e18) #end` meets the budget.
+    if (frames[fi].kind == Frame::Kind::For || frames[fi].kind == Frame::Kind::While) CountStep();
     switch (frames[fi].kind) {
         case Frame::Kind::While: {
             bool again = false;
@@ -142,10 +144,15 @@ void Interp::FinishFrame() {
             return;
         }
         case Frame::Kind::Switch: {
-            // Fall through into the next branch, as POV-Ray (and C) do, until #break.
+            // Fall through into the next branch and finally the #else, as POV-Ray (and C)
+            // do, until #break.
             Frame& f = frames[fi];
-            if (++f.branch < f.item->branches.size()) {
-                f.body = &f.item->branches[f.branch].body;
+            const grammar::Item& sw = *f.item;
+            if (++f.branch < sw.branches.size()) {
+                f.body = &sw.branches[f.branch].body;
+                f.index = 0;
+            } else if (f.branch == sw.branches.size() && sw.hasElse) {
+                f.body = &sw.elseBody;
                 f.index = 0;
             } else {
                 PopFrame();
@@ -400,6 +407,14 @@ void Interp::ExecuteDirective(const grammar::Item& item, Stream& s) {
                     return;
                 }
             }
+            if (item.hasElse) {
+                Frame f;
+                f.kind = Frame::Kind::Switch;
+                f.body = &item.elseBody;
+                f.item = &item;
+                f.branch = static_cast<std::uint32_t>(item.branches.size());
+                frames.push_back(f);
+            }
             return;
         }
 
@@ -446,7 +461,7 @@ void Interp::ExecuteDirective(const grammar::Item& item, Stream& s) {
                                  item.kind == I::Debug     ? "debug"
                                  : item.kind == I::Warning ? "warning"
                                                            : "error",
-                                 KindName(v.Kind())));
+                                 Describe(v)));
             std::string text = v.AsString();
             if (item.kind == I::Debug) {
                 if (options.debugOut) *options.debugOut << text;
@@ -471,7 +486,7 @@ void Interp::Include(const grammar::Item& item) {
     Value v = Eval(*item.expr);
     if (v.Is(ValueKind::Error)) throw EvalError{};
     if (!v.Is(ValueKind::String))
-        Fail(item.expr->range, fmt::format("#include needs a file name string, not {}", KindName(v.Kind())));
+        Fail(item.expr->range, fmt::format("#include needs a file name string, not {}", Describe(v)));
     const std::string& name = v.AsString();
     if (includeStack.size() > static_cast<std::size_t>(options.budget.includeDepth))
         Fail(item.range, fmt::format("#include nested more than {} files deep",

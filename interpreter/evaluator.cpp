@@ -43,12 +43,7 @@ const char* OpText(grammar::BinaryOp op) {
     return "?";
 }
 
-std::string DescribeValue(const Value& v) {
-    Token t;
-    t.kind = Token::Kind::Value;
-    t.value = v;
-    return Describe(t);
-}
+std::string DescribeValue(const Value& v) { return Describe(v); }
 
 }  // namespace
 

@@ -22,7 +22,14 @@ namespace {
 // macro recursion use native stack, and the macro-depth budget must trip long before it runs
 // out, even under AddressSanitizer (whose frames are several times larger). Untouched stack
 // pages cost no memory.
+#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer cannot clean up after an exception on a stack larger than 64 MiB (it then
+// reports false errors), so sanitized builds use a smaller stack; their depth limits still
+// trip first (measured: the default macro depth needs well under half of it).
+constexpr std::size_t kStackBytes = std::size_t{60} << 20;
+#else
 constexpr std::size_t kStackBytes = std::size_t{512} << 20;
+#endif
 constexpr std::size_t kStackReserve = std::size_t{4} << 20;  // kept free below the guard
 
 struct ThreadJob {

@@ -127,7 +127,7 @@ public:
     }
 
     void PrintTexture(int depth, const Texture& t) {
-        Line(depth, "texture " + Where(sources, t.range));
+        Line(depth, "texture @" + Where(sources, t.range));
         PrintPigment(depth + 1, t.pigment);
         PrintFinish(depth + 1, t.finish);
         if (t.hasNormal) Line(depth + 1, "normal (not rendered)");

@@ -1,0 +1,72 @@
+// Diagnostics behaviour across the stage: recovery, limits, de-duplication, robustness.
+#include <gtest/gtest.h>
+
+#include "interp_test_util.h"
+
+namespace snell::interp::testing {
+namespace {
+
+TEST(Diagnostic, WarningInALoopIsReportedOnce) {
+    Eval e("#for (I, 1, 1000) sphere { 0, 1 scale 1 } #end\n");
+    EXPECT_TRUE(e.Ok());
+    EXPECT_EQ(e.diags.WarningCount(), 1u);
+}
+
+TEST(Diagnostic, ErrorsInALoopStopAtTheErrorLimit) {
+    Eval e("#for (I, 1, 100000) #declare A = 1 / 0; #end\n#debug \"after\"\n");
+    EXPECT_FALSE(e.Ok());
+    EXPECT_EQ(e.diags.All().size(), 20u);
+    EXPECT_EQ(e.Debug(), "");  // evaluation stopped at the limit
+}
+
+TEST(Diagnostic, RecoveryKeepsTheRestOfTheBlock) {
+    // The bad modifier is skipped; the sphere and the next object still get built, and the
+    // pigment after the bad keyword is not taken for its argument.
+    Eval e("sphere { 0, 1 colr 1 pigment { rgb 1 } translate x }\nbox { 0, 1 }\n");
+    EXPECT_EQ(e.diags.ErrorCount(), 1u) << e.Messages();
+}
+
+TEST(Diagnostic, EmptyAndCommentOnlyFilesAreFine) {
+    Eval a("");
+    EXPECT_TRUE(a.Ok());
+    EXPECT_TRUE(a.scene->objects.empty());
+    Eval b("// nothing\n/* at all */\n");
+    EXPECT_TRUE(b.Ok());
+}
+
+TEST(Diagnostic, SyntaxErrorsStopBeforeEvaluation) {
+    Eval e("sphere { 0, 1 } }\n#debug \"evaluated\"\n");
+    EXPECT_FALSE(e.Ok());
+    EXPECT_EQ(e.Debug(), "");
+    EXPECT_EQ(e.diags.ErrorCount(), 1u);
+}
+
+TEST(Diagnostic, HostileInputNeverThrows) {
+    const char* inputs[] = {
+        "#declare A = array[3] {1, 2, 3};",
+        "sphere { <1,2,3,4,5>, 1 }",
+        "sphere { 0, 1 matrix <1,2,3> }",
+        "#macro M() M() #end M()",
+        "#declare S = concat(\"a\", chr(0));",
+        "union { object { } }",
+        "camera { C }",
+        "texture { }",
+        "#include \"\"",
+        "#for (I, 0, 1e18) #end",
+        "#declare V = <1, 2>.q;",
+        "sphere { 0, 1 transform x }",
+        "light_source { }",
+        "#switch (1) #end",
+        "#macro A(X) #end A(B)",
+        "global_settings { global_settings { } }",
+    };
+    for (const char* text : inputs) {
+        Options o;
+        o.budget.steps = 200000;
+        Eval e(text, o);
+        EXPECT_TRUE(e.Ok() || e.diags.ErrorCount() > 0) << text;
+    }
+}
+
+}  // namespace
+}  // namespace snell::interp::testing

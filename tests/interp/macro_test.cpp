@@ -1,0 +1,123 @@
+// Macros: token-level expansion, values, recursion, arity, call stacks in diagnostics.
+#include <gtest/gtest.h>
+
+#include "interp_test_util.h"
+
+namespace snell::interp::testing {
+namespace {
+
+TEST(Macro, ReturnsTheSingleValueItsBodyEmits) {
+    Eval e("#macro Sq(X) X * X #end\n#declare A = Sq(3) + Sq(<1, 2, 3>).z;\n"
+           "#debug str(A, 0, 0)\n");
+    EXPECT_EQ(e.Debug(), "18");
+}
+
+TEST(Macro, RecursionAsAFunction) {
+    Eval e("#macro Fact(N) #if (N <= 1) 1 #else N * Fact(N - 1) #end #end\n"
+           "#debug str(Fact(10), 0, 0)\n");
+    EXPECT_EQ(e.Debug(), "3628800");
+}
+
+TEST(Macro, EmitsModifiersIntoTheEnclosingBlock) {
+    Eval e("#macro Lift(H) translate <0, H, 0> #end\n"
+           "#macro Shiny() finish { phong 1 } #end\n"
+           "sphere { 0, 1 Lift(2) Shiny() }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    const scene::Object& o = e.Object(0);
+    EXPECT_EQ(o.parentFromObject.ApplyPoint({0, 0, 0}), glm::dvec3(0, 2, 0));
+    ASSERT_TRUE(o.texture);
+    EXPECT_EQ(o.texture->finish.phong, 1.0);
+}
+
+TEST(Macro, KeywordAndArgumentMaySplitAcrossTheMacroBoundary) {
+    Eval e("#macro T() translate #end\nsphere { 0, 1 T() <1, 0, 0> }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    EXPECT_EQ(e.Object(0).parentFromObject.ApplyPoint({0, 0, 0}), glm::dvec3(1, 0, 0));
+}
+
+TEST(Macro, EmitsObjectsWithLoopsAndLocals) {
+    Eval e("#macro Row(N, R)\n"
+           "  #local I = 0;\n"
+           "  #while (I < N) sphere { <I, 0, 0>, R } #local I = I + 1; #end\n"
+           "#end\n"
+           "union { Row(3, 0.25) pigment { rgb <1, 0, 0> } }\n"
+           "#ifdef (I) #debug \"leaked\" #end\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    ASSERT_EQ(e.scene->objects.size(), 1u);
+    const scene::Csg* csg = e.Object(0).AsCsg();
+    ASSERT_TRUE(csg);
+    ASSERT_EQ(csg->children.size(), 3u);
+    EXPECT_EQ(std::get<scene::Sphere>(csg->children[2].shape).center, glm::dvec3(2, 0, 0));
+    EXPECT_EQ(e.Debug(), "");
+}
+
+TEST(Macro, ArgumentsAreEvaluatedOnceInTheCallersScope) {
+    Eval e("#declare Count = 0;\n"
+           "#macro Next() #declare Count = Count + 1; Count #end\n"
+           "#macro Twice(V) V + V #end\n"
+           "#declare R = Twice(Next());\n"
+           "#debug concat(str(R, 0, 0), \" \", str(Count, 0, 0))\n");
+    EXPECT_EQ(e.Debug(), "2 1");
+}
+
+TEST(Macro, DeclaredObjectIsCopiedPerUse) {
+    Eval e("#declare Ball = sphere { 0, 1 }\n"
+           "object { Ball translate x }\nobject { Ball translate -x }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    ASSERT_EQ(e.scene->objects.size(), 2u);
+    EXPECT_EQ(e.Object(0).parentFromObject.ApplyPoint({0, 0, 0}), glm::dvec3(1, 0, 0));
+    EXPECT_EQ(e.Object(1).parentFromObject.ApplyPoint({0, 0, 0}), glm::dvec3(-1, 0, 0));
+}
+
+TEST(Macro, WrongArgumentCountShowsTheDefinition) {
+    Eval e("#macro Ball(C, R) sphere { C, R } #end\nBall(<0, 0, 0>)\n");
+    EXPECT_EQ(e.Messages(),
+              "test.pov:2:1: error: macro 'Ball' takes 2 arguments, not 1\n"
+              " Ball(<0, 0, 0>)\n"
+              " ^~~~~~~~~~~~~~~\n"
+              "test.pov:1:8: note: macro 'Ball' is defined here\n"
+              " #macro Ball(C, R) sphere { C, R } #end\n"
+              "        ^~~~\n");
+}
+
+TEST(Macro, ErrorsCarryTheCallStack) {
+    Eval e("#macro Inner(R) sphere { 0, R / Zero } #end\n"
+           "#macro Outer(R) Inner(R * 2) #end\n"
+           "Outer(1)\n");
+    EXPECT_EQ(e.Messages(),
+              "test.pov:1:33: error: undeclared identifier 'Zero'\n"
+              " #macro Inner(R) sphere { 0, R / Zero } #end\n"
+              "                                 ^~~~\n"
+              "test.pov:2:17: note: in macro 'Inner' called from here\n"
+              " #macro Outer(R) Inner(R * 2) #end\n"
+              "                 ^~~~~~~~~~~~\n"
+              "test.pov:3:1: note: in macro 'Outer' called from here\n"
+              " Outer(1)\n"
+              " ^~~~~~~~\n");
+}
+
+TEST(Macro, ValueMacroThatEmitsTwoValuesIsAnError) {
+    Eval e("#macro Two() 1 2 #end\n#declare A = Two();\n");
+    EXPECT_EQ(e.Headlines(),
+              "test.pov:2:14: error: macro 'Two' is used as a value but produced more than one "
+              "item\n");
+}
+
+TEST(Macro, ValueMacroThatEmitsNothingIsAnError) {
+    Eval e("#macro None() #end\n#declare A = None();\n");
+    EXPECT_EQ(e.Headlines(), "test.pov:2:14: error: macro 'None' produced no value\n");
+}
+
+TEST(Macro, MacroNameWithoutParentheses) {
+    Eval e("#macro M() 1 #end\n#declare A = M;\n");
+    EXPECT_EQ(e.Headlines(),
+              "test.pov:2:14: error: macro 'M' is called with parentheses: M(...)\n");
+}
+
+TEST(Macro, CallingSomethingThatIsNotAMacro) {
+    Eval e("#declare V = 1;\n#declare A = V(2);\n");
+    EXPECT_EQ(e.Headlines(), "test.pov:2:14: error: 'V' is a float, not a macro\n");
+}
+
+}  // namespace
+}  // namespace snell::interp::testing
