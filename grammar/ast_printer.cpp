@@ -2,11 +2,11 @@
 // DumpAstJson. Both recurse over the tree, which the parser keeps at most
 // ParseLimits::maxDepth deep.
 
+#include "grammar/parser.h"
+
 #include <algorithm>
 #include <charconv>
 #include <string>
-
-#include "grammar/parser.h"
 
 namespace snell::grammar {
 
@@ -14,98 +14,160 @@ namespace {
 
 const char* UnarySpelling(UnaryOp op) {
     switch (op) {
-        case UnaryOp::Negate: return "-";
-        case UnaryOp::Plus: return "+";
-        case UnaryOp::Not: return "!";
+        case UnaryOp::Negate:
+            return "-";
+        case UnaryOp::Plus:
+            return "+";
+        case UnaryOp::Not:
+            return "!";
     }
     return "?";
 }
 
 const char* BinarySpelling(BinaryOp op) {
     switch (op) {
-        case BinaryOp::Add: return "+";
-        case BinaryOp::Sub: return "-";
-        case BinaryOp::Mul: return "*";
-        case BinaryOp::Div: return "/";
-        case BinaryOp::Less: return "<";
-        case BinaryOp::LessEqual: return "<=";
-        case BinaryOp::Greater: return ">";
-        case BinaryOp::GreaterEqual: return ">=";
-        case BinaryOp::Equal: return "=";
-        case BinaryOp::NotEqual: return "!=";
-        case BinaryOp::And: return "&";
-        case BinaryOp::Or: return "|";
+        case BinaryOp::Add:
+            return "+";
+        case BinaryOp::Sub:
+            return "-";
+        case BinaryOp::Mul:
+            return "*";
+        case BinaryOp::Div:
+            return "/";
+        case BinaryOp::Less:
+            return "<";
+        case BinaryOp::LessEqual:
+            return "<=";
+        case BinaryOp::Greater:
+            return ">";
+        case BinaryOp::GreaterEqual:
+            return ">=";
+        case BinaryOp::Equal:
+            return "=";
+        case BinaryOp::NotEqual:
+            return "!=";
+        case BinaryOp::And:
+            return "&";
+        case BinaryOp::Or:
+            return "|";
     }
     return "?";
 }
 
 const char* ColourPartName(ColourPart part) {
     switch (part) {
-        case ColourPart::Base: return "Base";
-        case ColourPart::Rgb: return "Rgb";
-        case ColourPart::Rgbf: return "Rgbf";
-        case ColourPart::Rgbt: return "Rgbt";
-        case ColourPart::Rgbft: return "Rgbft";
-        case ColourPart::Red: return "Red";
-        case ColourPart::Green: return "Green";
-        case ColourPart::Blue: return "Blue";
-        case ColourPart::Filter: return "Filter";
-        case ColourPart::Transmit: return "Transmit";
+        case ColourPart::Base:
+            return "Base";
+        case ColourPart::Rgb:
+            return "Rgb";
+        case ColourPart::Rgbf:
+            return "Rgbf";
+        case ColourPart::Rgbt:
+            return "Rgbt";
+        case ColourPart::Rgbft:
+            return "Rgbft";
+        case ColourPart::Red:
+            return "Red";
+        case ColourPart::Green:
+            return "Green";
+        case ColourPart::Blue:
+            return "Blue";
+        case ColourPart::Filter:
+            return "Filter";
+        case ColourPart::Transmit:
+            return "Transmit";
     }
     return "?";
 }
 
 const char* ExprKindName(Expr::Kind kind) {
     switch (kind) {
-        case Expr::Kind::Number: return "Number";
-        case Expr::Kind::String: return "String";
-        case Expr::Kind::Ident: return "Ident";
-        case Expr::Kind::Vector: return "Vector";
-        case Expr::Kind::Unary: return "Unary";
-        case Expr::Kind::Binary: return "Binary";
-        case Expr::Kind::Ternary: return "Ternary";
-        case Expr::Kind::Call: return "Call";
-        case Expr::Kind::Member: return "Member";
-        case Expr::Kind::Colour: return "Colour";
-        case Expr::Kind::Block: return "Block";
-        case Expr::Kind::Index: return "Index";
-        case Expr::Kind::Entry: return "Entry";
-        case Expr::Kind::Array: return "Array";
-        case Expr::Kind::List: return "List";
+        case Expr::Kind::Number:
+            return "Number";
+        case Expr::Kind::String:
+            return "String";
+        case Expr::Kind::Ident:
+            return "Ident";
+        case Expr::Kind::Vector:
+            return "Vector";
+        case Expr::Kind::Unary:
+            return "Unary";
+        case Expr::Kind::Binary:
+            return "Binary";
+        case Expr::Kind::Ternary:
+            return "Ternary";
+        case Expr::Kind::Call:
+            return "Call";
+        case Expr::Kind::Member:
+            return "Member";
+        case Expr::Kind::Colour:
+            return "Colour";
+        case Expr::Kind::Block:
+            return "Block";
+        case Expr::Kind::Index:
+            return "Index";
+        case Expr::Kind::Entry:
+            return "Entry";
+        case Expr::Kind::Array:
+            return "Array";
+        case Expr::Kind::List:
+            return "List";
     }
     return "?";
 }
 
 const char* ItemKindName(const Item& item) {
     switch (item.kind) {
-        case Item::Kind::Keyword: return "Keyword";
-        case Item::Kind::Expr: return "Expr";
-        case Item::Kind::Declare: return item.isLocal ? "Local" : "Declare";
-        case Item::Kind::Undef: return "Undef";
-        case Item::Kind::If: return "If";
-        case Item::Kind::Ifdef: return "Ifdef";
-        case Item::Kind::Ifndef: return "Ifndef";
-        case Item::Kind::While: return "While";
-        case Item::Kind::For: return "For";
-        case Item::Kind::Switch: return "Switch";
-        case Item::Kind::Break: return "Break";
-        case Item::Kind::Macro: return "Macro";
-        case Item::Kind::Include: return "Include";
-        case Item::Kind::Version: return "Version";
-        case Item::Kind::Debug: return "Debug";
-        case Item::Kind::Warning: return "Warning";
-        case Item::Kind::Error: return "Error";
-        case Item::Kind::Default: return "Default";
+        case Item::Kind::Keyword:
+            return "Keyword";
+        case Item::Kind::Expr:
+            return "Expr";
+        case Item::Kind::Declare:
+            return item.isLocal ? "Local" : "Declare";
+        case Item::Kind::Undef:
+            return "Undef";
+        case Item::Kind::If:
+            return "If";
+        case Item::Kind::Ifdef:
+            return "Ifdef";
+        case Item::Kind::Ifndef:
+            return "Ifndef";
+        case Item::Kind::While:
+            return "While";
+        case Item::Kind::For:
+            return "For";
+        case Item::Kind::Switch:
+            return "Switch";
+        case Item::Kind::Break:
+            return "Break";
+        case Item::Kind::Macro:
+            return "Macro";
+        case Item::Kind::Include:
+            return "Include";
+        case Item::Kind::Version:
+            return "Version";
+        case Item::Kind::Debug:
+            return "Debug";
+        case Item::Kind::Warning:
+            return "Warning";
+        case Item::Kind::Error:
+            return "Error";
+        case Item::Kind::Default:
+            return "Default";
     }
     return "?";
 }
 
 const char* BranchKindName(Branch::Kind kind) {
     switch (kind) {
-        case Branch::Kind::If: return "If";
-        case Branch::Kind::Case: return "Case";
-        case Branch::Kind::Range: return "Range";
-        case Branch::Kind::Else: return "Else";
+        case Branch::Kind::If:
+            return "If";
+        case Branch::Kind::Case:
+            return "Case";
+        case Branch::Kind::Range:
+            return "Range";
+        case Branch::Kind::Else:
+            return "Else";
     }
     return "?";
 }
@@ -122,11 +184,21 @@ std::string Quote(std::string_view text) {
     for (char c : text) {
         unsigned char u = static_cast<unsigned char>(c);
         switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\n': out += "\\n"; break;
-            case '\t': out += "\\t"; break;
-            case '\r': out += "\\r"; break;
+            case '"':
+                out += "\\\"";
+                break;
+            case '\\':
+                out += "\\\\";
+                break;
+            case '\n':
+                out += "\\n";
+                break;
+            case '\t':
+                out += "\\t";
+                break;
+            case '\r':
+                out += "\\r";
+                break;
             default:
                 if (u < 0x20 || u == 0x7F) {
                     static constexpr char kHex[] = "0123456789abcdef";
@@ -145,13 +217,13 @@ std::string Quote(std::string_view text) {
 // long one-line file quadratic. Printers visit offsets mostly in increasing order, so this
 // continues from the previous answer when it can.
 class PositionCache {
-public:
+  public:
     explicit PositionCache(const support::SourceManager& sources) : sources(sources) {}
 
     support::LineColumn Get(support::SourceRange range) {
         std::string_view text = sources.Text(range.file);
-        std::uint32_t offset = std::min<std::uint32_t>(range.begin,
-                                                       static_cast<std::uint32_t>(text.size()));
+        std::uint32_t offset =
+            std::min<std::uint32_t>(range.begin, static_cast<std::uint32_t>(text.size()));
         if (range.file == file && offset >= lastOffset && offset - lastOffset < 4096) {
             support::LineColumn pos = last;
             bool sameLine = true;
@@ -164,9 +236,8 @@ public:
         return Remember(range.file, offset, sources.Position(range.file, offset));
     }
 
-private:
-    support::LineColumn Remember(support::FileId f, std::uint32_t offset,
-                                 support::LineColumn pos) {
+  private:
+    support::LineColumn Remember(support::FileId f, std::uint32_t offset, support::LineColumn pos) {
         file = f;
         lastOffset = offset;
         last = pos;
@@ -180,7 +251,7 @@ private:
 };
 
 class TextPrinter {
-public:
+  public:
     TextPrinter(const support::SourceManager& sources, std::string& out)
         : positions(sources), out(out) {}
 
@@ -188,7 +259,7 @@ public:
         for (const Item& item : body) PrintItem(item, indent);
     }
 
-private:
+  private:
     void Line(int indent, support::SourceRange range, const std::string& text) {
         out.append(static_cast<std::size_t>(indent) * 2, ' ');
         if (range.IsValid()) {
@@ -208,15 +279,28 @@ private:
     void PrintExpr(const Expr& e, int indent) {
         std::string head = ExprKindName(e.kind);
         switch (e.kind) {
-            case Expr::Kind::Number: head += " " + FormatNumber(e.number); break;
-            case Expr::Kind::String: head += " " + Quote(e.text); break;
+            case Expr::Kind::Number:
+                head += " " + FormatNumber(e.number);
+                break;
+            case Expr::Kind::String:
+                head += " " + Quote(e.text);
+                break;
             case Expr::Kind::Ident:
             case Expr::Kind::Call:
-            case Expr::Kind::Block: head += " " + e.text; break;
-            case Expr::Kind::Member: head += " ." + e.text; break;
-            case Expr::Kind::Unary: head += std::string(" ") + UnarySpelling(e.unaryOp); break;
-            case Expr::Kind::Binary: head += std::string(" ") + BinarySpelling(e.binaryOp); break;
-            default: break;
+            case Expr::Kind::Block:
+                head += " " + e.text;
+                break;
+            case Expr::Kind::Member:
+                head += " ." + e.text;
+                break;
+            case Expr::Kind::Unary:
+                head += std::string(" ") + UnarySpelling(e.unaryOp);
+                break;
+            case Expr::Kind::Binary:
+                head += std::string(" ") + BinarySpelling(e.binaryOp);
+                break;
+            default:
+                break;
         }
         Line(indent, e.range, head);
         for (const ExprPtr& arg : e.args) PrintExpr(*arg, indent + 1);
@@ -277,7 +361,7 @@ private:
 };
 
 class JsonPrinter {
-public:
+  public:
     JsonPrinter(const support::SourceManager& sources, std::string& out)
         : positions(sources), out(out) {}
 
@@ -290,7 +374,7 @@ public:
         out += ']';
     }
 
-private:
+  private:
     void Open(const char* node, support::SourceRange range) {
         out += "{\"node\":";
         out += Quote(node);
@@ -354,7 +438,8 @@ private:
                 Key(e.kind == Expr::Kind::Member ? "member" : "text");
                 out += Quote(e.text);
                 break;
-            default: break;
+            default:
+                break;
         }
         if (!e.args.empty()) Exprs("args", e.args);
         if (e.kind == Expr::Kind::Colour) {

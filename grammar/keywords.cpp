@@ -1,9 +1,9 @@
 #include "grammar/keywords.h"
 
+#include "grammar/parser.h"
+
 #include <algorithm>
 #include <array>
-
-#include "grammar/parser.h"
 
 namespace snell::grammar {
 
@@ -130,16 +130,15 @@ constexpr std::array kReserved = std::to_array<std::string_view>({
 });
 
 constexpr std::array kDirectives = std::to_array<std::string_view>({
-    "break", "case",   "debug",  "declare", "default", "else",  "elseif",  "end",  "error",
-    "for",   "if",     "ifdef",  "ifndef",  "include", "local", "macro",   "range",
-    "switch", "undef", "version", "warning", "while",
+    "break", "case",   "debug", "declare", "default", "else",    "elseif", "end",
+    "error", "for",    "if",    "ifdef",   "ifndef",  "include", "local",  "macro",
+    "range", "switch", "undef", "version", "warning", "while",
 });
 
 static_assert(std::is_sorted(kReserved.begin(), kReserved.end()), "keep kReserved sorted");
 static_assert(std::adjacent_find(kReserved.begin(), kReserved.end()) == kReserved.end(),
               "kReserved has a duplicate");
-static_assert(std::is_sorted(kDirectives.begin(), kDirectives.end()),
-              "keep kDirectives sorted");
+static_assert(std::is_sorted(kDirectives.begin(), kDirectives.end()), "keep kDirectives sorted");
 
 }  // namespace
 

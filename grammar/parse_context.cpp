@@ -13,25 +13,24 @@ namespace {
 // as "an expression" instead of being listed.
 bool StartsExpression(std::string_view name) {
     static constexpr std::string_view kStarters[] = {
-        "number", "string", "identifier", "keyword", "'('",   "'<'",     "'-'",
-        "'+'",    "'!'",    "'array'",    "'color'", "'rgb'", "'rgbf'",  "'rgbt'",
-        "'rgbft'", "'red'", "'green'",    "'blue'",  "'filter'", "'transmit'", "'['"};
+        "number",  "string", "identifier", "keyword", "'('",      "'<'",        "'-'",
+        "'+'",     "'!'",    "'array'",    "'color'", "'rgb'",    "'rgbf'",     "'rgbt'",
+        "'rgbft'", "'red'",  "'green'",    "'blue'",  "'filter'", "'transmit'", "'['"};
     return std::find(std::begin(kStarters), std::end(kStarters), name) != std::end(kStarters);
 }
 
 // Operators that could continue a complete expression; listing them helps nobody. ('>' is
 // handled by the caller: inside a vector it is the closer the user most likely forgot.)
 bool ContinuesExpression(std::string_view name) {
-    static constexpr std::string_view kOperators[] = {
-        "'?'", "'|'", "'&'", "'<'", "'<='", "'='", "'!='", "'>='",
-        "'+'", "'-'", "'*'", "'/'", "'.'",  "'['", "'('"};
-    return std::find(std::begin(kOperators), std::end(kOperators), name) !=
-           std::end(kOperators);
+    static constexpr std::string_view kOperators[] = {"'?'", "'|'",  "'&'",  "'<'", "'<='",
+                                                      "'='", "'!='", "'>='", "'+'", "'-'",
+                                                      "'*'", "'/'",  "'.'",  "'['", "'('"};
+    return std::find(std::begin(kOperators), std::end(kOperators), name) != std::end(kOperators);
 }
 
 bool IsColourWord(std::string_view name) {
-    static constexpr std::string_view kWords[] = {"'color'", "'rgb'",   "'rgbf'",  "'rgbt'",
-                                                  "'rgbft'", "'red'",   "'green'", "'blue'",
+    static constexpr std::string_view kWords[] = {"'color'",  "'rgb'",     "'rgbf'",  "'rgbt'",
+                                                  "'rgbft'",  "'red'",     "'green'", "'blue'",
                                                   "'filter'", "'transmit'"};
     return std::find(std::begin(kWords), std::end(kWords), name) != std::end(kWords);
 }
@@ -154,11 +153,10 @@ void ParseContext::CheckDepth(Node<T>& node, support::SourceRange range) {
     bool tooManyVectors = node.vectors > limits.maxNesting;
     if (!tooDeep && !tooManyVectors) return;
     if (!node.poisoned) {
-        diags.Error(range, tooManyVectors
-                               ? "vectors nested too deeply (the limit is " +
-                                     std::to_string(limits.maxNesting) + ")"
-                               : "expression nested too deeply (the limit is " +
-                                     std::to_string(maxDepth) + " levels)");
+        diags.Error(range, tooManyVectors ? "vectors nested too deeply (the limit is " +
+                                                std::to_string(limits.maxNesting) + ")"
+                                          : "expression nested too deeply (the limit is " +
+                                                std::to_string(maxDepth) + " levels)");
     }
     // Replace the subtree by a placeholder: what is dropped is at most maxDepth deep, so its
     // destruction is bounded, and the placeholder restarts the count.

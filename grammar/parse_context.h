@@ -1,19 +1,20 @@
 #pragma once
 
+#include "pov_parser.hpp"
+
+#include "grammar/ast.h"
+#include "grammar/location.h"
+#include "grammar/parse_nodes.h"
+#include "grammar/parser.h"
+#include "support/diagnostics.h"
+#include "support/source.h"
+
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include "grammar/ast.h"
-#include "grammar/location.h"
-#include "grammar/parse_nodes.h"
-#include "grammar/parser.h"
-#include "pov_parser.hpp"
-#include "support/diagnostics.h"
-#include "support/source.h"
 
 // Internal to the grammar stage: the lexer, and the state the bison actions build the tree with.
 namespace snell::grammar {
@@ -24,33 +25,31 @@ using Token = BisonParser::symbol_type;
 /// this stack itself (purely lexically), which gives the parser "opened here" locations for
 /// errors at end of file and bounds the nesting before the parser's stack can grow.
 struct OpenBracket {
-    char kind = '{';            ///< '{', '(', '[' or '#' (a block directive such as #if)
+    char kind = '{';             ///< '{', '(', '[' or '#' (a block directive such as #if)
     support::SourceRange range;  ///< the opening token
-    std::string name;           ///< the word before a '{' or '(' ("sphere"), or the directive
+    std::string name;            ///< the word before a '{' or '(' ("sphere"), or the directive
 };
 
 /// re2c-generated scanner over one file's text (lexer.re). Never reads past the text: the
 /// std::string behind SourceManager::Text() ends in a NUL used as the sentinel, and every NUL
 /// is checked against the real end.
 class Lexer {
-public:
-    Lexer(const support::SourceManager& sources, support::FileId file,
-          support::Diagnostics& diags, const ParseLimits& limits);
+  public:
+    Lexer(const support::SourceManager& sources, support::FileId file, support::Diagnostics& diags,
+          const ParseLimits& limits);
 
     /// The next token; END_OF_FILE forever once the text (or the error budget) is exhausted.
     Token Next();
 
     /// The innermost bracket or block directive still open, if any.
-    const OpenBracket* InnermostOpen() const {
-        return open.empty() ? nullptr : &open.back();
-    }
+    const OpenBracket* InnermostOpen() const { return open.empty() ? nullptr : &open.back(); }
     /// True when lexing ended because of an error that makes further syntax errors noise
     /// (nesting limit, unterminated comment, error limit, binary file).
     bool EndedByError() const { return endedByError; }
     /// True when the last closing bracket had no opener of its kind.
     bool LastCloserUnmatched() const { return lastCloserUnmatched; }
 
-private:
+  private:
     using Cursor = const unsigned char*;
 
     Token EndOfFile();
@@ -91,7 +90,7 @@ private:
 /// Everything the grammar actions need: the lexer, the diagnostics, and the node builders that
 /// enforce the depth limits. One per Parse() call.
 class ParseContext {
-public:
+  public:
     ParseContext(const support::SourceManager& sources, support::FileId file,
                  support::Diagnostics& diags, const ParseLimits& limits, File& out);
 
@@ -147,7 +146,7 @@ public:
     BodyNode Append(BodyNode body, ItemNode item);
     void AddTopLevel(ItemNode item);
 
-private:
+  private:
     template <typename T>
     void CheckDepth(Node<T>& node, support::SourceRange range);
     /// "expected '}' to close 'sphere' opened here" for the innermost open bracket, once.

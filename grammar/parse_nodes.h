@@ -1,9 +1,9 @@
 #pragma once
 
+#include "grammar/ast.h"
+
 #include <memory>
 #include <vector>
-
-#include "grammar/ast.h"
 
 namespace snell::grammar {
 

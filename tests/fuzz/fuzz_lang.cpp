@@ -2,6 +2,10 @@
 // that abort on violation so the fuzzer reports them like crashes. The lead extends it to run
 // the interpreter on what parsed.
 
+#include "grammar/parser.h"
+#include "support/diagnostics.h"
+#include "support/source.h"
+
 #include <cctype>
 #include <cstddef>
 #include <cstdint>
@@ -9,10 +13,6 @@
 #include <cstdlib>
 #include <string>
 #include <string_view>
-
-#include "grammar/parser.h"
-#include "support/diagnostics.h"
-#include "support/source.h"
 
 namespace {
 
@@ -68,7 +68,7 @@ struct Checker {
 
 // A strict JSON syntax check of DumpAstJson's output (objects, arrays, strings, numbers).
 class JsonValidator {
-public:
+  public:
     explicit JsonValidator(std::string_view text) : s(text) {}
     bool Valid() {
         Space();
@@ -77,7 +77,7 @@ public:
         return i == s.size();
     }
 
-private:
+  private:
     void Space() {
         while (i < s.size() && (s[i] == ' ' || s[i] == '\n' || s[i] == '\t' || s[i] == '\r')) ++i;
     }
@@ -111,7 +111,9 @@ private:
     bool Number() {
         std::size_t start = i;
         if (i < s.size() && s[i] == '-') ++i;
-        while (i < s.size() && std::string_view("0123456789.eE+-").find(s[i]) != std::string_view::npos) ++i;
+        while (i < s.size() &&
+               std::string_view("0123456789.eE+-").find(s[i]) != std::string_view::npos)
+            ++i;
         return i > start;
     }
     bool Value(int depth) {

@@ -21,11 +21,52 @@ namespace {
 
 // Fragments worth splicing in: they open and close constructs the parser treats specially.
 const char* const kFragments[] = {
-    "{", "}", "(", ")", "[", "]", "<", ">", ",", ";", "\"", "\\", "/*", "*/", "//", "\n",
-    "#declare X = ", "#local ", "#if (1) ", "#else ", "#end ", "#while (0)", "#for (I, 0, 3)",
-    "#switch (1) #case (1) ", "#range (0, 1)", "#macro M(A) ", "#include \"x\"", "# ",
-    "sphere { ", "rgb ", "color ", "filter ", "<1,2,3>", "1e999", ".5", "array[2]", "x.y",
-    "M(1,2)", "?", ":", "-", "!", "\x00", "\xff", "\xc3\xa9", "pigment { checker }",
+    "{",
+    "}",
+    "(",
+    ")",
+    "[",
+    "]",
+    "<",
+    ">",
+    ",",
+    ";",
+    "\"",
+    "\\",
+    "/*",
+    "*/",
+    "//",
+    "\n",
+    "#declare X = ",
+    "#local ",
+    "#if (1) ",
+    "#else ",
+    "#end ",
+    "#while (0)",
+    "#for (I, 0, 3)",
+    "#switch (1) #case (1) ",
+    "#range (0, 1)",
+    "#macro M(A) ",
+    "#include \"x\"",
+    "# ",
+    "sphere { ",
+    "rgb ",
+    "color ",
+    "filter ",
+    "<1,2,3>",
+    "1e999",
+    ".5",
+    "array[2]",
+    "x.y",
+    "M(1,2)",
+    "?",
+    ":",
+    "-",
+    "!",
+    "\x00",
+    "\xff",
+    "\xc3\xa9",
+    "pigment { checker }",
 };
 
 void Run(const std::string& input) {
@@ -46,7 +87,8 @@ std::string Mutate(const std::vector<std::string>& corpus, Rng& rng) {
         std::size_t at = rng.Below(s.size() + 1);
         switch (rng.Below(7)) {
             case 0:  // flip a byte
-                if (!s.empty()) s[std::min(at, s.size() - 1)] ^= static_cast<char>(1 + rng.Below(255));
+                if (!s.empty())
+                    s[std::min(at, s.size() - 1)] ^= static_cast<char>(1 + rng.Below(255));
                 break;
             case 1:  // insert a random byte
                 s.insert(at, 1, static_cast<char>(rng.Below(256)));

@@ -1,8 +1,8 @@
 // Every directive, at top level and inside blocks.
 
-#include <gtest/gtest.h>
-
 #include "grammar_test_util.h"
+
+#include <gtest/gtest.h>
 
 namespace snell::grammar::testing {
 namespace {
@@ -44,9 +44,7 @@ TEST(Directives, DeclareOfAnArrayElement) {
               "  1:20 Number 7\n");
 }
 
-TEST(Directives, Undef) {
-    EXPECT_EQ(DumpClean("#undef A"), "1:1 Undef A\n");
-}
+TEST(Directives, Undef) { EXPECT_EQ(DumpClean("#undef A"), "1:1 Undef A\n"); }
 
 TEST(Directives, IfElseifElse) {
     EXPECT_EQ(DumpClean("#if (A) a #elseif (B) b #elseif (C) c #else d #end"),

@@ -1,8 +1,8 @@
 // Syntax errors: exact messages and positions, and recovery that reports each mistake once.
 
-#include <gtest/gtest.h>
-
 #include "grammar_test_util.h"
+
+#include <gtest/gtest.h>
 
 namespace snell::grammar::testing {
 namespace {
@@ -41,7 +41,8 @@ TEST(Errors, MissingPunctuationInDirectives) {
     EXPECT_EQ(Parsed("#declare X = a ? 1 2;").Messages(),
               Strings{"1:20: error: unexpected number '2', expected ':'"});
     // `V.5` is V followed by the number .5, not a member access.
-    EXPECT_EQ(Parsed("#declare X = V.5;").Dump(), "1:1 Declare X\n  1:14 Ident V\n1:15 Number 0.5\n");
+    EXPECT_EQ(Parsed("#declare X = V.5;").Dump(),
+              "1:1 Declare X\n  1:14 Ident V\n1:15 Number 0.5\n");
     EXPECT_EQ(Parsed("#declare X = V. 5;").Messages(),
               Strings{"1:17: error: unexpected number '5', expected an identifier"});
 }
@@ -115,10 +116,11 @@ TEST(Errors, BrokenDirectiveHeadDoesNotCascade) {
 }
 
 TEST(Errors, RecoveryReportsEachMistakeOnceAndKeepsTheRest) {
-    Parsed p("sphere { 1 + }\n"
-             "box { <1, 2 }\n"
-             "cone { 0, 1 , ) }\n"
-             "plane { y 0 }\n");
+    Parsed p(
+        "sphere { 1 + }\n"
+        "box { <1, 2 }\n"
+        "cone { 0, 1 , ) }\n"
+        "plane { y 0 }\n");
     EXPECT_EQ(p.Messages(),
               (Strings{"1:14: error: unexpected '}', expected an expression",
                        "2:13: error: unexpected '}', expected '>', ',' or an expression",
@@ -135,10 +137,11 @@ TEST(Errors, RecoveryReportsEachMistakeOnceAndKeepsTheRest) {
 }
 
 TEST(Errors, RecoveryInsideNestedBlocks) {
-    Parsed p("sphere { 0, 1\n"
-             "  pigment { color rgb <1, 0 0 }\n"
-             "  finish { phong 1 }\n"
-             "}\n");
+    Parsed p(
+        "sphere { 0, 1\n"
+        "  pigment { color rgb <1, 0 0 }\n"
+        "  finish { phong 1 }\n"
+        "}\n");
     EXPECT_EQ(p.Messages(),
               Strings{"2:31: error: unexpected '}', expected '>', ',' or an expression"});
     ASSERT_EQ(p.file->items.size(), 1u);

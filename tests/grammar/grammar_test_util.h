@@ -1,12 +1,12 @@
 #pragma once
 
-#include <memory>
-#include <string>
-#include <vector>
-
 #include "grammar/parser.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
+
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace snell::grammar::testing {
 

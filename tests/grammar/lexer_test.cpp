@@ -1,11 +1,12 @@
 // Lexer behaviour, observed through Parse(): token values, comments, directives, bad bytes.
 
+#include "grammar_test_util.h"
+
+#include "grammar/keywords.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
-
-#include "grammar/keywords.h"
-#include "grammar_test_util.h"
 
 namespace snell::grammar::testing {
 namespace {
@@ -107,9 +108,13 @@ TEST(Lexer, UnterminatedStringAtEndOfFile) {
 }
 
 TEST(Lexer, InvalidUtf8InsideAStringIsOneErrorPerRun) {
-    Parsed p("#debug \"a\xFF\xFE" "b\xC0\"");
-    EXPECT_EQ(p.Messages(), (Strings{"1:10: error: invalid bytes in string (control characters or invalid UTF-8)",
-                                     "1:13: error: invalid bytes in string (control characters or invalid UTF-8)"}));
+    Parsed p(
+        "#debug \"a\xFF\xFE"
+        "b\xC0\"");
+    EXPECT_EQ(
+        p.Messages(),
+        (Strings{"1:10: error: invalid bytes in string (control characters or invalid UTF-8)",
+                 "1:13: error: invalid bytes in string (control characters or invalid UTF-8)"}));
     EXPECT_EQ(p.file->items.at(0).expr->text, "ab");
 }
 
@@ -189,28 +194,121 @@ TEST(Lexer, WordsBecomeKeywordsIdentifiersOrColourWords) {
 }
 
 TEST(Lexer, ReservedKeywordTable) {
-    for (const char* word :
-         {"camera", "light_source", "background", "global_settings", "sphere", "plane", "box",
-          "cylinder", "cone", "torus", "disc", "union", "merge", "intersection", "difference",
-          "object", "texture", "pigment", "finish", "interior", "normal", "material",
-          "translate", "rotate", "scale", "matrix", "transform", "inverse", "no_shadow",
-          "hollow", "open", "sturm", "location", "look_at", "angle", "up", "right", "sky",
-          "direction", "perspective", "orthographic", "shadowless", "spotlight", "area_light",
-          "parallel", "fade_distance", "fade_power", "point_at", "radius", "falloff",
-          "tightness", "ambient", "diffuse", "brilliance", "phong", "phong_size", "specular",
-          "roughness", "metallic", "reflection", "conserve_energy", "fresnel", "exponent",
-          "emission", "crand", "irid", "ior", "dispersion", "caustics", "checker", "image_map",
-          "map_type", "interpolate", "once", "png", "exr", "jpeg", "tiff", "ppm", "tga", "gif",
-          "sys", "all", "max_trace_level", "adc_bailout", "assumed_gamma", "ambient_light",
-          "charset", "bumps", "dents", "wrinkles", "ripples", "waves", "agate", "bozo",
-          "granite", "marble", "wood", "gradient", "color_map", "pigment_map", "schlick",
-          "polarized", "ray_offset", "texture_filter", "none", "distance", "differentials",
-          "array"}) {
+    for (const char* word : {"camera",
+                             "light_source",
+                             "background",
+                             "global_settings",
+                             "sphere",
+                             "plane",
+                             "box",
+                             "cylinder",
+                             "cone",
+                             "torus",
+                             "disc",
+                             "union",
+                             "merge",
+                             "intersection",
+                             "difference",
+                             "object",
+                             "texture",
+                             "pigment",
+                             "finish",
+                             "interior",
+                             "normal",
+                             "material",
+                             "translate",
+                             "rotate",
+                             "scale",
+                             "matrix",
+                             "transform",
+                             "inverse",
+                             "no_shadow",
+                             "hollow",
+                             "open",
+                             "sturm",
+                             "location",
+                             "look_at",
+                             "angle",
+                             "up",
+                             "right",
+                             "sky",
+                             "direction",
+                             "perspective",
+                             "orthographic",
+                             "shadowless",
+                             "spotlight",
+                             "area_light",
+                             "parallel",
+                             "fade_distance",
+                             "fade_power",
+                             "point_at",
+                             "radius",
+                             "falloff",
+                             "tightness",
+                             "ambient",
+                             "diffuse",
+                             "brilliance",
+                             "phong",
+                             "phong_size",
+                             "specular",
+                             "roughness",
+                             "metallic",
+                             "reflection",
+                             "conserve_energy",
+                             "fresnel",
+                             "exponent",
+                             "emission",
+                             "crand",
+                             "irid",
+                             "ior",
+                             "dispersion",
+                             "caustics",
+                             "checker",
+                             "image_map",
+                             "map_type",
+                             "interpolate",
+                             "once",
+                             "png",
+                             "exr",
+                             "jpeg",
+                             "tiff",
+                             "ppm",
+                             "tga",
+                             "gif",
+                             "sys",
+                             "all",
+                             "max_trace_level",
+                             "adc_bailout",
+                             "assumed_gamma",
+                             "ambient_light",
+                             "charset",
+                             "bumps",
+                             "dents",
+                             "wrinkles",
+                             "ripples",
+                             "waves",
+                             "agate",
+                             "bozo",
+                             "granite",
+                             "marble",
+                             "wood",
+                             "gradient",
+                             "color_map",
+                             "pigment_map",
+                             "schlick",
+                             "polarized",
+                             "ray_offset",
+                             "texture_filter",
+                             "none",
+                             "distance",
+                             "differentials",
+                             "array"}) {
         EXPECT_TRUE(IsReservedKeyword(word)) << word;
     }
-    for (const char* word : {"pi", "true", "false", "on", "off", "yes", "no", "x", "y", "z",
-                             "t", "u", "v", "clock", "sin", "vlength", "concat", "rgb", "red",
-                             "color", "filter", "Sphere", "spheres", ""}) {
+    for (const char* word :
+         {"pi",     "true", "false", "on",    "off",    "yes",    "no",      "x",
+          "y",      "z",    "t",     "u",     "v",      "clock",  "sin",     "vlength",
+          "concat", "rgb",  "red",   "color", "filter", "Sphere", "spheres", ""}) {
         EXPECT_FALSE(IsReservedKeyword(word)) << word;
     }
     auto table = ReservedKeywords();

@@ -1,11 +1,11 @@
 // Hostile nesting: a clear error at the limit, never a stack overflow, and a tree that stays
 // within ParseLimits::maxDepth.
 
+#include "grammar_test_util.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
-
-#include "grammar_test_util.h"
 
 namespace snell::grammar::testing {
 namespace {
@@ -73,8 +73,7 @@ TEST(Limits, VectorsNestedPastTheLimit) {
 
 TEST(Limits, LongOperatorChainsAreBoundedByTreeDepth) {
     for (const std::string& text :
-         {"#declare X = " + Repeat("-", 30000) + "1;",
-          "#declare X = " + Repeat("1+", 30000) + "1;",
+         {"#declare X = " + Repeat("-", 30000) + "1;", "#declare X = " + Repeat("1+", 30000) + "1;",
           "#declare X = 1" + Repeat("?1:1", 10000) + ";",
           "#declare X = A" + Repeat(".x", 10000) + ";",
           "#declare X = A" + Repeat("[1]", 10000) + ";"}) {

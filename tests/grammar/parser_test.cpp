@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "grammar_test_util.h"
+
+#include <gtest/gtest.h>
 
 namespace snell::grammar::testing {
 namespace {
@@ -147,8 +147,9 @@ TEST(Parser, VectorMemberAccess) {
 }
 
 TEST(Parser, EveryMemberName) {
-    Parsed p("#declare M = <V.x, V.y, V.z, V.t, V.u, V.v, C.red, C.green, C.blue, C.filter, "
-             "C.transmit, C.gray, C.hf>;");
+    Parsed p(
+        "#declare M = <V.x, V.y, V.z, V.t, V.u, V.v, C.red, C.green, C.blue, C.filter, "
+        "C.transmit, C.gray, C.hf>;");
     ASSERT_EQ(p.diags.All().size(), 0u) << p.FullText();
     const Expr& v = *p.file->items.at(0).expr;
     std::vector<std::string> names;
@@ -156,8 +157,8 @@ TEST(Parser, EveryMemberName) {
         EXPECT_EQ(member->kind, Expr::Kind::Member);
         names.push_back(member->text);
     }
-    EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "z", "t", "u", "v", "red", "green",
-                                               "blue", "filter", "transmit", "gray", "hf"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "z", "t", "u", "v", "red", "green", "blue",
+                                               "filter", "transmit", "gray", "hf"}));
 }
 
 TEST(Parser, Calls) {

@@ -1,8 +1,8 @@
 // DumpAst and DumpAstJson: exact output for small trees (goldens and tools depend on both).
 
-#include <gtest/gtest.h>
-
 #include "grammar_test_util.h"
+
+#include <gtest/gtest.h>
 
 namespace snell::grammar::testing {
 namespace {
