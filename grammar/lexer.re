@@ -115,6 +115,8 @@ Lexer::Lexer(const support::SourceManager& sources, support::FileId file,
     } else if (LooksBinary()) {
         diags.Error({file, 0, 1}, "this does not look like a scene file (binary data)");
         done = endedByError = true;
+    } else if (text.substr(0, 3) == "\xEF\xBB\xBF") {
+        cursor += 3;  // a UTF-8 byte order mark, as Windows editors write
     }
 }
 

@@ -84,6 +84,13 @@ TEST(Lexer, UnknownEscapeWarningsAreCapped) {
     EXPECT_EQ(p.file->items.size(), 50u);
 }
 
+TEST(Lexer, ByteOrderMarkAndCrLfAreFine) {
+    EXPECT_EQ(DumpClean("\xEF\xBB\xBFsphere {\r\n  0, 1\r\n}\r\n"),
+              "1:2 Block sphere\n"  // columns count the mark as a code point
+              "  2:3 Number 0\n"
+              "  2:6 Number 1\n");
+}
+
 TEST(Lexer, UnknownFileIdIsAnEmptyFile) {
     support::SourceManager sources;
     support::Diagnostics diags(sources);
