@@ -11,7 +11,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -236,6 +238,18 @@ render::Image BoxDownsample(const render::Image& big, int factor) {
     return small;
 }
 
+/// The number after `key` in POV-Ray's render statistics ("Samples:   16846"), 0 if absent.
+std::uint64_t LoggedCount(const std::string& logPath, const std::string& key) {
+    std::ifstream in(logPath);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::size_t at = line.find(key);
+        if (at == std::string::npos) continue;
+        return std::strtoull(line.c_str() + at + key.size(), nullptr, 10);
+    }
+    return 0;
+}
+
 /// Runs POV-Ray on the scene, writing EXR; the scene's folder and -L paths go on its library
 /// path as in `snell compare`.
 class PovrayRunner {
@@ -258,8 +272,7 @@ class PovrayRunner {
                                       "-D",
                                       "-V",
                                       "-GD",
-                                      "-GR",
-                                      "-GS"};
+                                      "-GR"};  // the statistics stream gives the samples
         int threads =
             o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
         args.push_back("+WT" + std::to_string(std::max(1, threads)));
@@ -291,6 +304,8 @@ class PovrayRunner {
             if (!repeat || times[0] > kRepeatBelowSeconds) break;
         }
         fs::remove(output, ec);
+        out.samples = LoggedCount(log, "Samples:");
+        out.cameraRays = out.samples;
         out.seconds = Median(times);
         out.runs = static_cast<int>(times.size());
         return out;
@@ -362,7 +377,7 @@ void PrintTable(const std::vector<Measurement>& rows) {
     std::printf("%-30s %5s %9s %9s %8s %9s %7s %11s\n", "setting", "spp", "seconds", "RMSE",
                 "PSNR", "relMSE", "SSIM", "camera rays");
     for (const Measurement& m : rows) {
-        std::printf("%-30s %5.1f %9.3f %9.5f %8.2f %9.3g %7.4f %11llu%s\n",
+        std::printf("%-30s %5.1f %9.4f %9.5f %8.2f %9.3g %7.4f %11llu%s\n",
                     m.setting.Name().c_str(), m.meanSpp, m.seconds, m.metrics.rmse,
                     m.metrics.psnr, m.metrics.relMse, m.metrics.ssim,
                     static_cast<unsigned long long>(m.cameraRays),
@@ -519,10 +534,11 @@ int Run(const ConvergeOptions& given) {
         m.setting = s;
         m.seconds = r->seconds;
         m.runs = r->runs;
+        // POV-Ray prints no sample count without anti-aliasing: one per pixel.
+        if (s.method == Method::PovraySingle && r->samples == 0)
+            r->samples = r->cameraRays = static_cast<std::uint64_t>(pixels);
         m.cameraRays = r->cameraRays;
-        // POV-Ray does not report its samples here; its single setting is 1 by definition.
-        m.meanSpp = IsPovray(s.method) ? (s.method == Method::PovraySingle ? 1.0 : 0.0)
-                                       : double(r->samples) / pixels;
+        m.meanSpp = double(r->samples) / pixels;
         const render::Image& ref = IsPovray(s.method) ? povReference->image : reference->image;
         if (!CompareImages(r->image, ref, PixelMask{}, m.metrics)) {
             std::cerr << "snell: error: " << s.Name() << ": image is " << r->image.width << "x"
