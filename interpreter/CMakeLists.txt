@@ -3,6 +3,7 @@ add_library(snell_interpreter STATIC
     interpreter.cpp
     evaluator.cpp
     directives.cpp
+    arrays.cpp
     value.cpp
     symbols.cpp
     builtins.cpp

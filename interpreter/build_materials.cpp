@@ -162,6 +162,20 @@ void Once(Interp&, Stream&, BlockState& st, const Token&) {
     static_cast<ImageMapState&>(st).image.once = true;
 }
 
+// filter all F | transmit all F: the same amount for every pixel (palette entries: no)
+void ImageAll(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    const Token& next = s.Peek();
+    if (!next.IsKeyword("all"))
+        in.Fail(next.kind == Token::Kind::End ? s.EndRange() : next.range,
+                fmt::format("expected 'all' after '{}' (per-palette-entry values are not "
+                            "supported), found {}",
+                            kw.name, Describe(next)));
+    s.Take();
+    double v = ReadFloat(in, s, fmt::format("the {} amount (a float)", kw.name));
+    scene::ImageMap& im = static_cast<ImageMapState&>(st).image;
+    (kw.name == "filter" ? im.filterAll : im.transmitAll) = v;
+}
+
 Value BuildImageMap(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
     ImageMapState st(ctx::ImageMap, block);
     ReadBody(in, s, st);
@@ -626,6 +640,8 @@ const KeywordInfo kMaterialKeywords[] = {
     {"map_type", kImg, MapType, nullptr, "map_type N", "0 planar, 1 spherical, 2 cylindrical, 5 torus"},
     {"interpolate", kImg, Interpolate, nullptr, "interpolate N", "0 none, 2 bilinear, 4 normalized"},
     {"once", kImg, Once, nullptr, "once", "the image is not repeated"},
+    {"filter", kImg, ImageAll, nullptr, "filter all F", "filter amount for every pixel"},
+    {"transmit", kImg, ImageAll, nullptr, "transmit all F", "transmit amount for every pixel"},
 
     {"ambient", kFin, Ambient, nullptr, "ambient colour", "light without any light source (0.1)"},
     {"emission", kFin, Emission, nullptr, "emission colour", "light the surface emits (0)"},

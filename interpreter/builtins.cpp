@@ -239,6 +239,22 @@ const Function kFunctions[] = {
      },
      true},
     {"degrees", 1, 1, Unary<Degrees>, false},
+    {"dimension_size", 2, 2,
+     [](Args& a) {
+         if (!a.v[0].Is(ValueKind::Array)) a.Wrong(0, "an array");
+         const ArrayValue& arr = a.v[0].Payload<ArrayValue>();
+         int d = a.Int(1);
+         if (d < 1 || d > static_cast<int>(arr.dims.size()))
+             a.Domain(1, fmt::format("the array has dimensions 1 to {}", arr.dims.size()));
+         return Value::Float(arr.dims[static_cast<std::size_t>(d - 1)]);
+     },
+     false},
+    {"dimensions", 1, 1,
+     [](Args& a) {
+         if (!a.v[0].Is(ValueKind::Array)) a.Wrong(0, "an array");
+         return Value::Float(static_cast<double>(a.v[0].Payload<ArrayValue>().dims.size()));
+     },
+     false},
     {"div", 2, 2,
      [](Args& a) {
          double d = a.F(1);
@@ -290,6 +306,25 @@ const Function kFunctions[] = {
      false},
     {"pow", 2, 2, [](Args& a) { return Finite(a, std::pow(a.F(0), a.F(1))); }, false},
     {"radians", 1, 1, Unary<Radians>, false},
+    {"rand", 1, 1,
+     [](Args& a) {
+         double s = a.F(0);
+         if (s < 0 || s >= static_cast<double>(a.in.randomStreams.size()) || s != std::floor(s))
+             a.Domain(0, "not a random stream made by seed()");
+         // POV-Ray 3.7's generator, bit for bit (checked against povray's rand output).
+         std::uint32_t& state = a.in.randomStreams[static_cast<std::size_t>(s)];
+         state = state * 1812433253u + 12345u;
+         return Value::Float(state / 4294967295.0);
+     },
+     false},
+    {"seed", 1, 1,
+     [](Args& a) {
+         double v = std::trunc(a.F(0));
+         if (std::fabs(v) > 4294967295.0) a.Domain(0, "the seed is too large");
+         a.in.randomStreams.push_back(static_cast<std::uint32_t>(static_cast<std::int64_t>(v)));
+         return Value::Float(static_cast<double>(a.in.randomStreams.size() - 1));
+     },
+     false},
     {"select", 3, 4,
      [](Args& a) {
          double s = a.F(0);

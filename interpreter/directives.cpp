@@ -289,6 +289,13 @@ void Interp::ExecuteDirective(const grammar::Item& item, Stream& s) {
             if (IsBuiltinName(item.name))
                 Fail(nameAt, fmt::format("cannot redefine the built-in '{}'", item.name));
             SymbolId id = SymbolOf(&item, item.name);
+            if (!item.exprs.empty()) {
+                // #declare A[i] = value
+                Value element = Eval(*item.expr);
+                if (element.Is(ValueKind::Error)) throw EvalError{};
+                AssignElement(item, std::move(element));
+                return;
+            }
             Value v;
             try {
                 if (!item.expr) Fail(item.range, "#declare needs a value");
@@ -333,7 +340,10 @@ void Interp::ExecuteDirective(const grammar::Item& item, Stream& s) {
 
         case I::Ifdef:
         case I::Ifndef: {
-            bool defined = FindConstant(item.name) >= 0 || symbols.IsDefined(SymbolOf(&item, item.name));
+            bool defined = item.exprs.empty()
+                               ? FindConstant(item.name) >= 0 ||
+                                     symbols.IsDefined(SymbolOf(&item, item.name))
+                               : ElementDefined(item);
             bool take = item.kind == I::Ifdef ? defined : !defined;
             if (take)
                 PushBody(item.body);

@@ -333,10 +333,10 @@ Value Interp::Eval(const grammar::Expr& e) {
             return v.Is(ValueKind::Colour) ? Value::Colour5(c) : Value::Vector(c, v.Dims());
         }
         case K::Binary: break;
-        case K::Index:
-        case K::Entry:
-        case K::Array:
-        case K::List: Fail(e.range, "arrays are not supported by snell yet");
+        case K::Index: return EvalIndex(e);
+        case K::Array: return EvalArray(e);
+        case K::List: Fail(e.range, "a { } list only appears inside an array initialiser");
+        case K::Entry: Fail(e.range, "a [ ] entry only appears in a map, which snell does not support");
     }
 
     using B = grammar::BinaryOp;

@@ -193,6 +193,9 @@ public:
     std::shared_ptr<const scene::Texture> defaultTexture;
     bool normalWarned = false;
     double version = 3.7;  ///< the current #version (the `version` identifier)
+    /// The states of the random streams made by seed(): seed() returns the stream's number,
+    /// as in POV-Ray, and rand(S) advances that stream.
+    std::vector<std::uint32_t> randomStreams;
 
 private:
     friend class Stream;
@@ -203,6 +206,12 @@ private:
     Value EvalColour(const grammar::Expr& e);
     Value EvalMember(const grammar::Expr& e);
     Value EvalVector(const grammar::Expr& e);
+    Value EvalArray(const grammar::Expr& e);
+    Value EvalIndex(const grammar::Expr& e);
+    /// `#declare A[i][j] = value`.
+    void AssignElement(const grammar::Item& item, Value value);
+    /// `#ifdef (A[i])`: the array exists and the element has a value.
+    bool ElementDefined(const grammar::Item& item);
     void Include(const grammar::Item& item);
     void RunDeclares();
     void RunTopLevel(const grammar::Body& items);

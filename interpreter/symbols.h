@@ -38,6 +38,11 @@ public:
         return s.stack.empty() ? nullptr : &s.stack.back().value;
     }
     bool IsDefined(SymbolId id) const { return !symbols[id].stack.empty(); }
+    /// The visible value for changing in place (array elements), or null.
+    Value* LookupMutable(SymbolId id) {
+        Symbol& s = symbols[id];
+        return s.stack.empty() ? nullptr : &s.stack.back().value;
+    }
 
     void Declare(SymbolId id, Value value);
     void Local(SymbolId id, Value value);

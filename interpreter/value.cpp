@@ -26,6 +26,7 @@ std::string_view KindName(ValueKind kind) {
         case ValueKind::Transform: return "transform";
         case ValueKind::Reflection: return "reflection";
         case ValueKind::ImageMap: return "image_map";
+        case ValueKind::Array: return "array";
     }
     return "value";
 }

@@ -44,6 +44,7 @@ enum class ValueKind : std::uint8_t {
     Transform,
     Reflection,  ///< `reflection { ... }` inside a finish
     ImageMap,    ///< `image_map { ... }` inside a pigment
+    Array,       ///< `array[n][m] { ... }`
 };
 
 /// "float", "vector", "object"... for messages.
@@ -149,6 +150,12 @@ private:
     std::uint8_t dims = 0;
     std::array<double, 5> c{};
     std::shared_ptr<void> ref;
+};
+
+/// `array[d1][d2]... { ... }`: row-major elements; an element never assigned is None.
+struct ArrayValue {
+    std::vector<int> dims;
+    std::vector<Value> elements;
 };
 
 }  // namespace snell::interp

@@ -2,6 +2,7 @@ add_executable(interp_tests
     interp_test_util.cpp
     expression_test.cpp
     builtin_test.cpp
+    arrays_test.cpp
     directive_test.cpp
     macro_test.cpp
     include_test.cpp
