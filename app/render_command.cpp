@@ -408,6 +408,11 @@ void RegisterRenderCommand(CLI::App& app, CommandState& state) {
     render->add_option("--end-col", o->endCol, "Partial render, last column (+EC)");
     render->add_flag("--no-progress", o->noProgress,
                      "No progress line (it is shown only when stderr is a terminal)");
+    // POV-Ray lets a later switch override an earlier one (an .ini file, then the command
+    // line): the last value of a repeated option wins here too.
+    for (CLI::Option* option : render->get_options())
+        if (option->get_expected_min() > 0 && option->get_items_expected_max() <= 1)
+            option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     render->callback([o, render, &state] { state.exitCode = Run(*o, *render); });
 }
 

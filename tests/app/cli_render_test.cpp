@@ -135,7 +135,9 @@ TEST_F(Cli, RendersPngAndJsonStats) {
 }
 
 TEST_F(Cli, PovRayStyleCommandLine) {
-    Outcome r = Run({Data("tiny.pov"), "+W32", "+H24", "-D", "+O" + At("pov.png")});
+    // A repeated switch is allowed, the last one wins (as an .ini file and then the command
+    // line give it in POV-Ray).
+    Outcome r = Run({Data("tiny.pov"), "+W8", "+W32", "+H24", "-D", "+O" + At("pov.png")});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     render::Image image = Load(At("pov.png"));
     EXPECT_EQ(image.width, 32);
