@@ -25,14 +25,14 @@ int Torus::Roots(const Ray& r, double* out) const {
     dvec3 u = r.d / dl;
     // Bounding box of the torus in the unit parameter s = t |d|.
     double outer = major + minor;
-    dvec3 lo(-outer, -minor, -outer), hi(outer, minor, outer);
+    dvec3 boxLo(-outer, -minor, -outer), boxHi(outer, minor, outer);
     double s0 = -kInfinity, s1 = kInfinity;
     for (int i = 0; i < 3; ++i) {
         if (u[i] == 0) {
-            if (r.o[i] < lo[i] || r.o[i] > hi[i]) return 0;
+            if (r.o[i] < boxLo[i] || r.o[i] > boxHi[i]) return 0;
             continue;
         }
-        double a = (lo[i] - r.o[i]) / u[i], b = (hi[i] - r.o[i]) / u[i];
+        double a = (boxLo[i] - r.o[i]) / u[i], b = (boxHi[i] - r.o[i]) / u[i];
         if (a > b) std::swap(a, b);
         s0 = std::max(s0, a);
         s1 = std::min(s1, b);
