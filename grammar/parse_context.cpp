@@ -123,6 +123,21 @@ void ParseContext::SyntaxError(Location where, std::string_view unexpected,
     diags.Error(range, message);
 }
 
+Token ParseContext::NextToken(std::size_t stackHeight) {
+    // Legitimate input needs a few entries per nesting level and per level of a
+    // right-recursive chain, both of which are limited anyway; this bound only stops input
+    // that would be rejected later, before its stack grows without bound.
+    std::size_t bound = 2 * static_cast<std::size_t>(maxDepth) +
+                        8 * static_cast<std::size_t>(std::max(limits.maxNesting, 1)) + 64;
+    if (stackHeight <= bound || stackExhausted) return lexer.Next();
+    stackExhausted = true;
+    Token token = lexer.Next();
+    diags.Error(Range(token.location), "expression nested too deeply (the limit is " +
+                                           std::to_string(maxDepth) + " levels)");
+    lexer.Stop();
+    return BisonParser::make_END_OF_FILE(token.location);
+}
+
 bool ParseContext::ReportUnclosed() {
     const OpenBracket* open = lexer.InnermostOpen();
     if (!open || reportedUnclosed) return false;

@@ -46,6 +46,9 @@ class Lexer {
     /// True when lexing ended because of an error that makes further syntax errors noise
     /// (nesting limit, unterminated comment, error limit, binary file).
     bool EndedByError() const { return endedByError; }
+    /// Ends the input here: every further token is end of file, and syntax errors about the
+    /// missing rest are not reported.
+    void Stop() { done = endedByError = true; }
     /// True when the last closing bracket had no opener of its kind.
     bool LastCloserUnmatched() const { return lastCloserUnmatched; }
 
@@ -98,6 +101,9 @@ class ParseContext {
     support::Diagnostics& diags;
 
     support::SourceRange Range(Location loc) const { return {fileId, loc.begin, loc.end}; }
+
+    /// The next token for the parser, or end of file once its stack is implausibly high.
+    Token NextToken(std::size_t stackHeight);
 
     /// Reports a syntax error described by bison (lookahead, expected tokens).
     void SyntaxError(Location where, std::string_view unexpected,
@@ -158,6 +164,7 @@ class ParseContext {
     int maxDepth;
     const support::SourceManager& sources;
     bool reportedUnclosed = false;
+    bool stackExhausted = false;
 };
 
 }  // namespace snell::grammar

@@ -55,9 +55,14 @@ class ParseContext;
 %code {
 #include "grammar/parse_context.h"
 
+// The lexer is asked for each token with the parser's stack height: right-recursive input
+// (`- - - ... 1`, `a ? b : c ? ...`) grows bison's heap-allocated stack without any reduction
+// running, so only here can a hostile file be stopped before it eats memory. (The macro is
+// expanded inside BisonParser::parse(), where yystack_ is in scope.)
+#define yylex(context) (context).NextToken(yystack_.size())
+
 namespace snell::grammar {
 namespace {
-BisonParser::symbol_type yylex(ParseContext& ctx) { return ctx.lexer.Next(); }
 
 const char* ColourWordName(ColourPart part) {
     switch (part) {

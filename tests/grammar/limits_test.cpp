@@ -71,21 +71,39 @@ TEST(Limits, VectorsNestedPastTheLimit) {
     EXPECT_EQ(p.Messages(), Strings{"1:14: error: vectors nested too deeply (the limit is 256)"});
 }
 
-TEST(Limits, LongOperatorChainsAreBoundedByTreeDepth) {
-    for (const std::string& text :
-         {"#declare X = " + Repeat("-", 30000) + "1;", "#declare X = " + Repeat("1+", 30000) + "1;",
-          "#declare X = 1" + Repeat("?1:1", 10000) + ";",
-          "#declare X = A" + Repeat(".x", 10000) + ";",
-          "#declare X = A" + Repeat("[1]", 10000) + ";"}) {
-        Parsed p(text);
+// Left-recursive chains reduce as they go: the too-deep part becomes a placeholder and the
+// rest of the file still parses.
+TEST(Limits, LongLeftRecursiveChainsAreBoundedByTreeDepth) {
+    for (const std::string& text : {"#declare X = " + Repeat("1+", 30000) + "1;",
+                                    "#declare X = A" + Repeat(".x", 10000) + ";",
+                                    "#declare X = A" + Repeat("[1]", 10000) + ";"}) {
+        Parsed p(text + "\nsphere { 0, 1 }");
         ASSERT_EQ(p.diags.ErrorCount(), 1u) << text.substr(0, 20);
-        EXPECT_NE(p.Messages()[0].find("error: expression nested too deeply (the limit is 2048 "
-                                       "levels)"),
-                  std::string::npos);
+        EXPECT_EQ(p.Messages()[0], "1:14: error: expression nested too deeply (the limit is 2048 "
+                                   "levels)");
         EXPECT_LE(Depth(p.file->items), ParseLimits{}.maxDepth + 2);
+        ASSERT_EQ(p.file->items.size(), 2u);
         EXPECT_FALSE(p.Dump().empty());
         EXPECT_FALSE(DumpAstJson(*p.file, p.sources).empty());
     }
+}
+
+// Right-recursive chains shift without reducing: the parser stops them by its stack height,
+// long before they could eat memory.
+TEST(Limits, LongRightRecursiveChainsStopTheParse) {
+    for (const std::string& text : {"#declare X = " + Repeat("-", 1000000) + "1;",
+                                    "#declare X = " + Repeat("!", 30000) + "1;",
+                                    "#declare X = 1" + Repeat("?1:1", 300000) + ";"}) {
+        Parsed p(text);
+        ASSERT_EQ(p.diags.ErrorCount(), 1u) << text.substr(0, 20);
+        EXPECT_NE(p.Messages()[0].find(
+                      "error: expression nested too deeply (the limit is 2048 levels)"),
+                  std::string::npos);
+    }
+    // Just below the tree limit is fine.
+    Parsed ok("#declare X = " + Repeat("-", 2040) + "1;");
+    EXPECT_EQ(ok.diags.All().size(), 0u);
+    EXPECT_LE(Depth(ok.file->items), ParseLimits{}.maxDepth);
 }
 
 TEST(Limits, ChainsBelowTheLimitAreKept) {
