@@ -8,7 +8,7 @@
 // %expect: the rules that end an expression at item level carry %prec JUXT (the lowest level),
 // so any operator-like lookahead wins the shift. The ambiguous lookaheads are:
 //   '-' '+'      `<0,0,0> -1` is one binary expression
-//   '<'          `a <b` is a comparison, not `a` followed by a vector
+//   '<'          `#declare B = a <b` is a comparison (but see the exception below)
 //   '('          `f (1)` is a call
 //   '['          `A [1]` indexes A (a map entry `[...]` after an identifier needs a comma)
 //   '{'          in an array initialiser, `A {...}` is a block named A
