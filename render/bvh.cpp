@@ -143,22 +143,63 @@ std::size_t Bvh::MemoryBytes() const {
     return nodes.capacity() * sizeof(Node) + ordered.capacity() * sizeof(const Primitive*);
 }
 
-bool Bvh::Intersect(const Ray& ray, Hit* hit, bool shadowQuery, RayStats& stats) const {
-    if (nodes.empty()) return false;
+ClosestHitSearch::ClosestHitSearch(const Ray& ray, Hit* best, bool shadowQuery)
+    : ray(ray), best(best), shadowQuery(shadowQuery), tMax(best->t) {
+    double dirScale = MaxAbsComponent(ray.d);
+    originScale = dirScale > 0 ? MaxAbsComponent(ray.o) / dirScale : 0.0;
+}
+
+double ClosestHitSearch::Tolerance(double t) const {
+    return 256 * kMachineEpsilon * (originScale + std::abs(t));
+}
+
+double ClosestHitSearch::Limit() const {
+    return found ? std::min(tMax, best->t + Tolerance(best->t)) : tMax;
+}
+
+bool ClosestHitSearch::Entering(const Hit& h) const {
+    SurfaceInteraction si = h.shape->Interact(ray, h, false);
+    return glm::dot(si.n, ray.d) < 0;
+}
+
+bool ClosestHitSearch::Consider(const Primitive* p) {
+    Hit trial;
+    trial.t = Limit();
+    if (!p->Intersect(ray, &trial, shadowQuery)) return false;
+    if (!found || trial.t < best->t - Tolerance(best->t)) {
+        *best = trial;
+        found = true;
+        bestEnteringKnown = false;
+        return true;
+    }
+    // A tie between two primitives: prefer the surface being entered, else the nearer one.
+    if (!bestEnteringKnown) {
+        bestEntering = Entering(*best);
+        bestEnteringKnown = true;
+    }
+    bool entering = Entering(trial);
+    if ((entering && !bestEntering) || (entering == bestEntering && trial.t < best->t)) {
+        *best = trial;
+        bestEntering = entering;
+    }
+    return true;
+}
+
+void Bvh::Intersect(const Ray& ray, ClosestHitSearch& search, RayStats& stats) const {
+    if (nodes.empty()) return;
     dvec3 invDir = SafeReciprocal(ray.d);
     bool dirNeg[3] = {invDir.x < 0, invDir.y < 0, invDir.z < 0};
     std::uint32_t stack[128];  // depth <= kMaxDepth + log2(n) (median splits)
     int top = 0;
     std::uint32_t current = 0;
-    bool found = false;
     while (true) {
         const Node& node = nodes[current];
         ++stats.bvhNodeVisits;
-        if (IntersectBounds(node.bounds, ray, invDir, hit->t)) {
+        if (IntersectBounds(node.bounds, ray, invDir, search.Limit())) {
             if (node.count > 0) {
                 for (std::uint32_t i = 0; i < node.count; ++i) {
                     ++stats.intersectionTests;
-                    if (ordered[node.offset + i]->Intersect(ray, hit, shadowQuery)) found = true;
+                    search.Consider(ordered[node.offset + i]);
                 }
                 if (top == 0) break;
                 current = stack[--top];
@@ -174,7 +215,6 @@ bool Bvh::Intersect(const Ray& ray, Hit* hit, bool shadowQuery, RayStats& stats)
             current = stack[--top];
         }
     }
-    return found;
 }
 
 bool Bvh::IntersectP(const Ray& ray, RayStats& stats) const {
@@ -234,20 +274,20 @@ void Aggregate::Build(const std::vector<const Primitive*>& prims, std::size_t bv
 }
 
 bool Aggregate::Intersect(const Ray& ray, Hit* hit, bool shadowQuery, RayStats& stats) const {
-    bool found = false;
+    ClosestHitSearch search(ray, hit, shadowQuery);
     if (useBvh) {
-        found = bvh.Intersect(ray, hit, shadowQuery, stats);
+        bvh.Intersect(ray, search, stats);
     } else {
         for (const Primitive* p : bounded) {
             ++stats.intersectionTests;
-            if (p->Intersect(ray, hit, shadowQuery)) found = true;
+            search.Consider(p);
         }
     }
     for (const Primitive* p : unbounded) {
         ++stats.intersectionTests;
-        if (p->Intersect(ray, hit, shadowQuery)) found = true;
+        search.Consider(p);
     }
-    return found;
+    return search.Found();
 }
 
 bool Aggregate::IntersectP(const Ray& ray, RayStats& stats) const {

@@ -8,6 +8,35 @@
 
 namespace snell::render {
 
+/// The closest hit over several primitives. Two primitives hit within the rounding of t
+/// (coincident surfaces of different objects: a box standing on the floor, a pane in a wall)
+/// are a tie, resolved in favour of the surface the ray enters: the ray meets the next
+/// medium, not the gap of rounding size between the two, so the floor under a glass box is
+/// seen through it without speckles.
+class ClosestHitSearch {
+  public:
+    /// Searches (0, best->t); *best is updated in place.
+    ClosestHitSearch(const Ray& ray, Hit* best, bool shadowQuery);
+    /// Upper bound of t worth testing (the best t plus the tie tolerance).
+    double Limit() const;
+    /// Tests one primitive; true if it was hit within the limit.
+    bool Consider(const Primitive* p);
+    bool Found() const { return found; }
+
+  private:
+    double Tolerance(double t) const;
+    bool Entering(const Hit& h) const;
+
+    const Ray& ray;
+    Hit* best;
+    bool shadowQuery;
+    double tMax;
+    double originScale;
+    bool found = false;
+    bool bestEnteringKnown = false;
+    bool bestEntering = false;
+};
+
 /// A bounding volume hierarchy over bounded primitives: binned SAH build (pbrt-v4's
 /// BVHAggregate with 12 buckets), flattened depth-first into 48+8-byte nodes, traversed
 /// front to back with a fixed stack.
@@ -15,7 +44,7 @@ class Bvh {
   public:
     /// Builds over `prims` (all with finite bounds). Leaves hold at most 4 primitives.
     void Build(std::vector<const Primitive*> prims);
-    bool Intersect(const Ray& ray, Hit* hit, bool shadowQuery, RayStats& stats) const;
+    void Intersect(const Ray& ray, ClosestHitSearch& search, RayStats& stats) const;
     bool IntersectP(const Ray& ray, RayStats& stats) const;
 
     std::size_t NodeCount() const { return nodes.size(); }

@@ -12,7 +12,11 @@ bool Shape::Intersect(const Ray& ray, Hit* hit, bool shadowQuery) const {
     if (shadowQuery && noShadow) return false;
     double t;
     std::uint32_t part;
-    if (!ObjectIntersect(ToObject(ray), hit->t, &t, &part)) return false;
+    // Most shapes have their transform folded in: no copy of the ray for them.
+    bool found = worldFromObject
+                     ? ObjectIntersect(worldFromObject->InverseRay(ray), hit->t, &t, &part)
+                     : ObjectIntersect(ray, hit->t, &t, &part);
+    if (!found) return false;
     hit->t = t;
     hit->shape = this;
     hit->part = part;
@@ -22,7 +26,8 @@ bool Shape::Intersect(const Ray& ray, Hit* hit, bool shadowQuery) const {
 
 bool Shape::IntersectP(const Ray& ray) const {
     if (noShadow) return false;
-    return ObjectIntersectP(ToObject(ray), ray.tMax);
+    return worldFromObject ? ObjectIntersectP(worldFromObject->InverseRay(ray), ray.tMax)
+                           : ObjectIntersectP(ray, ray.tMax);
 }
 
 bool Shape::ObjectIntersectP(const Ray& r, double tMax) const {

@@ -11,17 +11,23 @@ void OrthonormalBasis(const dvec3& n, dvec3* a, dvec3* b) {
 }
 
 bool Sphere::Roots(const Ray& r, double* t0, double* t1) const {
-    double dl = glm::length(r.d);
-    if (!(dl > 0) || !std::isfinite(dl)) return false;
-    dvec3 u = r.d / dl;
     dvec3 f = r.o - center;
+    double dd = glm::dot(r.d, r.d), ff = glm::dot(f, f), fd = glm::dot(f, r.d);
+    if (!(dd > 0) || !std::isfinite(dd)) return false;
+    // Cheap rejection of lines that clearly miss (most tests in a BVH): the naive squared
+    // distance of the line from the centre, with a margin well above its rounding; every
+    // close call goes on to the stable solution.
+    double naivePerp2 = ff - fd * fd / dd;
+    if (naivePerp2 - radius * radius > 16 * kMachineEpsilon * ff) return false;
+    double dl = std::sqrt(dd);
+    dvec3 u = r.d / dl;
     double b = glm::dot(f, u);
     // r^2 - |f - b u|^2: the squared distance of the line from the centre, computed without
     // the cancellation of b^2 - c that loses everything for distant origins.
     dvec3 perp = f - b * u;
     double disc = DifferenceOfProducts(radius, radius, 1.0, glm::dot(perp, perp));
     if (disc < 0) return false;
-    double c = std::fma(-radius, radius, glm::dot(f, f));
+    double c = std::fma(-radius, radius, ff);
     double q = b > 0 ? -(b + std::sqrt(disc)) : (std::sqrt(disc) - b);
     double s0, s1;
     if (q == 0) {
