@@ -140,7 +140,10 @@ public:
         textureAt = at;
         tex = std::make_shared<scene::Texture>(tv.texture);
         v.object.objectFromTexture = v.object.parentFromObject.Inverted();
-        if (tv.finishIor) finishIor = tv.finishIor;
+        if (tv.finishIor) {
+            finishIor = tv.finishIor;
+            finishIorAt = at;
+        }
     }
 
     void AttachPigment(Interp& in, const scene::Pigment& p, support::SourceRange at) {
@@ -157,7 +160,10 @@ public:
 
     void AttachFinish(Interp& in, const FinishValue& f, support::SourceRange at) {
         EditTexture(in, at).finish = f.finish;
-        if (f.ior) finishIor = f.ior;
+        if (f.ior) {
+            finishIor = f.ior;
+            finishIorAt = at;
+        }
     }
 
     /// Ends the object: commits the texture and the finish's ior, counts the object.
@@ -168,6 +174,7 @@ public:
             auto interior = std::make_shared<scene::Interior>(
                 v.object.interior ? *v.object.interior : *scene::DefaultInterior());
             interior->ior = *finishIor;
+            if (!v.object.interior) interior->range = finishIorAt;
             v.object.interior = std::move(interior);
         }
         in.CountObjects(1, block.nameRange.IsValid() ? block.nameRange : block.range);
@@ -179,6 +186,7 @@ public:
     bool hasBase = false;  ///< object { }: the object to start from was given
     std::shared_ptr<scene::Texture> tex;
     std::optional<double> finishIor;
+    support::SourceRange finishIorAt;
     support::SourceRange textureAt, pigmentAt;
     ChildBuffer children;
 };

@@ -69,6 +69,8 @@ void UnknownKeyword(Interp& in, const Token& t, const BlockState& state) {
         d.message = isIdent ? fmt::format("undeclared identifier '{}'", t.name)
                             : fmt::format("unknown keyword '{}' in {}", t.name, state.Name());
         if (!best.empty()) d.Note({}, fmt::format("did you mean '{}'?", best));
+    } else if (in.registry.FindBlock(t.name)) {
+        d.message = fmt::format("'{}' must be followed by {{ ... }}", t.name);
     } else {
         d.message = fmt::format("'{}' is not allowed in {}", t.name, state.Name());
         Interp::AddSuggestion(d, t.name, in.registry.CandidatesIn(state.where));

@@ -444,6 +444,10 @@ void Interp::ExecuteDirective(const grammar::Item& item, Stream& s) {
             support::SourceRange nameAt = item.nameRange.IsValid() ? item.nameRange : item.range;
             if (IsBuiltinName(item.name))
                 Fail(nameAt, fmt::format("cannot redefine the built-in '{}'", item.name));
+            for (const grammar::MacroParam& p : item.params)
+                if (IsBuiltinName(p.name))
+                    Fail(p.range, fmt::format("the built-in '{}' cannot be a macro parameter",
+                                              p.name));
             auto def = std::make_shared<MacroDef>(MacroDef{&item});
             symbols.Declare(SymbolOf(&item, item.name), Value::Block(ValueKind::Macro, std::move(def)));
             return;

@@ -55,6 +55,22 @@ std::vector<std::string_view> Registry::BlockNames() const {
     return out;
 }
 
+std::string KeywordHelp(std::string_view name) {
+    std::string out;
+    for (const KeywordInfo* k : Registry::Get().Named(name)) {
+        out += std::string(k->syntax) + "\n  " + std::string(k->doc) + "\n";
+        if (k->block) {
+            out += "  a block\n";
+            continue;
+        }
+        out += "  in:";
+        for (CtxSet bit = 1; bit && bit <= k->where; bit <<= 1)
+            if (k->where & bit) out += " " + std::string(ContextName(bit));
+        out += "\n";
+    }
+    return out;
+}
+
 std::string_view ContextName(CtxSet c) {
     switch (c) {
         case ctx::Object: return "object";

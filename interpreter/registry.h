@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
@@ -83,6 +84,10 @@ private:
 
 /// Human name of a context bit ("object", "finish"...).
 std::string_view ContextName(CtxSet c);
+
+/// `snell help KEYWORD`: every row of the keyword, its syntax, description and where it is
+/// allowed; empty when the registry does not know the word.
+std::string KeywordHelp(std::string_view name);
 
 // Each family's rows (defined next to their builders).
 std::span<const KeywordInfo> ObjectKeywords();
