@@ -1,6 +1,7 @@
 #include "render/image_io.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cctype>
 #include <cerrno>
@@ -486,7 +487,52 @@ double DecodeSrgb(double encoded) {
     return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
 }
 
+namespace {
+
+/// Exact 8-bit sRGB quantisation without a pow per channel (writing a 640x480 PNG spent half
+/// its time in pow): `steps[k]` is the linear value where the rounded code reaches k + 1, and a
+/// table indexed by the float's exponent and top 8 mantissa bits (buckets 0.4% wide, narrower
+/// than any code step) gives a code at most one below the answer.
+class Srgb8 {
+  public:
+    Srgb8() {
+        for (int k = 0; k < 255; ++k) steps[k] = DecodeSrgb((k + 0.5) / 255.0);
+        for (std::size_t i = 0; i < start.size(); ++i) {
+            std::uint32_t bits = (kLowBits >> 15 << 15) + (static_cast<std::uint32_t>(i) << 15);
+            float lo;
+            std::memcpy(&lo, &bits, sizeof lo);
+            start[i] = static_cast<std::uint8_t>(Search(lo));
+        }
+    }
+    unsigned operator()(double v) const {
+        if (!(v > 0.0)) return 0;
+        if (v >= 1.0) return 255;
+        float f = static_cast<float>(v);
+        std::uint32_t bits;
+        std::memcpy(&bits, &f, sizeof bits);
+        if (bits < kLowBits) return Search(v);
+        unsigned q = start[(bits >> 15) - (kLowBits >> 15)];
+        while (q < 255 && v >= steps[q]) ++q;
+        return q;
+    }
+
+  private:
+    static constexpr std::uint32_t kLowBits = 0x38800000u;  // 2^-14: below, search directly
+    unsigned Search(double v) const {
+        return static_cast<unsigned>(std::upper_bound(steps.begin(), steps.end(), v) -
+                                     steps.begin());
+    }
+    std::array<double, 255> steps{};
+    std::array<std::uint8_t, (0x3f800000u - kLowBits) / (1u << 15)> start{};
+};
+
+}  // namespace
+
 unsigned QuantizeSrgb(double linear, unsigned maxValue) {
+    if (maxValue == 255) {
+        static const Srgb8 quantize;
+        return quantize(linear);
+    }
     return static_cast<unsigned>(std::lround(EncodeSrgb(linear) * maxValue));
 }
 

@@ -70,6 +70,12 @@ TEST(SrgbCurve, MatchesPovRayQuantisation) {
     EXPECT_EQ(QuantizeSrgb(-1.0, 255), 0u);
     EXPECT_EQ(QuantizeSrgb(std::nan(""), 255), 0u);
     for (double v : {0.001, 0.01, 0.2, 0.5, 0.9}) EXPECT_NEAR(DecodeSrgb(EncodeSrgb(v)), v, 1e-12);
+    // The 8-bit table agrees with rounding the curve, all over the range.
+    for (int i = 0; i <= 100000; ++i) {
+        double v = i / 100000.0;
+        ASSERT_EQ(QuantizeSrgb(v, 255), static_cast<unsigned>(std::lround(EncodeSrgb(v) * 255)))
+            << v;
+    }
 }
 
 TEST(ImageFormats, NamesAndExtensions) {
