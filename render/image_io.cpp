@@ -53,6 +53,7 @@ struct RawImage {
     std::vector<float> rgb;
     Curve curve = Curve::Srgb;
     float gamma = 1.0f;  ///< for Curve::Power: linear = value^gamma
+    int bits = 0;        ///< 8 for 8-bit files (values are k/255), else 0
 };
 
 // ------------------------------------------------------------------ the OpenImageIO module
@@ -354,6 +355,7 @@ bool DecodePng(const std::string& file, RawImage& raw, bool& unsupported, std::s
         std::swap(prev, cur);
     }
     raw.curve = Curve::Srgb;
+    raw.bits = depth == 8 ? 8 : 0;
     if (!srgb && fileGamma > 0.0 && std::abs(fileGamma - 0.45455) > 1e-4) {
         raw.curve = Curve::Power;
         raw.gamma = static_cast<float>(1.0 / fileGamma);
@@ -410,6 +412,7 @@ bool DecodePpm(const std::string& file, RawImage& raw, std::string* error) {
             raw.rgb[i * 3 + ch] = static_cast<float>(v / static_cast<double>(maxValue));
         }
     raw.curve = Curve::Srgb;
+    raw.bits = maxValue == 255 ? 8 : 0;
     return true;
 }
 
@@ -624,6 +627,9 @@ bool ReadImage(const std::string& path, Image& image, std::string* error) {
     image.width = raw.width;
     image.height = raw.height;
     image.pixels.resize(static_cast<std::size_t>(raw.width) * raw.height);
+    std::array<float, 256> decode8{};  // 8-bit sRGB files: one table instead of a pow a value
+    if (raw.bits == 8 && raw.curve == Curve::Srgb)
+        for (int k = 0; k < 256; ++k) decode8[k] = static_cast<float>(DecodeSrgb(k / 255.0));
     for (std::size_t i = 0; i < image.pixels.size(); ++i)
         for (int c = 0; c < 3; ++c) {
             float v = raw.rgb[i * 3 + c];
@@ -631,7 +637,8 @@ bool ReadImage(const std::string& path, Image& image, std::string* error) {
                 case Curve::Linear:
                     break;
                 case Curve::Srgb:
-                    v = static_cast<float>(DecodeSrgb(v));
+                    v = raw.bits == 8 ? decode8[static_cast<int>(std::lround(v * 255.0f))]
+                                      : static_cast<float>(DecodeSrgb(v));
                     break;
                 case Curve::Power:
                     v = v > 0.0f ? std::pow(v, raw.gamma) : 0.0f;
