@@ -42,6 +42,37 @@ RayStats RenderAll(const Tracer& t, int w = 32, int h = 24) {
     return stats;
 }
 
+TEST(CoreCamera, PovRayConventionsPutPlusXOnTheRight) {
+    // POV-Ray's left-handed look_at camera at <0,2,-5> towards the origin: +x is on the
+    // right of the image, +y at the top.
+    scene::Scene s;
+    s.camera = LookAt({0, 2, -5}, {0, 0, 0});
+    auto red = SolidTexture(dvec3(1, 0, 0)), green = SolidTexture(dvec3(0, 1, 0)),
+         blue = SolidTexture(dvec3(0, 0, 1));
+    red->finish.ambient = green->finish.ambient = blue->finish.ambient = dvec3(1);
+    s.objects.push_back(MakeObject(scene::Sphere{{1.5, 0, 0}, 0.5}, red));
+    s.objects.push_back(MakeObject(scene::Sphere{{-1.5, 0, 0}, 0.5}, green));
+    s.objects.push_back(MakeObject(scene::Sphere{{0, 1.2, 0}, 0.4}, blue));
+    auto t = BuildTracer(s);
+    RayStats stats;
+    auto at = [&](double u, double v) { return t->TraceCamera(u, v, 0.01, 0.01, stats); };
+    // Find each sphere's centre in the image by scanning.
+    double redU = -1, greenU = -1, blueV = -1;
+    for (int i = 0; i < 200; ++i) {
+        double u = i / 199.0;
+        dvec3 c = at(u, 0.5 + 0.05);
+        if (c.x > 0.5) redU = u;
+        if (c.y > 0.5) greenU = u;
+        dvec3 d = at(0.5, u);
+        if (d.z > 0.5 && blueV < 0) blueV = u;
+    }
+    EXPECT_GT(redU, 0.6);
+    EXPECT_GE(greenU, 0.0);
+    EXPECT_LT(greenU, 0.4);
+    EXPECT_GE(blueV, 0.0);
+    EXPECT_LT(blueV, 0.5);  // above the centre: v grows downwards
+}
+
 TEST(CoreFeatures, OneSphereBuildsNoBvh) {
     auto one = BuildTracer(Spheres(1));
     EXPECT_FALSE(one->Features().bvh);
