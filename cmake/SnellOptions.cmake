@@ -1,7 +1,7 @@
 # Compiler options shared by every snell target: warnings, sanitizers.
 add_library(snell_options INTERFACE)
 target_compile_options(snell_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
-    -Wno-unused-parameter)
+    -Wno-unused-parameter -Wno-missing-field-initializers)
 if(SNELL_WERROR)
     target_compile_options(snell_options INTERFACE -Werror)
 endif()
