@@ -4,7 +4,17 @@
 // SVG plot with the Pareto front, and the images; optionally adds POV-Ray's own AA settings,
 // each against POV-Ray's own converged reference.
 
-#include <unistd.h>
+#include "app/commands.h"
+#include "app/image_metrics.h"
+#include "app/os_util.h"
+#include "app/pov_export.h"
+#include "app/scene_input.h"
+#include "app/svg_plot.h"
+#include "render/render_driver.h"
+#include "render/sampler.h"
+#include "render/tracer.h"
+
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -19,19 +29,8 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <unistd.h>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-
-#include "app/commands.h"
-#include "app/image_metrics.h"
-#include "app/os_util.h"
-#include "app/pov_export.h"
-#include "app/scene_input.h"
-#include "app/svg_plot.h"
-#include "render/render_driver.h"
-#include "render/sampler.h"
-#include "render/tracer.h"
 
 namespace snell::app {
 
@@ -55,7 +54,7 @@ struct ConvergeOptions {
     int height = 240;
     int referenceSpp = 0;  ///< 0: 1024, or 256 with --quick
     int threads = 0;
-    std::string povray;  ///< empty: no POV-Ray curve
+    std::string povray;   ///< empty: no POV-Ray curve
     int povrayScale = 0;  ///< 0: 4, or 2 with --quick
     bool quick = false;
 };
@@ -64,11 +63,16 @@ enum class Method { Single, Stratified, Adaptive, PovraySingle, PovrayAdaptive }
 
 const char* MethodName(Method m) {
     switch (m) {
-        case Method::Single: return "single";
-        case Method::Stratified: return "stratified";
-        case Method::Adaptive: return "adaptive";
-        case Method::PovraySingle: return "povray-single";
-        case Method::PovrayAdaptive: return "povray-adaptive";
+        case Method::Single:
+            return "single";
+        case Method::Stratified:
+            return "stratified";
+        case Method::Adaptive:
+            return "adaptive";
+        case Method::PovraySingle:
+            return "povray-single";
+        case Method::PovrayAdaptive:
+            return "povray-adaptive";
     }
     return "?";
 }
@@ -77,10 +81,14 @@ bool IsPovray(Method m) { return m == Method::PovraySingle || m == Method::Povra
 
 const char* FilterName(scene::TextureFilter f) {
     switch (f) {
-        case scene::TextureFilter::None: return "none";
-        case scene::TextureFilter::Distance: return "distance";
-        case scene::TextureFilter::Differentials: return "differentials";
-        case scene::TextureFilter::Default: return "default";
+        case scene::TextureFilter::None:
+            return "none";
+        case scene::TextureFilter::Distance:
+            return "distance";
+        case scene::TextureFilter::Differentials:
+            return "differentials";
+        case scene::TextureFilter::Default:
+            return "default";
     }
     return "?";
 }
@@ -92,8 +100,7 @@ struct Setting {
     scene::TextureFilter filter = scene::TextureFilter::None;
 
     const char* Parameter() const {
-        return method == Method::Adaptive || method == Method::PovrayAdaptive ? "threshold"
-                                                                              : "spp";
+        return method == Method::Adaptive || method == Method::PovrayAdaptive ? "threshold" : "spp";
     }
     std::string ValueText() const {
         char buf[32];
@@ -111,9 +118,12 @@ struct Setting {
     std::string Label() const {
         switch (method) {
             case Method::Single:
-            case Method::PovraySingle: return "1 spp";
-            case Method::Stratified: return ValueText() + " spp";
-            default: return "+A" + ValueText();
+            case Method::PovraySingle:
+                return "1 spp";
+            case Method::Stratified:
+                return ValueText() + " spp";
+            default:
+                return "+A" + ValueText();
         }
     }
     /// The plot curve this setting belongs to.
@@ -258,9 +268,8 @@ class PovrayRunner {
         : exe(std::move(exe)), input(std::move(input)), dir(std::move(dir)), o(o) {}
 
     /// `quality` are POV-Ray's AA switches; `scale` multiplies the resolution.
-    std::optional<Rendered> Render(const std::string& name,
-                                   const std::vector<std::string>& quality, int scale,
-                                   bool repeat) const {
+    std::optional<Rendered> Render(const std::string& name, const std::vector<std::string>& quality,
+                                   int scale, bool repeat) const {
         std::string output = dir + "/" + name + ".exr";
         std::string log = dir + "/" + name + ".log";
         std::vector<std::string> args{exe,
@@ -330,12 +339,13 @@ std::string General(double v) {
 
 std::string CsvText(const std::vector<Measurement>& rows, const std::string& header) {
     std::string csv = header;
-    csv += "setting,method,parameter,value,texture_filter,seconds,runs,rmse,psnr,relmse,ssim,"
-           "rmse_linear,camera_rays,mean_spp,reference\n";
+    csv +=
+        "setting,method,parameter,value,texture_filter,seconds,runs,rmse,psnr,relmse,ssim,"
+        "rmse_linear,camera_rays,mean_spp,reference\n";
     for (const Measurement& m : rows) {
         const Setting& s = m.setting;
-        csv += s.Name() + "," + MethodName(s.method) + "," + s.Parameter() + "," +
-               s.ValueText() + "," + FilterName(s.filter) + "," + General(m.seconds) + "," +
+        csv += s.Name() + "," + MethodName(s.method) + "," + s.Parameter() + "," + s.ValueText() +
+               "," + FilterName(s.filter) + "," + General(m.seconds) + "," +
                std::to_string(m.runs) + "," + General(m.metrics.rmse) + "," +
                General(m.metrics.psnr) + "," + General(m.metrics.relMse) + "," +
                General(m.metrics.ssim) + "," + General(m.metrics.rmseLinear) + "," +
@@ -353,7 +363,13 @@ std::string PlotSvg(const std::vector<Measurement>& rows, const std::string& tit
     plot.xLabel = "wall time (s, build + render; POV-Ray: whole run)";
     plot.yLabel = "RMSE against the converged reference (sRGB display values)";
     std::vector<PlotPoint> snellPoints;
-    for (const Measurement& m : rows) {
+    // Each curve runs from the cheapest sampling to the densest (mean samples per pixel), not
+    // by measured time, which is noisy on a shared machine.
+    std::vector<Measurement> ordered = rows;
+    std::stable_sort(
+        ordered.begin(), ordered.end(),
+        [](const Measurement& a, const Measurement& b) { return a.meanSpp < b.meanSpp; });
+    for (const Measurement& m : ordered) {
         std::string family = m.setting.Family();
         auto it = std::find_if(plot.series.begin(), plot.series.end(),
                                [&](const PlotSeries& s) { return s.name == family; });
@@ -366,21 +382,17 @@ std::string PlotSvg(const std::vector<Measurement>& rows, const std::string& tit
         // POV-Ray's errors are against another reference: its points stay off snell's front.
         if (!IsPovray(m.setting.method)) snellPoints.push_back(p);
     }
-    for (PlotSeries& s : plot.series)
-        std::sort(s.points.begin(), s.points.end(),
-                  [](const PlotPoint& a, const PlotPoint& b) { return a.x < b.x; });
     for (std::size_t i : ParetoFront(snellPoints)) plot.paretoFront.push_back(snellPoints[i]);
     return RenderSvg(plot);
 }
 
 void PrintTable(const std::vector<Measurement>& rows) {
-    std::printf("%-30s %5s %9s %9s %8s %9s %7s %11s\n", "setting", "spp", "seconds", "RMSE",
-                "PSNR", "relMSE", "SSIM", "camera rays");
+    std::printf("%-30s %5s %9s %9s %8s %9s %7s %11s\n", "setting", "spp", "seconds", "RMSE", "PSNR",
+                "relMSE", "SSIM", "camera rays");
     for (const Measurement& m : rows) {
         std::printf("%-30s %5.1f %9.4f %9.5f %8.2f %9.3g %7.4f %11llu%s\n",
-                    m.setting.Name().c_str(), m.meanSpp, m.seconds, m.metrics.rmse,
-                    m.metrics.psnr, m.metrics.relMse, m.metrics.ssim,
-                    static_cast<unsigned long long>(m.cameraRays),
+                    m.setting.Name().c_str(), m.meanSpp, m.seconds, m.metrics.rmse, m.metrics.psnr,
+                    m.metrics.relMse, m.metrics.ssim, static_cast<unsigned long long>(m.cameraRays),
                     IsPovray(m.setting.method) ? "  (vs POV-Ray reference)" : "");
     }
 }
@@ -407,11 +419,12 @@ void PrintSummary(const std::vector<Measurement>& rows) {
                 diff->metrics.rmse < dist->metrics.rmse && diff->metrics.rmse < none->metrics.rmse
                     ? "lowest"
                     : "not lowest");
-    std::printf("16 spp point-sampled: RMSE %.5f in %.3f s; 1 spp differentials: RMSE %.5f in "
-                "%.3f s (%.2fx the time, RMSE %s)\n",
-                s16->metrics.rmse, s16->seconds, diff->metrics.rmse, diff->seconds,
-                s16->seconds > 0 ? diff->seconds / s16->seconds : 0.0,
-                diff->metrics.rmse <= s16->metrics.rmse ? "at most 16 spp's" : "above 16 spp's");
+    std::printf(
+        "16 spp point-sampled: RMSE %.5f in %.3f s; 1 spp differentials: RMSE %.5f in "
+        "%.3f s (%.2fx the time, RMSE %s)\n",
+        s16->metrics.rmse, s16->seconds, diff->metrics.rmse, diff->seconds,
+        s16->seconds > 0 ? diff->seconds / s16->seconds : 0.0,
+        diff->metrics.rmse <= s16->metrics.rmse ? "at most 16 spp's" : "above 16 spp's");
 }
 
 bool WriteImages(const std::string& dir, const std::string& stem, const render::Image& image,
@@ -454,15 +467,14 @@ int Run(const ConvergeOptions& given) {
     support::SourceManager sources;
     support::Diagnostics diags(sources, &std::cerr);
     Clock::time_point parseStart = Clock::now();
-    std::optional<scene::Scene> scene =
-        LoadSceneAtSize(o.input, o.width, o.height, sources, diags);
+    std::optional<scene::Scene> scene = LoadSceneAtSize(o.input, o.width, o.height, sources, diags);
     double parseSeconds = SecondsSince(parseStart);
     if (!scene) return kSceneError;
 
     char refText[256];
     std::snprintf(refText, sizeof refText,
-                  "stratified %d spp (%dx%d jittered strata per pixel), texture filter none",
-                  k * k, k, k);
+                  "stratified %d spp (%dx%d jittered strata per pixel), texture filter none", k * k,
+                  k, k);
     std::printf("snell converge: %s at %dx%d (parse %.3f s, not in the times)\n",
                 o.input.file.c_str(), o.width, o.height, parseSeconds);
     std::printf("reference: %s\n", refText);
@@ -498,16 +510,16 @@ int Run(const ConvergeOptions& given) {
         // +A0.0 supersamples every pixel that differs from a neighbour at all, with a 3x3
         // jittered grid; at `scale` times the resolution and box-filtered that is
         // (3 scale)^2 stratified samples per output pixel.
-        povRefText = "POV-Ray at " + std::to_string(o.povrayScale) + "x resolution, +A0.0 +AM1 "
+        povRefText = "POV-Ray at " + std::to_string(o.povrayScale) +
+                     "x resolution, +A0.0 +AM1 "
                      "+R3 +J1, box-downsampled (" +
                      std::to_string(9 * o.povrayScale * o.povrayScale) +
                      " jittered samples per pixel where it varies)";
         std::printf("POV-Ray reference: %s\n", povRefText.c_str());
         std::fflush(stdout);
         std::cerr << "converge: POV-Ray reference...\n";
-        std::optional<Rendered> big =
-            povray->Render("povray-reference-big", {"+A0.0", "+AM1", "+R3", "+J1"},
-                           o.povrayScale, false);
+        std::optional<Rendered> big = povray->Render(
+            "povray-reference-big", {"+A0.0", "+AM1", "+R3", "+J1"}, o.povrayScale, false);
         if (!big) return kSceneError;
         if (big->image.width != o.width * o.povrayScale ||
             big->image.height != o.height * o.povrayScale) {
@@ -526,9 +538,9 @@ int Run(const ConvergeOptions& given) {
     const double pixels = double(o.width) * o.height;
     for (const Setting& s : Settings(o.quick, withPovray)) {
         std::cerr << "converge: " << s.Name() << "...\n";
-        std::optional<Rendered> r =
-            IsPovray(s.method) ? povray->Render(s.Name(), PovrayQuality(s), 1, true)
-                               : RenderSnell(*scene, s, o, true, diags);
+        std::optional<Rendered> r = IsPovray(s.method)
+                                        ? povray->Render(s.Name(), PovrayQuality(s), 1, true)
+                                        : RenderSnell(*scene, s, o, true, diags);
         if (!r) return kSceneError;
         Measurement m;
         m.setting = s;
@@ -549,18 +561,20 @@ int Run(const ConvergeOptions& given) {
         rows.push_back(m);
     }
 
-    std::string header = "# snell converge: " + o.input.file + " at " +
-                         std::to_string(o.width) + "x" + std::to_string(o.height) + "\n" +
+    std::string header = "# snell converge: " + o.input.file + " at " + std::to_string(o.width) +
+                         "x" + std::to_string(o.height) + "\n" +
                          "# reference: " + std::string(refText) + "\n";
     if (withPovray) header += "# povray rows: against " + povRefText + "\n";
-    header += "# seconds: median of 3 runs (1 run above 2 s); snell: build + render, POV-Ray: "
-              "the whole process\n";
+    header +=
+        "# seconds: median of 3 runs (1 run above 2 s); snell: build + render, POV-Ray: "
+        "the whole process\n";
     std::string error;
     if (!WriteFileAtomically(dir + "/converge.csv", CsvText(rows, header), &error) ||
         !WriteFileAtomically(
             dir + "/converge.svg",
-            PlotSvg(rows, "snell converge: " + fs::path(o.input.file).filename().string() + " " +
-                              std::to_string(o.width) + "x" + std::to_string(o.height),
+            PlotSvg(rows,
+                    "snell converge: " + fs::path(o.input.file).filename().string() + " " +
+                        std::to_string(o.width) + "x" + std::to_string(o.height),
                     "reference: " + std::string(refText) +
                         (withPovray ? "; POV-Ray against its own" : "")),
             &error)) {

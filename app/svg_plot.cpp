@@ -19,11 +19,20 @@ std::string Escape(const std::string& text) {
     std::string out;
     for (char c : text) {
         switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            default:
+                out += c;
         }
     }
     return out;
@@ -66,8 +75,8 @@ std::string TickLabel(double v) {
 
 struct Tick {
     double value;
-    bool major;   ///< a decade
-    bool label;   ///< written out
+    bool major;  ///< a decade
+    bool label;  ///< written out
 };
 
 /// Ticks at 1..9 x 10^k inside the axis; decades are labelled, and 2 and 5 too when the axis
@@ -93,27 +102,28 @@ const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
 /// Marker `shape` (cycled per series) centred at (x, y).
 std::string Marker(int shape, double x, double y, const char* colour) {
     const double r = 5.0;
-    std::string fill = std::string(" fill=\"") + colour + "\" stroke=\"black\" stroke-width=\"0.6\"";
+    std::string fill =
+        std::string(" fill=\"") + colour + "\" stroke=\"black\" stroke-width=\"0.6\"";
     switch (shape % 5) {
         case 0:
             return "<circle cx=\"" + Num(x) + "\" cy=\"" + Num(y) + "\" r=\"" + Num(r) + "\"" +
                    fill + "/>";
         case 1:
-            return "<rect x=\"" + Num(x - r) + "\" y=\"" + Num(y - r) + "\" width=\"" +
-                   Num(2 * r) + "\" height=\"" + Num(2 * r) + "\"" + fill + "/>";
+            return "<rect x=\"" + Num(x - r) + "\" y=\"" + Num(y - r) + "\" width=\"" + Num(2 * r) +
+                   "\" height=\"" + Num(2 * r) + "\"" + fill + "/>";
         case 2:
-            return "<polygon points=\"" + Num(x) + "," + Num(y - 1.2 * r) + " " +
-                   Num(x - 1.1 * r) + "," + Num(y + 0.8 * r) + " " + Num(x + 1.1 * r) + "," +
-                   Num(y + 0.8 * r) + "\"" + fill + "/>";
+            return "<polygon points=\"" + Num(x) + "," + Num(y - 1.2 * r) + " " + Num(x - 1.1 * r) +
+                   "," + Num(y + 0.8 * r) + " " + Num(x + 1.1 * r) + "," + Num(y + 0.8 * r) + "\"" +
+                   fill + "/>";
         case 3:
-            return "<polygon points=\"" + Num(x) + "," + Num(y - 1.3 * r) + " " +
-                   Num(x + 1.3 * r) + "," + Num(y) + " " + Num(x) + "," + Num(y + 1.3 * r) +
-                   " " + Num(x - 1.3 * r) + "," + Num(y) + "\"" + fill + "/>";
+            return "<polygon points=\"" + Num(x) + "," + Num(y - 1.3 * r) + " " + Num(x + 1.3 * r) +
+                   "," + Num(y) + " " + Num(x) + "," + Num(y + 1.3 * r) + " " + Num(x - 1.3 * r) +
+                   "," + Num(y) + "\"" + fill + "/>";
         default:
-            return "<polygon points=\"" + Num(x - r) + "," + Num(y + r) + " " + Num(x + r) +
-                   "," + Num(y + r) + " " + Num(x + r) + "," + Num(y - r) + " " + Num(x - r) +
-                   "," + Num(y - r) + "\" transform=\"rotate(45 " + Num(x) + " " + Num(y) +
-                   ")\"" + fill + "/>";
+            return "<polygon points=\"" + Num(x - r) + "," + Num(y + r) + " " + Num(x + r) + "," +
+                   Num(y + r) + " " + Num(x + r) + "," + Num(y - r) + " " + Num(x - r) + "," +
+                   Num(y - r) + "\" transform=\"rotate(45 " + Num(x) + " " + Num(y) + ")\"" + fill +
+                   "/>";
     }
 }
 
@@ -159,9 +169,8 @@ std::string RenderSvg(const LogLogPlot& plot, int width, int height) {
 
     std::string svg;
     svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) +
-           "\" height=\"" + std::to_string(height) + "\" viewBox=\"0 0 " +
-           std::to_string(width) + " " + std::to_string(height) +
-           "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+           "\" height=\"" + std::to_string(height) + "\" viewBox=\"0 0 " + std::to_string(width) +
+           " " + std::to_string(height) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
     svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
     svg += "<text x=\"" + Num(left) + "\" y=\"22\" font-size=\"16\" font-weight=\"bold\">" +
            Escape(plot.title) + "</text>\n";
@@ -194,16 +203,15 @@ std::string RenderSvg(const LogLogPlot& plot, int width, int height) {
                Num(xAxis.p0 + (t.major ? 8 : 4)) + "\" y2=\"" + Num(y) + "\"/>\n";
         if (t.label)
             svg += "<text x=\"" + Num(xAxis.p0 - 6) + "\" y=\"" + Num(y + 4) +
-                   "\" text-anchor=\"end\" stroke=\"none\" fill=\"black\">" +
-                   TickLabel(t.value) + "</text>\n";
+                   "\" text-anchor=\"end\" stroke=\"none\" fill=\"black\">" + TickLabel(t.value) +
+                   "</text>\n";
     }
     svg += "</g>\n";
     svg += "<text x=\"" + Num(0.5 * (xAxis.p0 + xAxis.p1)) + "\" y=\"" + Num(height - 18.0) +
            "\" text-anchor=\"middle\" font-size=\"13\">" + Escape(plot.xLabel) + "</text>\n";
     double yMid = 0.5 * (yAxis.p0 + yAxis.p1);
     svg += "<text x=\"22\" y=\"" + Num(yMid) + "\" text-anchor=\"middle\" font-size=\"13\" " +
-           "transform=\"rotate(-90 22 " + Num(yMid) + ")\">" + Escape(plot.yLabel) +
-           "</text>\n";
+           "transform=\"rotate(-90 22 " + Num(yMid) + ")\">" + Escape(plot.yLabel) + "</text>\n";
 
     // The Pareto front under the curves, so the markers stay readable.
     std::vector<PlotPoint> front;
@@ -212,13 +220,16 @@ std::string RenderSvg(const LogLogPlot& plot, int width, int height) {
     std::sort(front.begin(), front.end(),
               [](const PlotPoint& a, const PlotPoint& b) { return a.x < b.x; });
     if (!front.empty()) {
-        svg += "<polyline class=\"pareto\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\" "
-               "stroke-dasharray=\"7 4\" points=\"";
-        for (const PlotPoint& p : front) svg += Num(xAxis.Map(p.x)) + "," + Num(yAxis.Map(p.y)) + " ";
+        svg +=
+            "<polyline class=\"pareto\" fill=\"none\" stroke=\"black\" stroke-width=\"1.5\" "
+            "stroke-dasharray=\"7 4\" points=\"";
+        for (const PlotPoint& p : front)
+            svg += Num(xAxis.Map(p.x)) + "," + Num(yAxis.Map(p.y)) + " ";
         svg += "\"/>\n";
         for (const PlotPoint& p : front)
             svg += "<circle class=\"pareto\" cx=\"" + Num(xAxis.Map(p.x)) + "\" cy=\"" +
-                   Num(yAxis.Map(p.y)) + "\" r=\"9\" fill=\"none\" stroke=\"black\" "
+                   Num(yAxis.Map(p.y)) +
+                   "\" r=\"9\" fill=\"none\" stroke=\"black\" "
                    "stroke-dasharray=\"2 2\"/>\n";
     }
 

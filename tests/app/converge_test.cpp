@@ -6,17 +6,16 @@
 
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 #ifndef SNELL_BINARY
@@ -183,10 +182,10 @@ class ConvergeRun : public ::testing::Test {
                            ("snell-converge-test-" + std::to_string(getpid())));
         fs::remove_all(*dir);
         fs::create_directories(*dir);
-        status = RunSnell({"converge", std::string(SNELL_TEST_DATA) + "/converge.pov", "-o",
-                           (*dir / "out").string(), "-w", "48", "-h", "36", "--quick",
-                           "--threads", "2"},
-                          *dir, &out, &err);
+        status =
+            RunSnell({"converge", std::string(SNELL_TEST_DATA) + "/converge.pov", "-o",
+                      (*dir / "out").string(), "-w", "48", "-h", "36", "--quick", "--threads", "2"},
+                     *dir, &out, &err);
     }
     static void TearDownTestSuite() {
         std::error_code ec;
@@ -217,9 +216,8 @@ TEST_F(ConvergeRun, WritesCsvWithExpectedRowsAndMonotoneError) {
     std::map<std::string, const CsvRow*> byName;
     for (const CsvRow& r : rows) byName[r.fields.at("setting")] = &r;
     const std::vector<std::string> expected{
-        "stratified-1-none",  "stratified-4-none", "stratified-16-none",
-        "stratified-64-none", "single-none",       "adaptive-0.3-none",
-        "single-distance",    "single-differentials"};
+        "stratified-1-none", "stratified-4-none", "stratified-16-none", "stratified-64-none",
+        "single-none",       "adaptive-0.3-none", "single-distance",    "single-differentials"};
     ASSERT_EQ(rows.size(), expected.size());
     for (const std::string& name : expected) {
         ASSERT_TRUE(byName.count(name)) << "missing row " << name;
