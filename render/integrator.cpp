@@ -46,6 +46,7 @@ dvec3 WhittedIntegrator::Li(const RayDifferential& ray, double weight, int level
     // The teaching mode reproduces a naive tracer: its hit point is o + t d, not the point
     // re-projected onto the surface, and that rounding is what makes acne.
     if (!scene.offset.robust) si.p = ray(hit.t);
+    si.pTexture = scene.materials[hit.shape->material].PigmentPoint(si.p);
     return Shade(ray, si, weight, newLevel, interiors, stats);
 }
 
@@ -68,7 +69,7 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
     const Material& mat = scene.materials[si.shape->material];
     const scene::Finish& fin = mat.Finish();
     if (mat.HasPattern()) ++stats.textureLookups;
-    PigmentColour pig = mat.Evaluate(si.p);
+    PigmentColour pig = mat.Evaluate(si.pTexture);
     // POV-Ray shades with the normal turned towards the viewer.
     dvec3 n = glm::dot(si.n, ray.d) > 0 ? -si.n : si.n;
     double cosI = std::clamp(-glm::dot(ray.d, n), 0.0, 1.0);
@@ -236,7 +237,7 @@ dvec3 WhittedIntegrator::LightThrough(const SurfaceInteraction& si, const dvec3&
         SurfaceInteraction occ = hit.shape->Interact(shadow, hit, false);
         if (!scene.offset.robust) occ.p = shadow(hit.t);
         if (mat.HasPattern()) ++stats.textureLookups;
-        filter *= mat.Evaluate(occ.p).Transmitted();
+        filter *= mat.Evaluate(mat.PigmentPoint(occ.p)).Transmitted();
         if (IsBlack(filter)) return dvec3(0.0);
         dvec3 o = scene.offset.Origin(occ, l);
         double remaining = glm::length(lightPos - o);

@@ -21,15 +21,13 @@ int CheckerIndex(const dvec3& p) {
     return parity >= 1.0 ? 1 : 0;
 }
 
-PigmentColour Material::Evaluate(const dvec3& pWorld) const {
+PigmentColour Material::Evaluate(const dvec3& pPigment) const {
     const scene::Pigment& pig = texture->pigment;
     switch (pig.kind) {
         case scene::PigmentKind::Solid:
             return FromScene(pig.colour);
-        case scene::PigmentKind::Checker: {
-            dvec3 p = worldFromPigment ? worldFromPigment->InversePoint(pWorld) : pWorld;
-            return FromScene(pig.checker[CheckerIndex(p)]);
-        }
+        case scene::PigmentKind::Checker:
+            return FromScene(pig.checker[CheckerIndex(pPigment)]);
         case scene::PigmentKind::ImageMap:
             // Stub until issue 4 renders image maps: fully clear, so the surface is visible
             // only where its finish adds light.

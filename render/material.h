@@ -39,8 +39,12 @@ struct Material {
     const scene::Finish& Finish() const { return texture->finish; }
     const scene::Pigment& Pigment() const { return texture->pigment; }
     bool HasPattern() const { return texture->pigment.kind != scene::PigmentKind::Solid; }
-    /// The pigment at a world point (point-sampled, as POV-Ray).
-    PigmentColour Evaluate(const dvec3& pWorld) const;
+    /// A world point in pigment space (where a checker cell is the unit cube).
+    dvec3 PigmentPoint(const dvec3& pWorld) const {
+        return worldFromPigment ? worldFromPigment->InversePoint(pWorld) : pWorld;
+    }
+    /// The pigment at a point in pigment space (point-sampled, as POV-Ray).
+    PigmentColour Evaluate(const dvec3& pPigment) const;
 };
 
 /// Builds the material record of a texture placed by `worldFromTexture` with an interior.
