@@ -160,6 +160,18 @@ TEST_F(Cli, PovRayStyleAntiAliasingAndExr) {
     EXPECT_DOUBLE_EQ(j["image"]["aa_threshold"].number, 0.1);
 }
 
+TEST_F(Cli, StratifiedSamplingCountsItsSamples) {
+    Outcome r = Run({"render", Data("tiny.pov"), "-w", "16", "-h", "12", "--spp", "10",
+                     "--texture-filter", "none", "--stats=json", "-o", At("spp.png")});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    Json j;
+    std::string error;
+    ASSERT_TRUE(JsonReader::Parse(r.out, j, error)) << error;
+    EXPECT_EQ(j["image"]["antialias"].string, "stratified");
+    EXPECT_EQ(j["samples"].number, 16 * 12 * 9);  // 10 rounds to 3x3
+    EXPECT_EQ(j["rays"]["camera"].number, 16 * 12 * 9);
+}
+
 TEST_F(Cli, DefaultOutputIsSceneNameInCurrentFolder) {
     Outcome r = Run({"render", Data("tiny.pov"), "-w", "8", "-h", "6"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
