@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 #include <signal.h>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <thread>
@@ -77,6 +78,20 @@ Outcome Wait(pid_t pid, const fs::path& out, const fs::path& err) {
     r.out = Slurp(out);
     r.err = Slurp(err);
     return r;
+}
+
+/// User + system CPU time of a running process, from /proc/PID/stat (0 if unreadable).
+double CpuSeconds(pid_t pid) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::size_t close = text.rfind(')');  // the command name may hold spaces
+    if (close == std::string::npos) return 0.0;
+    std::istringstream fields(text.substr(close + 2));
+    std::string field;
+    double ticks = 0.0;
+    for (int i = 3; i <= 15 && fields >> field; ++i)
+        if (i == 14 || i == 15) ticks += std::stod(field);  // utime, stime
+    return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
 class Cli : public ::testing::Test {
@@ -259,7 +274,12 @@ TEST_F(Cli, CtrlCWritesThePartialImageAndExits130) {
     pid_t pid = Start({"render", Data("slow.pov"), "-w", "2000", "-h", "1500", "--spp", "64",
                        "--threads", "1", "-o", At("partial.png")},
                       dir, dir / "stdout", dir / "stderr");
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    // Wait until it has spent 0.3 s of CPU (well into the render: the scene loads in a
+    // millisecond), however loaded the machine is.
+    auto start = std::chrono::steady_clock::now();
+    while (CpuSeconds(pid) < 0.3 &&
+           std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
     kill(pid, SIGINT);
     Outcome r = Wait(pid, dir / "stdout", dir / "stderr");
     ASSERT_FALSE(r.signalled) << "snell died from SIGINT instead of handling it\n" << r.err;
