@@ -93,12 +93,25 @@ void QuickColour(Interp& in, Stream& s, BlockState&, const Token&) {
     ReadColour(in, s, "the quick_color (a colour)");
 }
 
-// A POV-Ray pattern snell does not render: an error, since the picture would be wrong.
+// A POV-Ray pattern snell does not render: an error, since the picture would be wrong
+// (deferred to the first use when it happens inside a #declare).
 void UnsupportedPattern(Interp& in, Stream& s, BlockState& st, const Token& kw) {
-    in.Fail(kw.range, fmt::format("the '{}' pattern is not supported by snell (pigments are solid "
-                                  "colours, checker and image_map)",
-                                  kw.name));
+    in.FailUnsupported(kw.range, fmt::format("the '{}' pattern is not supported by snell (pigments "
+                                             "are solid colours, checker and image_map)",
+                                             kw.name));
 }
+
+/// POV-Ray's patterns, maps and pattern modifiers that snell does not render.
+constexpr std::string_view kUnsupportedPatterns[] = {
+    "agate", "agate_turb", "aoi", "average", "boxed", "bozo", "brick", "bumps", "cells",
+    "color_map", "colour_map", "crackle", "cubic", "cubic_wave", "cylindrical", "density_file",
+    "dents", "facets", "frequency", "gradient", "granite", "hexagon", "image_pattern", "julia",
+    "lambda", "leopard", "magnet", "mandel", "marble", "noise_generator", "octaves", "omega",
+    "onion", "pavement", "phase", "pigment_map", "planar", "poly_wave", "quilted", "radial",
+    "ramp_wave", "ripples", "scallop_wave", "sine_wave", "slope", "solid", "spherical", "spiral1",
+    "spiral2", "spotted", "square", "tiling", "triangle_wave", "triangular", "turbulence",
+    "uv_mapping", "warp", "waves", "wood", "wrinkles",
+};
 
 Value BuildPigment(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
     PigmentState st(block, context);
@@ -607,27 +620,6 @@ const KeywordInfo kMaterialKeywords[] = {
      "alternating unit cubes of two colours"},
     {"quick_color", kPig, QuickColour, nullptr, "quick_color colour", "preview colour (ignored)"},
     {"quick_colour", kPig, QuickColour, nullptr, "quick_colour colour", "preview colour (ignored)"},
-    {"agate", kPig, UnsupportedPattern, nullptr, "agate", "POV-Ray pattern (not supported)"},
-    {"bozo", kPig, UnsupportedPattern, nullptr, "bozo", "POV-Ray pattern (not supported)"},
-    {"brick", kPig, UnsupportedPattern, nullptr, "brick", "POV-Ray pattern (not supported)"},
-    {"bumps", kPig, UnsupportedPattern, nullptr, "bumps", "POV-Ray pattern (not supported)"},
-    {"color_map", kPig, UnsupportedPattern, nullptr, "color_map", "POV-Ray colour map (not supported)"},
-    {"colour_map", kPig, UnsupportedPattern, nullptr, "colour_map", "POV-Ray colour map (not supported)"},
-    {"dents", kPig, UnsupportedPattern, nullptr, "dents", "POV-Ray pattern (not supported)"},
-    {"gradient", kPig, UnsupportedPattern, nullptr, "gradient", "POV-Ray pattern (not supported)"},
-    {"granite", kPig, UnsupportedPattern, nullptr, "granite", "POV-Ray pattern (not supported)"},
-    {"hexagon", kPig, UnsupportedPattern, nullptr, "hexagon", "POV-Ray pattern (not supported)"},
-    {"leopard", kPig, UnsupportedPattern, nullptr, "leopard", "POV-Ray pattern (not supported)"},
-    {"marble", kPig, UnsupportedPattern, nullptr, "marble", "POV-Ray pattern (not supported)"},
-    {"onion", kPig, UnsupportedPattern, nullptr, "onion", "POV-Ray pattern (not supported)"},
-    {"pigment_map", kPig, UnsupportedPattern, nullptr, "pigment_map", "POV-Ray pigment map (not supported)"},
-    {"radial", kPig, UnsupportedPattern, nullptr, "radial", "POV-Ray pattern (not supported)"},
-    {"ripples", kPig, UnsupportedPattern, nullptr, "ripples", "POV-Ray pattern (not supported)"},
-    {"spotted", kPig, UnsupportedPattern, nullptr, "spotted", "POV-Ray pattern (not supported)"},
-    {"waves", kPig, UnsupportedPattern, nullptr, "waves", "POV-Ray pattern (not supported)"},
-    {"wood", kPig, UnsupportedPattern, nullptr, "wood", "POV-Ray pattern (not supported)"},
-    {"wrinkles", kPig, UnsupportedPattern, nullptr, "wrinkles", "POV-Ray pattern (not supported)"},
-    {"turbulence", kPig, UnsupportedPattern, nullptr, "turbulence", "POV-Ray warp (not supported)"},
 
     {"png", kImg, ImageFormat, nullptr, "png", "image format"},
     {"jpeg", kImg, ImageFormat, nullptr, "jpeg", "image format"},
@@ -684,6 +676,15 @@ const KeywordInfo kMaterialKeywords[] = {
 
 }  // namespace
 
-std::span<const KeywordInfo> MaterialKeywords() { return kMaterialKeywords; }
+std::span<const KeywordInfo> MaterialKeywords() {
+    static const std::vector<KeywordInfo> rows = [] {
+        std::vector<KeywordInfo> r(std::begin(kMaterialKeywords), std::end(kMaterialKeywords));
+        for (std::string_view name : kUnsupportedPatterns)
+            r.push_back({name, ctx::Pigment | ctx::Texture, UnsupportedPattern, nullptr, name,
+                         "a POV-Ray pattern snell does not render (an error)"});
+        return r;
+    }();
+    return rows;
+}
 
 }  // namespace snell::interp

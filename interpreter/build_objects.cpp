@@ -90,7 +90,8 @@ private:
 ///   - CSG children without a texture inherit the CSG's (null texture = inherit).
 class ObjectState : public BlockState {
 public:
-    ObjectState(const grammar::Expr& block, bool csg) : BlockState(ctx::Object, block), csg(csg) {
+    ObjectState(Interp& in, const grammar::Expr& block, bool csg)
+        : BlockState(ctx::Object, block), csg(csg), fallback(in.defaultTexture.get()) {
         v.object.range = block.range;
     }
 
@@ -102,10 +103,13 @@ public:
     bool TakeValue(Interp& in, Stream& s, Token& t) override;
 
     const scene::Texture* Tex() const { return tex ? tex.get() : v.object.texture.get(); }
+    /// What a nested pigment or finish starts from: the object's texture, else the default
+    /// one (`#default` may have changed it).
+    const scene::Texture* Base() const { return Tex() ? Tex() : fallback; }
     const scene::Pigment* CurrentPigment() const override {
-        return Tex() ? &Tex()->pigment : nullptr;
+        return Base() ? &Base()->pigment : nullptr;
     }
-    const scene::Finish* CurrentFinish() const override { return Tex() ? &Tex()->finish : nullptr; }
+    const scene::Finish* CurrentFinish() const override { return Base() ? &Base()->finish : nullptr; }
     const scene::Interior* CurrentInterior() const override { return v.object.interior.get(); }
     scene::Transform PigmentPlacement() const override {
         if (!Tex()) return {};  // a new texture is placed where the object is now
@@ -183,6 +187,7 @@ public:
 
     ObjectValue v;
     bool csg;
+    const scene::Texture* fallback;
     bool hasBase = false;  ///< object { }: the object to start from was given
     std::shared_ptr<scene::Texture> tex;
     std::optional<double> finishIor;
@@ -267,7 +272,7 @@ void IgnoredObjectFlag(Interp& in, Stream& s, BlockState&, const Token& kw) {
 template <class Shape>
 Value BuildShape(Interp& in, Stream& s, const grammar::Expr& block,
                  void (*readArgs)(Interp&, Stream&, Shape&, const grammar::Expr&)) {
-    ObjectState st(block, false);
+    ObjectState st(in, block, false);
     Shape shape;
     readArgs(in, s, shape, block);
     st.v.object.shape = shape;
@@ -362,7 +367,7 @@ Value BuildTorus(Interp& in, Stream& s, const grammar::Expr& b, const BlockState
 ///   union keeps every surface, merge drops inner ones, intersection keeps what is inside
 ///   all, difference is the first minus the others
 Value BuildCsg(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
-    ObjectState st(block, true);
+    ObjectState st(in, block, true);
     scene::Csg csg;
     std::string_view name = block.text;
     csg.op = name == "union"          ? scene::CsgOp::Union
@@ -398,8 +403,11 @@ public:
 };
 
 Value BuildObject(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
-    ObjectCopyState st(block, false);
+    ObjectCopyState st(in, block, false);
     s.consumer = &st;
+    if (s.Peek().IsValue(ValueKind::Error)) throw EvalError{};  // reported already
+    if (s.Peek().IsValue(ValueKind::Light))  // POV-Ray allows object { MyLight translate x }
+        return ContinueLight(in, s, block, s.Take().value.Payload<scene::Light>());
     if (!s.Peek().IsValue(ValueKind::Object)) {
         const Token& t = s.Peek();
         in.Fail(t.kind == Token::Kind::End ? block.range : t.range,

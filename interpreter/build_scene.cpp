@@ -70,6 +70,7 @@ public:
     support::SourceRange angleAt, lookAtRange;
     bool fromDeclared = false;
     bool anySetting = false;
+    std::string_view otherType;  ///< a projection snell renders as perspective
     support::SourceRange declaredAt;
 };
 
@@ -116,6 +117,9 @@ void CamAngle(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     support::SourceRange at;
     double a = ReadFloat(in, s, "the viewing angle (a float, degrees)", &at);
     if (a < 0) in.Fail(at, "the viewing angle must not be negative");
+    // Fisheye and panoramic cameras take 180 and more; they are warned about already and
+    // rendered as perspective with the angle left out.
+    if (!Cam(st).otherType.empty()) return;
     if (a >= 180) in.Fail(at, "the viewing angle must be smaller than 180 degrees");
     Cam(st).angle = a;
     Cam(st).angleAt = at;
@@ -123,6 +127,7 @@ void CamAngle(Interp& in, Stream& s, BlockState& st, const Token& kw) {
 void CamPerspective(Interp& in, Stream&, BlockState& st, const Token& kw) { Cam(st).Setting(in, kw); }
 void CamOtherType(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     Cam(st).Setting(in, kw);
+    Cam(st).otherType = kw.name;
     SkipValues(s);  // `cylinder N`
     in.Warn(kw.range, fmt::format("the '{}' camera is not supported by snell; rendered as "
                                   "perspective",
@@ -240,6 +245,17 @@ Value BuildLight(Interp& in, Stream& s, const grammar::Expr& block, const BlockS
     return Value::Block(ValueKind::Light, std::make_shared<scene::Light>(st.light));
 }
 
+}  // namespace
+
+Value ContinueLight(Interp& in, Stream& s, const grammar::Expr& block, scene::Light base) {
+    LightState st(ctx::Light, block);
+    st.light = std::move(base);
+    ReadBody(in, s, st);
+    return Value::Block(ValueKind::Light, std::make_shared<scene::Light>(st.light));
+}
+
+namespace {
+
 // ------------------------------------------------------------------------------ globals
 
 /// global_settings { [max_trace_level N] [adc_bailout F] [assumed_gamma F]
@@ -310,6 +326,12 @@ void GlobalIgnored(Interp& in, Stream& s, BlockState&, const Token& kw) {
     SkipValues(s);
     WarnIgnored(in, kw, "ignored");
 }
+// charset ascii|utf8|sys: snell reads UTF-8 always
+void Charset(Interp& in, Stream& s, BlockState&, const Token& kw) {
+    const Token& next = s.Peek();
+    if (next.IsKeyword("ascii") || next.IsKeyword("utf8") || next.IsKeyword("sys")) s.Take();
+    WarnIgnored(in, kw, "ignored (scene files are read as UTF-8)");
+}
 
 Value BuildGlobals(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
     if (context)
@@ -360,11 +382,20 @@ Value IgnoredBlock(Interp& in, Stream&, const grammar::Expr& block, const BlockS
 }
 
 /// Blocks whose absence would change what the picture shows (other shapes, patterns): an
-/// error, so a scene never renders silently wrong.
+/// error, so a scene never renders silently wrong (deferred to the first use when it happens
+/// inside a #declare, so unused declarations of an include file do no harm).
 Value UnsupportedBlock(Interp& in, Stream&, const grammar::Expr& block, const BlockState*) {
-    in.Fail(block.nameRange.IsValid() ? block.nameRange : block.range,
-            fmt::format("'{}' is not supported by snell", block.text));
+    in.FailUnsupported(block.nameRange.IsValid() ? block.nameRange : block.range,
+                       fmt::format("'{}' is not supported by snell", block.text));
 }
+
+constexpr std::string_view kIgnoredBlocks[] = {
+    "sky_sphere", "fog", "rainbow", "media", "photons", "radiosity", "subsurface", "bounded_by", "looks_like", "projected_through", "irid", "bokeh", "interior_texture", "density",
+};
+
+constexpr std::string_view kUnsupportedBlocks[] = {
+    "clipped_by", "material_map", "color_map", "colour_map", "pigment_map", "normal_map", "texture_map", "slope_map", "warp", "function", "spline", "mesh", "mesh2", "triangle", "smooth_triangle", "polygon", "height_field", "text", "lathe", "sor", "prism", "blob", "superellipsoid", "isosurface", "parametric", "julia_fractal", "bicubic_patch", "quadric", "poly", "cubic", "quartic", "ovus", "lemon", "sphere_sweep", "light_group",
+};
 
 constexpr CtxSet kCam = ctx::Camera;
 constexpr CtxSet kLight = ctx::Light;
@@ -433,7 +464,7 @@ const KeywordInfo kSceneKeywords[] = {
      "snell extension: fixed offset for spawned rays (0 = none)"},
     {"texture_filter", kGlob, TextureFilterSetting, nullptr,
      "texture_filter none|distance|differentials", "snell extension: texture filtering"},
-    {"charset", kGlob, GlobalIgnored, nullptr, "charset ascii|utf8|sys", "(ignored)"},
+    {"charset", kGlob, Charset, nullptr, "charset ascii|utf8|sys", "(ignored)"},
     {"max_intersections", kGlob, GlobalIgnored, nullptr, "max_intersections N", "(ignored)"},
     {"number_of_waves", kGlob, GlobalIgnored, nullptr, "number_of_waves N", "(ignored)"},
     {"noise_generator", kGlob, GlobalIgnored, nullptr, "noise_generator N", "(ignored)"},
@@ -441,59 +472,11 @@ const KeywordInfo kSceneKeywords[] = {
     {"irid_wavelength", kGlob, GlobalIgnored, nullptr, "irid_wavelength colour", "(ignored)"},
     {"mm_per_unit", kGlob, GlobalIgnored, nullptr, "mm_per_unit F", "(ignored)"},
 
-    {"sky_sphere", 0, nullptr, IgnoredBlock, "sky_sphere { }", "(not supported, ignored)"},
-    {"fog", 0, nullptr, IgnoredBlock, "fog { }", "(not supported, ignored)"},
-    {"rainbow", 0, nullptr, IgnoredBlock, "rainbow { }", "(not supported, ignored)"},
-    {"media", 0, nullptr, IgnoredBlock, "media { }", "(not supported, ignored)"},
-    {"photons", 0, nullptr, IgnoredBlock, "photons { }", "(not supported, ignored)"},
-    {"radiosity", 0, nullptr, IgnoredBlock, "radiosity { }", "(not supported, ignored)"},
-    {"subsurface", 0, nullptr, IgnoredBlock, "subsurface { }", "(not supported, ignored)"},
-    {"bounded_by", 0, nullptr, IgnoredBlock, "bounded_by { }", "a bounding hint (ignored)"},
-    {"looks_like", 0, nullptr, IgnoredBlock, "looks_like { }", "(not supported, ignored)"},
-    {"projected_through", 0, nullptr, IgnoredBlock, "projected_through { }",
-     "(not supported, ignored)"},
-    {"irid", 0, nullptr, IgnoredBlock, "irid { }", "(not supported, ignored)"},
-    {"bokeh", 0, nullptr, IgnoredBlock, "bokeh { }", "(not supported, ignored)"},
 
-    {"clipped_by", 0, nullptr, UnsupportedBlock, "clipped_by { }", "(not supported)"},
-    {"color_map", 0, nullptr, UnsupportedBlock, "color_map { }", "(not supported)"},
-    {"colour_map", 0, nullptr, UnsupportedBlock, "colour_map { }", "(not supported)"},
-    {"pigment_map", 0, nullptr, UnsupportedBlock, "pigment_map { }", "(not supported)"},
-    {"normal_map", 0, nullptr, UnsupportedBlock, "normal_map { }", "(not supported)"},
-    {"texture_map", 0, nullptr, UnsupportedBlock, "texture_map { }", "(not supported)"},
-    {"slope_map", 0, nullptr, UnsupportedBlock, "slope_map { }", "(not supported)"},
-    {"warp", 0, nullptr, UnsupportedBlock, "warp { }", "(not supported)"},
-    {"function", 0, nullptr, UnsupportedBlock, "function { }", "(not supported)"},
-    {"spline", 0, nullptr, UnsupportedBlock, "spline { }", "(not supported)"},
-    {"mesh", 0, nullptr, UnsupportedBlock, "mesh { }", "(not supported)"},
-    {"mesh2", 0, nullptr, UnsupportedBlock, "mesh2 { }", "(not supported)"},
-    {"triangle", 0, nullptr, UnsupportedBlock, "triangle { }", "(not supported)"},
-    {"smooth_triangle", 0, nullptr, UnsupportedBlock, "smooth_triangle { }", "(not supported)"},
-    {"polygon", 0, nullptr, UnsupportedBlock, "polygon { }", "(not supported)"},
-    {"height_field", 0, nullptr, UnsupportedBlock, "height_field { }", "(not supported)"},
-    {"text", 0, nullptr, UnsupportedBlock, "text { }", "(not supported)"},
-    {"lathe", 0, nullptr, UnsupportedBlock, "lathe { }", "(not supported)"},
-    {"sor", 0, nullptr, UnsupportedBlock, "sor { }", "(not supported)"},
-    {"prism", 0, nullptr, UnsupportedBlock, "prism { }", "(not supported)"},
-    {"blob", 0, nullptr, UnsupportedBlock, "blob { }", "(not supported)"},
-    {"superellipsoid", 0, nullptr, UnsupportedBlock, "superellipsoid { }", "(not supported)"},
-    {"isosurface", 0, nullptr, UnsupportedBlock, "isosurface { }", "(not supported)"},
-    {"parametric", 0, nullptr, UnsupportedBlock, "parametric { }", "(not supported)"},
-    {"julia_fractal", 0, nullptr, UnsupportedBlock, "julia_fractal { }", "(not supported)"},
-    {"bicubic_patch", 0, nullptr, UnsupportedBlock, "bicubic_patch { }", "(not supported)"},
-    {"quadric", 0, nullptr, UnsupportedBlock, "quadric { }", "(not supported)"},
-    {"poly", 0, nullptr, UnsupportedBlock, "poly { }", "(not supported)"},
-    {"cubic", 0, nullptr, UnsupportedBlock, "cubic { }", "(not supported)"},
-    {"quartic", 0, nullptr, UnsupportedBlock, "quartic { }", "(not supported)"},
-    {"ovus", 0, nullptr, UnsupportedBlock, "ovus { }", "(not supported)"},
-    {"lemon", 0, nullptr, UnsupportedBlock, "lemon { }", "(not supported)"},
-    {"sphere_sweep", 0, nullptr, UnsupportedBlock, "sphere_sweep { }", "(not supported)"},
-    {"light_group", 0, nullptr, UnsupportedBlock, "light_group { }", "(not supported)"},
 };
 
 }  // namespace
 
-std::span<const KeywordInfo> SceneKeywords() { return kSceneKeywords; }
 
 // ------------------------------------------------------------------------------ #default
 
@@ -521,6 +504,22 @@ public:
 
 }  // namespace
 
+/// default { texture { } pigment { } finish { } }: POV-Ray's statement form of #default.
+Value BuildDefault(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
+    if (context)
+        in.Fail(block.nameRange.IsValid() ? block.nameRange : block.range,
+                "default is only allowed at the top level of a scene");
+    DefaultState st(block, in.defaultTexture ? *in.defaultTexture : *scene::DefaultTexture());
+    ReadBody(in, s, st);
+    in.defaultTexture = std::make_shared<const scene::Texture>(std::move(st.texture));
+    return {};
+}
+
+const KeywordInfo kDefaultKeywords[] = {
+    {"default", 0, nullptr, BuildDefault, "default { texture pigment finish normal }",
+     "the default texture of the objects that follow"},
+};
+
 void RunDefault(Interp& in, const grammar::Item& item) {
     static const grammar::Expr name = [] {
         grammar::Expr e;
@@ -532,6 +531,21 @@ void RunDefault(Interp& in, const grammar::Item& item) {
     Stream s(in, item.body);
     ReadBody(in, s, st);
     in.defaultTexture = std::make_shared<const scene::Texture>(std::move(st.texture));
+}
+
+std::span<const KeywordInfo> SceneKeywords() {
+    static const std::vector<KeywordInfo> rows = [] {
+        std::vector<KeywordInfo> r(std::begin(kSceneKeywords), std::end(kSceneKeywords));
+        r.insert(r.end(), std::begin(kDefaultKeywords), std::end(kDefaultKeywords));
+        for (std::string_view name : kIgnoredBlocks)
+            r.push_back({name, 0, nullptr, IgnoredBlock, name,
+                         "a POV-Ray feature snell leaves out (a warning)"});
+        for (std::string_view name : kUnsupportedBlocks)
+            r.push_back({name, 0, nullptr, UnsupportedBlock, name,
+                         "a POV-Ray feature snell does not support (an error)"});
+        return r;
+    }();
+    return rows;
 }
 
 }  // namespace snell::interp

@@ -88,6 +88,9 @@ bool OptionalBool(Interp& in, Stream& s);
 /// `value` in every component (so `scale 1` warns but `scale S` with S = 1 does not).
 bool IsLiteral(const grammar::Expr* e, double value);
 
+/// `object { L ... }` of a declared light: the rest of the body as light modifiers.
+Value ContinueLight(Interp& in, Stream& s, const grammar::Expr& block, scene::Light base);
+
 /// Runs `#default { ... }`: changes the default texture for the objects that follow.
 void RunDefault(Interp& in, const grammar::Item& item);
 

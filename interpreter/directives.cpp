@@ -21,6 +21,31 @@ namespace fs = std::filesystem;
 
 // ------------------------------------------------------------------------------ Stream
 
+namespace {
+
+bool IsTextureBlock(const grammar::Item& item) {
+    return item.kind == grammar::Item::Kind::Expr && item.expr &&
+           item.expr->kind == grammar::Expr::Kind::Block && item.expr->text == "texture";
+}
+
+}  // namespace
+
+/// `#declare T = texture { ... } texture { ... }` is a layered texture in POV-Ray; the
+/// grammar ends the declaration after the first block, so the later layers arrive as items of
+/// their own. Returns the declaration when items[index] is such a layer.
+const grammar::Item* LayerOfDeclaredTexture(const grammar::Body& items, std::size_t index) {
+    if (!IsTextureBlock(items[index])) return nullptr;
+    for (std::size_t i = index; i-- > 0;) {
+        const grammar::Item& prev = items[i];
+        if (IsTextureBlock(prev)) continue;
+        if (prev.kind == grammar::Item::Kind::Declare && prev.exprs.empty() && prev.expr &&
+            prev.expr->kind == grammar::Expr::Kind::Block && prev.expr->text == "texture")
+            return &prev;
+        return nullptr;
+    }
+    return nullptr;
+}
+
 Stream::Stream(Interp& in) : in(in), base(in.frames.size()) {}
 
 Stream::Stream(Interp& in, const grammar::Body& body) : Stream(in) { in.PushBody(body); }
@@ -66,6 +91,13 @@ bool Stream::Advance(Token& out) {
                 return true;
             }
             if (item.kind == grammar::Item::Kind::Expr) {
+                if (const grammar::Item* declared = LayerOfDeclaredTexture(*f.body, f.index - 1)) {
+                    in.Warn(item.expr->nameRange.IsValid() ? item.expr->nameRange : item.range,
+                            fmt::format("layered textures are not supported: only the first "
+                                        "layer of '{}' is used",
+                                        declared->name));
+                    continue;
+                }
                 try {
                     if (in.ExpandItem(*item.expr, out, consumer)) return true;
                 } catch (const EvalError&) {
@@ -296,26 +328,46 @@ void Interp::ExecuteDirective(const grammar::Item& item, Stream& s) {
                 AssignElement(item, std::move(element));
                 return;
             }
+            if (!item.expr) Fail(item.range, "#declare needs a value");
+            // Unsupported features inside the value are kept for the name's first use.
+            Deferral deferred;
+            Deferral* outer = deferral;
+            deferral = &deferred;
             Value v;
+            bool failed = false;
             try {
-                if (!item.expr) Fail(item.range, "#declare needs a value");
                 v = Eval(*item.expr);
-                if (v.Is(ValueKind::None))
-                    Fail(item.expr->range, fmt::format("'{}' cannot be declared: it has no value",
-                                                       item.expr->text));
             } catch (const EvalError&) {
-                // Later uses of the name fail quietly instead of cascading.
-                v = Value::ErrorValue();
-                if (item.isLocal)
-                    symbols.Local(id, std::move(v));
-                else
-                    symbols.Declare(id, std::move(v));
+                failed = true;
+            } catch (...) {
+                deferral = outer;
                 throw;
             }
-            if (item.isLocal)
-                symbols.Local(id, std::move(v));
-            else
-                symbols.Declare(id, std::move(v));
+            deferral = outer;
+            auto bind = [&](Value value) {
+                if (item.isLocal)
+                    symbols.Local(id, std::move(value));
+                else
+                    symbols.Declare(id, std::move(value));
+            };
+            if (!deferred.diagnostics.empty() && !deferred.otherErrors) {
+                auto kept = std::make_shared<DeferredValue>();
+                kept->diagnostics = std::move(deferred.diagnostics);
+                bind(Value::Block(ValueKind::Deferred, std::move(kept)));
+                return;
+            }
+            for (support::Diagnostic& d : deferred.diagnostics) {
+                // Real errors came with them: report everything now.
+                diags.Report(std::move(d));
+                if (diags.ShouldStop()) throw EvalFatal{};
+            }
+            if (failed || !deferred.diagnostics.empty()) {
+                // Later uses of the name fail quietly instead of cascading.
+                bind(Value::ErrorValue());
+                throw EvalError{};
+            }
+            // A declared block POV-Ray has and snell ignores (media, fog...) has no value.
+            bind(std::move(v));
             return;
         }
 

@@ -86,8 +86,34 @@ void Interp::AddSuggestion(support::Diagnostic& d, std::string_view word,
 
 void Interp::Error(support::Diagnostic d) {
     AddMacroNotes(d);
+    if (deferral && d.severity == support::Severity::Error) deferral->otherErrors = true;
     diags.Report(std::move(d));
     if (diags.ShouldStop()) throw EvalFatal{};
+}
+
+void Interp::FailUnsupported(support::SourceRange range, std::string message) {
+    support::Diagnostic d{support::Severity::Error, range, std::move(message), {}};
+    if (!deferral) Fail(std::move(d));
+    AddMacroNotes(d);
+    deferral->diagnostics.push_back(std::move(d));
+    throw EvalError{};
+}
+
+void Interp::UseDeferred(const Value& v, std::string_view name, support::SourceRange use) {
+    auto& deferred = const_cast<DeferredValue&>(v.Payload<DeferredValue>());
+    if (!deferred.reported || deferral) {
+        for (support::Diagnostic d : deferred.diagnostics) {
+            d.Note(use, fmt::format("reported here, where '{}' is used", name));
+            if (deferral) {
+                deferral->diagnostics.push_back(std::move(d));
+            } else {
+                diags.Report(std::move(d));
+                if (diags.ShouldStop()) throw EvalFatal{};
+            }
+        }
+        if (!deferral) deferred.reported = true;
+    }
+    throw EvalError{};
 }
 
 void Interp::Error(support::SourceRange range, std::string message) {
@@ -245,6 +271,7 @@ Value Interp::EvalIdent(const grammar::Expr& e) {
         Fail(std::move(d));
     }
     if (v->Is(ValueKind::Error)) throw EvalError{};
+    if (v->Is(ValueKind::Deferred)) UseDeferred(*v, e.text, e.range);
     if (v->Is(ValueKind::Macro))
         Fail(e.range, fmt::format("macro '{}' is called with parentheses: {}(...)", e.text,
                                   e.text));

@@ -67,6 +67,9 @@ struct Frame {
 
 class Interp;
 
+/// Non-null when items[index] is a further layer of a `#declare T = texture {...} texture {...}`.
+const grammar::Item* LayerOfDeclaredTexture(const grammar::Body& items, std::size_t index);
+
 /// The token stream of one body. Pushes its frames on the interpreter's shared stack and pops
 /// whatever is left of them when destroyed (also during error unwinding).
 class Stream {
@@ -112,6 +115,11 @@ public:
     /// Reports an error (with the macro call stack as notes) and throws EvalError.
     [[noreturn]] void Fail(support::SourceRange range, std::string message);
     [[noreturn]] void Fail(support::Diagnostic d);
+    /// An error about a POV-Ray feature snell does not support. Inside a #declare it is kept
+    /// with the declared name and reported at the name's first use instead.
+    [[noreturn]] void FailUnsupported(support::SourceRange range, std::string message);
+    /// Reports (once) the kept errors of a deferred value used at `use`, then throws.
+    [[noreturn]] void UseDeferred(const Value& v, std::string_view name, support::SourceRange use);
     /// Reports an error and carries on.
     void Error(support::SourceRange range, std::string message);
     void Error(support::Diagnostic d);
@@ -186,6 +194,12 @@ public:
     };
     std::vector<MacroCall> macroStack;
     std::vector<std::string> includeStack;  ///< canonical paths of the files being included
+    /// Collects unsupported-feature errors while a #declare is evaluated.
+    struct Deferral {
+        std::vector<support::Diagnostic> diagnostics;
+        bool otherErrors = false;
+    };
+    Deferral* deferral = nullptr;
     support::SourceRange currentItem;       ///< the item being evaluated (budget errors)
 
     scene::Scene scene;

@@ -27,6 +27,7 @@ std::string_view KindName(ValueKind kind) {
         case ValueKind::Reflection: return "reflection";
         case ValueKind::ImageMap: return "image_map";
         case ValueKind::Array: return "array";
+        case ValueKind::Deferred: return "unsupported value";
     }
     return "value";
 }

@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "scene/scene.h"
+#include "support/diagnostics.h"
 #include "support/source.h"
 
 namespace snell::grammar {
@@ -45,6 +46,7 @@ enum class ValueKind : std::uint8_t {
     Reflection,  ///< `reflection { ... }` inside a finish
     ImageMap,    ///< `image_map { ... }` inside a pigment
     Array,       ///< `array[n][m] { ... }`
+    Deferred,    ///< declared from something snell does not support: an error when used
 };
 
 /// "float", "vector", "object"... for messages.
@@ -150,6 +152,14 @@ private:
     std::uint8_t dims = 0;
     std::array<double, 5> c{};
     std::shared_ptr<void> ref;
+};
+
+/// A #declare whose value uses features snell does not support (a POV-Ray include file's
+/// marble texture, say). The errors are kept and reported where the name is first used, so
+/// declarations nobody uses do no harm.
+struct DeferredValue {
+    std::vector<support::Diagnostic> diagnostics;
+    bool reported = false;
 };
 
 /// `array[d1][d2]... { ... }`: row-major elements; an element never assigned is None.

@@ -144,3 +144,15 @@ TEST(Camera, ASecondCameraReplacesTheFirst) {
 
 }  // namespace
 }  // namespace snell::interp::testing
+
+namespace snell::interp::testing {
+namespace {
+
+TEST(Camera, WideAnglesOfOtherProjectionsAreNotErrors) {
+    Eval e("camera { fisheye angle 360 location <0, 0, -3> }\n");
+    EXPECT_TRUE(e.Ok()) << e.Messages();
+    EXPECT_EQ(e.diags.WarningCount(), 1u);
+}
+
+}  // namespace
+}  // namespace snell::interp::testing

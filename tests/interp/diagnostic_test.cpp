@@ -70,3 +70,60 @@ TEST(Diagnostic, HostileInputNeverThrows) {
 
 }  // namespace
 }  // namespace snell::interp::testing
+
+namespace snell::interp::testing {
+namespace {
+
+TEST(Deferred, UnsupportedFeaturesInUnusedDeclarationsDoNoHarm) {
+    // POV-Ray include files declare textures with patterns snell lacks; unused, they are fine.
+    Eval e("#declare Jade = texture { pigment { marble color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+           "#declare F = function { x * y }\n"
+           "sphere { 0, 1 }\n");
+    EXPECT_TRUE(e.Ok()) << e.Messages();
+    EXPECT_EQ(e.diags.ErrorCount(), 0u);
+}
+
+TEST(Deferred, TheErrorAppearsWhereTheNameIsUsed) {
+    Eval e("#declare Jade = texture { pigment { marble } }\n"
+           "sphere { 0, 1 texture { Jade } }\n"
+           "sphere { 0, 1 texture { Jade } }\n");
+    EXPECT_FALSE(e.Ok());
+    EXPECT_EQ(e.Messages(),
+              "test.pov:1:37: error: the 'marble' pattern is not supported by snell (pigments are "
+              "solid colours, checker and image_map)\n"
+              " #declare Jade = texture { pigment { marble } }\n"
+              "                                     ^~~~~~\n"
+              "test.pov:2:25: note: reported here, where 'Jade' is used\n"
+              " sphere { 0, 1 texture { Jade } }\n"
+              "                         ^~~~\n");
+}
+
+TEST(Deferred, RealErrorsInADeclarationAreReportedAtOnce) {
+    Eval e("#declare T = texture { pigment { marble } finish { phong 1 / 0 } }\n");
+    EXPECT_FALSE(e.Ok());
+    EXPECT_EQ(e.diags.ErrorCount(), 2u) << e.Messages();
+}
+
+TEST(Deferred, OutsideADeclarationTheErrorIsImmediate) {
+    Eval e("sphere { 0, 1 pigment { bozo } }\n");
+    EXPECT_EQ(e.diags.ErrorCount(), 1u);
+}
+
+TEST(Deferred, LayeredTextureDeclarationsKeepTheFirstLayer) {
+    Eval e("#declare PinkAlabaster = texture { pigment { rgb 1 } }\n"
+           "texture { pigment { granite color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+           "sphere { 0, 1 texture { PinkAlabaster } }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    EXPECT_EQ(e.Headlines(),
+              "test.pov:2:1: warning: layered textures are not supported: only the first layer of "
+              "'PinkAlabaster' is used\n");
+    EXPECT_EQ(e.Object(0).texture->pigment.colour.rgb, glm::dvec3(1));
+}
+
+TEST(Deferred, IgnoredBlocksMayBeDeclared) {
+    Eval e("#declare M = media { emission 1 }\nsphere { 0, 1 hollow interior { media { M } } }\n");
+    EXPECT_TRUE(e.Ok()) << e.Messages();
+}
+
+}  // namespace
+}  // namespace snell::interp::testing

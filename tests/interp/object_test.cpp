@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "interp_test_util.h"
+#include "interpreter/registry.h"
 
 namespace snell::interp::testing {
 namespace {
@@ -270,6 +271,45 @@ TEST(Object, ValueAtTopLevelIsAnError) {
     Eval e("pigment { rgb 1 }\n");
     EXPECT_EQ(e.Headlines(),
               "test.pov:1:1: error: a pigment cannot stand at the top level of a scene\n");
+}
+
+}  // namespace
+}  // namespace snell::interp::testing
+
+namespace snell::interp::testing {
+namespace {
+
+TEST(Object, DeclaredLightThroughObject) {
+    Eval e("#declare L = light_source { <0, 5, 0>, rgb 1 }\nobject { L translate x }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    ASSERT_EQ(e.scene->lights.size(), 1u);
+    EXPECT_EQ(e.scene->lights[0].position, glm::dvec3(1, 5, 0));
+}
+
+TEST(Object, DefaultStatementSetsTheDefaultTexture) {
+    Eval e("default { finish { ambient 0 } pigment { rgb <1, 0, 0> } }\nsphere { 0, 1 }\n"
+           "sphere { 0, 1 finish { diffuse 0.9 } }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    EXPECT_EQ(e.Object(0).texture->finish.ambient, glm::dvec3(0));
+    EXPECT_EQ(e.Object(0).texture->pigment.colour.rgb, glm::dvec3(1, 0, 0));
+    // An object's own finish starts from the default texture too.
+    EXPECT_EQ(e.Object(1).texture->finish.ambient, glm::dvec3(0));
+    EXPECT_EQ(e.Object(1).texture->finish.diffuse, 0.9);
+}
+
+TEST(Object, BlockKeywordWithoutBraces) {
+    Eval e("sphere { 0, 1 pigment }\n");
+    EXPECT_EQ(e.Headlines(), "test.pov:1:15: error: 'pigment' must be followed by { ... }\n");
+}
+
+TEST(Object, KeywordHelpComesFromTheRegistry) {
+    std::string help = KeywordHelp("translate");
+    EXPECT_NE(help.find("translate <vector>"), std::string::npos) << help;
+    EXPECT_NE(help.find("in: object texture pigment camera light_source transform material"),
+              std::string::npos)
+        << help;
+    EXPECT_NE(KeywordHelp("sphere").find("a block"), std::string::npos);
+    EXPECT_EQ(KeywordHelp("no_such_keyword"), "");
 }
 
 }  // namespace
