@@ -30,12 +30,12 @@ std::vector<std::string> Files(const std::string& dir, std::vector<std::string> 
     return names;
 }
 
-struct Run {
+struct Result {
     int exitCode;
     std::string out, err;
 };
 
-Run Snell(const std::string& args) {
+Result Snell(const std::string& args) {
     fs::path tmp = fs::temp_directory_path() / ("snell-examples-" + std::to_string(::getpid()));
     std::string cmd = "cd '" SNELL_SOURCE_DIR "' && '" SNELL_BINARY "' " + args + " > '" +
                       tmp.string() + ".o' 2> '" + tmp.string() + ".e'";
@@ -46,7 +46,7 @@ Run Snell(const std::string& args) {
         s << in.rdbuf();
         return s.str();
     };
-    Run r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(tmp.string() + ".o"),
+    Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(tmp.string() + ".o"),
           read(tmp.string() + ".e")};
     fs::remove(tmp.string() + ".o");
     fs::remove(tmp.string() + ".e");
@@ -63,14 +63,14 @@ std::string Name(const ::testing::TestParamInfo<std::string>& info) {
 class Example : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Example, ChecksWithoutDiagnostics) {
-    Run r = Snell("check examples/" + GetParam());
+    Result r = Snell("check examples/" + GetParam());
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(r.err, "");
 }
 
 TEST_P(Example, RendersSmallWithFinitePixels) {
     fs::path out = fs::temp_directory_path() / ("snell-example-" + GetParam() + ".exr");
-    Run r = Snell("render examples/" + GetParam() + " -w 40 -h 30 --threads 2 --stats=json -o '" +
+    Result r = Snell("render examples/" + GetParam() + " -w 40 -h 30 --threads 2 --stats=json -o '" +
                   out.string() + "'");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(fs::exists(out));
@@ -90,7 +90,7 @@ TEST_P(StdlibFile, IncludesCleanly) {
         std::ofstream s(scene);
         s << "#include \"" << GetParam() << "\"\n";
     }
-    Run r = Snell("check '" + scene.string() + "'");
+    Result r = Snell("check '" + scene.string() + "'");
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(r.err, "");
     fs::remove(scene);

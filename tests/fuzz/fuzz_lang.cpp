@@ -1,8 +1,9 @@
-// libFuzzer harness over the scene language: lexer + parser (+ printers), with invariant checks
-// that abort on violation so the fuzzer reports them like crashes. The lead extends it to run
-// the interpreter on what parsed.
+// libFuzzer harness over the scene language: lexer + parser (+ printers) + interpreter, with
+// invariant checks that abort on violation so the fuzzer reports them like crashes. The
+// interpreter runs under a small budget so that runaway loops end fast instead of timing out.
 
 #include "grammar/parser.h"
+#include "interpreter/interpreter.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
 
@@ -181,5 +182,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!file->items.empty() && dump.empty()) Fail("empty dump of a non-empty tree");
     std::string json = snell::grammar::DumpAstJson(*file, sources);
     if (!JsonValidator(json).Valid()) Fail("DumpAstJson produced invalid JSON");
+
+    // The interpreter on the same text: it must end (budget), report or succeed, never crash.
+    snell::interp::Options options;
+    options.budget.steps = 200'000;
+    options.budget.macroDepth = 64;
+    options.budget.objects = 20'000;
+    options.budget.memoryBytes = 64ull << 20;
+#ifdef SNELL_FUZZ_STDLIB_DIR
+    options.stdlibPath = SNELL_FUZZ_STDLIB_DIR;
+#endif
+    snell::support::Diagnostics evalDiags(sources);
+    auto scene = snell::interp::Evaluate(sources, id, evalDiags, options);
+    if (scene && evalDiags.ErrorCount() != 0) Fail("Evaluate returned a scene despite errors");
+    if (!scene && evalDiags.ErrorCount() == 0) Fail("Evaluate failed without an error");
+    for (const auto& d : evalDiags.All()) {
+        if (d.range.IsValid() && d.range.file == id && d.range.end > size)
+            Fail("interpreter diagnostic range outside the text");
+        evalDiags.Format(d);
+    }
     return 0;
 }

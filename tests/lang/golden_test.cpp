@@ -58,6 +58,13 @@ std::string Header(const std::string& text, const std::string& key, const std::s
     return def;
 }
 
+std::string CaseName(const ::testing::TestParamInfo<std::string>& param) {
+    std::string n = param.param;
+    for (char& c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return n;
+}
+
 class Golden : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Golden, MatchesExpectedOutput) {
@@ -84,16 +91,27 @@ TEST_P(Golden, MatchesExpectedOutput) {
     if (update) {
         // Keep exactly the streams that have text (stdout also when nothing was printed at all).
         const bool writeOut = !out.empty() || err.empty();
-        if (writeOut) WriteFile(dir / (name + ".out"), out);
-        else if (hasOut) fs::remove(dir / (name + ".out"));
-        if (!err.empty()) WriteFile(dir / (name + ".err"), err);
-        else if (hasErr) fs::remove(dir / (name + ".err"));
+        if (writeOut) {
+            WriteFile(dir / (name + ".out"), out);
+        } else if (hasOut) {
+            fs::remove(dir / (name + ".out"));
+        }
+        if (!err.empty()) {
+            WriteFile(dir / (name + ".err"), err);
+        } else if (hasErr) {
+            fs::remove(dir / (name + ".err"));
+        }
         return;
     }
     EXPECT_EQ(exitCode, expectedExit) << "stderr:\n" << err;
-    if (hasOut) EXPECT_EQ(out, ReadFile(dir / (name + ".out"))) << "stdout of " << name;
-    if (hasErr) EXPECT_EQ(err, ReadFile(dir / (name + ".err"))) << "stderr of " << name;
-    if (!hasErr) EXPECT_EQ(err, "") << "unexpected diagnostics for " << name;
+    if (hasOut) {
+        EXPECT_EQ(out, ReadFile(dir / (name + ".out"))) << "stdout of " << name;
+    }
+    if (hasErr) {
+        EXPECT_EQ(err, ReadFile(dir / (name + ".err"))) << "stderr of " << name;
+    } else {
+        EXPECT_EQ(err, "") << "unexpected diagnostics for " << name;
+    }
 }
 
 // The #debug output of every `check` case that succeeds must be exactly what POV-Ray 3.7
@@ -155,19 +173,9 @@ std::vector<std::string> PovrayCases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lang, PovrayDebug, ::testing::ValuesIn(PovrayCases()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                             std::string n = info.param;
-                             for (char& c : n)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return n;
-                         });
+CaseName);
 
 INSTANTIATE_TEST_SUITE_P(Lang, Golden, ::testing::ValuesIn(Cases()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                             std::string n = info.param;
-                             for (char& c : n)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return n;
-                         });
+CaseName);
 
 }  // namespace

@@ -214,9 +214,10 @@ TEST(CoreIntegrator, FresnelModesAgreeWhereTheyShould) {
         }
         // Grazing incidence reflects everything; normal incidence gives ((n-1)/(n+1))^2.
         EXPECT_NEAR(FresnelReflectance(scene::FresnelMode::Exact, 0.0, eta), 1.0, 1e-12);
-        if (eta > 1)
+        if (eta > 1) {
             EXPECT_NEAR(FresnelReflectance(scene::FresnelMode::Exact, 1.0, eta),
                         std::pow((eta - 1) / (eta + 1), 2), 1e-12);
+        }
     }
 }
 

@@ -106,8 +106,8 @@ TEST_P(TorusOracle, MatchesTheOracleOnRandomAndGrazingRays) {
         // Oracle crossings come in pairs. A pair whose chord dips less than 1e-13 of the size
         // into the tube is a sliver below double precision's resolution of the surface
         // (rounding of the coordinates alone is 1e-16 of the size): either answer is right.
-        auto depthOf = [&](long double a, long double b) {
-            long double lo = a, hi = b;
+        auto depthOf = [&](long double first, long double second) {
+            long double lo = first, hi = second;
             const long double phi = 0.6180339887498948482L;
             auto gl = [&](long double t) {
                 long double x = origin.x + t * dir.x, y = origin.y + t * dir.y,
