@@ -18,7 +18,7 @@ median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+
 measure() {  # label, command...: appends "seconds kilobytes" lines to $tmp/label
     local label=$1; shift
     for _ in $(seq "$runs"); do
-        /usr/bin/time -f "%e %M" -o "$tmp/t" "$@" >/dev/null 2>"$tmp/err" || {
+        /usr/bin/time -f "%e %M %U %S" -o "$tmp/t" "$@" >/dev/null 2>"$tmp/err" || {
             echo "$label failed:"; cat "$tmp/err"; exit 1; }
         cat "$tmp/t" >> "$tmp/$label"
         [ "$label" = povray ] && grep -a "Parse Time" "$tmp/err" | tail -1 >> "$tmp/povparse" || true
@@ -31,8 +31,10 @@ measure povray povray "+I$scene" "Declare=Depth=$depth" +W1 +H1 -D -GA +GS +WT2 
 
 st=$(cut -d' ' -f1 "$tmp/snell" | median); sm=$(cut -d' ' -f2 "$tmp/snell" | median)
 pt=$(cut -d' ' -f1 "$tmp/povray" | median); pm=$(cut -d' ' -f2 "$tmp/povray" | median)
+# CPU seconds (user + system): steadier than wall time on a shared machine.
+sc=$(awk '{print $3 + $4}' "$tmp/snell" | median); pc=$(awk '{print $3 + $4}' "$tmp/povray" | median)
 echo "sphereflake depth $depth, $runs runs each (medians)"
-printf "  snell check : %8.3f s  %8.1f MB peak\n" "$st" "$(echo "$sm/1024" | bc -l)"
-printf "  povray      : %8.3f s  %8.1f MB peak (parse + 1x1 render)\n" "$pt" "$(echo "$pm/1024" | bc -l)"
+printf "  snell check : %8.3f s wall %8.3f s CPU %8.1f MB peak\n" "$st" "$sc" "$(echo "$sm/1024" | bc -l)"
+printf "  povray      : %8.3f s wall %8.3f s CPU %8.1f MB peak (parse + 1x1 render)\n" "$pt" "$pc" "$(echo "$pm/1024" | bc -l)"
 [ -s "$tmp/povparse" ] && echo "  povray's own report: $(tail -1 "$tmp/povparse" | tr -s ' ')"
-printf "  ratio povray/snell wall time: %.1fx\n" "$(echo "$pt/$st" | bc -l)"
+printf "  ratio povray/snell: %.1fx wall, %.1fx CPU\n" "$(echo "$pt/$st" | bc -l)" "$(echo "$pc/$sc" | bc -l)"
