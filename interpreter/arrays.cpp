@@ -1,10 +1,10 @@
 // Arrays: `array[d1][d2] { ... }`, indexing `A[i][j]`, `#declare A[i] = ...`, `#ifdef (A[i])`.
-#include <cmath>
+#include "interpreter/builder.h"
+#include "interpreter/evaluator.h"
 
 #include <fmt/format.h>
 
-#include "interpreter/builder.h"
-#include "interpreter/evaluator.h"
+#include <cmath>
 
 namespace snell::interp {
 
@@ -23,8 +23,8 @@ int IndexValue(Interp& in, const grammar::Expr& e, int size, std::size_t dim) {
 
 /// Fills `out` from an initialiser body: values for the last dimension, `{ ... }` lists for
 /// the others.
-void Initialise(Interp& in, const grammar::Body& body, const std::vector<int>& dims, std::size_t dim,
-                std::vector<Value>& out, support::SourceRange at) {
+void Initialise(Interp& in, const grammar::Body& body, const std::vector<int>& dims,
+                std::size_t dim, std::vector<Value>& out, support::SourceRange at) {
     int count = 0;
     for (const grammar::Item& item : body) {
         if (item.kind != grammar::Item::Kind::Expr)
@@ -62,8 +62,9 @@ const grammar::Expr& Chain(const grammar::Expr& e, std::vector<const grammar::Ex
 
 /// Flat offset of `indices` (possibly fewer than the dimensions) and the element count they
 /// select.
-std::size_t Offset(Interp& in, const ArrayValue& a, const std::vector<const grammar::Expr*>& indices,
-                   std::size_t* span, support::SourceRange at) {
+std::size_t Offset(Interp& in, const ArrayValue& a,
+                   const std::vector<const grammar::Expr*>& indices, std::size_t* span,
+                   support::SourceRange at) {
     if (indices.size() > a.dims.size())
         in.Fail(at, fmt::format("too many indices: the array has {} dimension{}", a.dims.size(),
                                 a.dims.size() == 1 ? "" : "s"));
@@ -87,7 +88,7 @@ Value Interp::EvalArray(const grammar::Expr& e) {
             Fail(d->range, fmt::format("an array dimension must be at least 1, not {}", v));
         a->dims.push_back(static_cast<int>(v));
         total *= static_cast<std::size_t>(v);
-        CountString(total * sizeof(Value));  // the memory budget bounds arrays too
+        CountBytes(total * sizeof(Value));  // the memory budget bounds arrays too
     }
     if (a->dims.empty()) Fail(e.range, "an array needs at least one dimension");
     if (e.body.empty()) {
@@ -112,14 +113,14 @@ Value Interp::EvalIndex(const grammar::Expr& e) {
     if (indices.size() < a.dims.size()) {
         // A[i] of a 2-D array: the row, as an array of its own.
         auto row = std::make_shared<ArrayValue>();
-        row->dims.assign(a.dims.begin() + static_cast<std::ptrdiff_t>(indices.size()), a.dims.end());
+        row->dims.assign(a.dims.begin() + static_cast<std::ptrdiff_t>(indices.size()),
+                         a.dims.end());
         row->elements.assign(a.elements.begin() + static_cast<std::ptrdiff_t>(offset),
                              a.elements.begin() + static_cast<std::ptrdiff_t>(offset + span));
         return Value::Block(ValueKind::Array, std::move(row));
     }
     const Value& element = a.elements[offset];
-    if (element.Is(ValueKind::None))
-        Fail(e.range, "this array element has not been given a value");
+    if (element.Is(ValueKind::None)) Fail(e.range, "this array element has not been given a value");
     return element;
 }
 
@@ -141,8 +142,8 @@ void Interp::AssignElement(const grammar::Item& item, Value value) {
     std::size_t span;
     std::size_t offset = Offset(*this, a, indices, &span, item.range);
     if (indices.size() != a.dims.size())
-        Fail(item.range, fmt::format("'{}' needs {} indices to assign an element", item.name,
-                                     a.dims.size()));
+        Fail(item.range,
+             fmt::format("'{}' needs {} indices to assign an element", item.name, a.dims.size()));
     a.elements[offset] = std::move(value);
 }
 

@@ -1,12 +1,12 @@
 // Material blocks: texture, pigment, finish, reflection, interior, normal, material, image_map.
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
+#include "interpreter/builder.h"
+#include "interpreter/registry.h"
 
 #include <fmt/format.h>
 
-#include "interpreter/builder.h"
-#include "interpreter/registry.h"
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
 
 namespace snell::interp {
 
@@ -34,7 +34,7 @@ void SkipValues(Stream& s) {
 ///   translate rotate scale matrix transform   place the pattern
 /// Inside an object or texture the block starts from the current pigment, as in POV-Ray.
 class PigmentState : public BlockState {
-public:
+  public:
     PigmentState(const grammar::Expr& block, const BlockState* context)
         : BlockState(ctx::Pigment, block) {
         if (context && context->CurrentPigment()) pigment = *context->CurrentPigment();
@@ -52,7 +52,8 @@ public:
         }
         if (t.value.Is(ValueKind::ImageMap)) {
             pigment.kind = scene::PigmentKind::ImageMap;
-            pigment.image = std::make_shared<const scene::ImageMap>(t.value.Payload<scene::ImageMap>());
+            pigment.image =
+                std::make_shared<const scene::ImageMap>(t.value.Payload<scene::ImageMap>());
             setsPattern = true;
             return true;
         }
@@ -83,8 +84,7 @@ void Checker(Interp& in, Stream& s, BlockState& st, const Token&) {
     // POV-Ray's defaults when no colours are given.
     p.pigment.checker = {scene::Colour{{0, 0, 1}, 0, 0}, scene::Colour{{0, 1, 0}, 0, 0}};
     for (int i = 0; i < 2 && IsColourToken(s.Peek()); ++i)
-        p.pigment.checker[static_cast<std::size_t>(i)] =
-            ReadColour(in, s, "a checker colour");
+        p.pigment.checker[static_cast<std::size_t>(i)] = ReadColour(in, s, "a checker colour");
     p.setsPattern = true;
 }
 
@@ -103,14 +103,16 @@ void UnsupportedPattern(Interp& in, Stream& s, BlockState& st, const Token& kw) 
 
 /// POV-Ray's patterns, maps and pattern modifiers that snell does not render.
 constexpr std::string_view kUnsupportedPatterns[] = {
-    "agate", "agate_turb", "aoi", "average", "boxed", "bozo", "brick", "bumps", "cells",
-    "color_map", "colour_map", "crackle", "cubic", "cubic_wave", "cylindrical", "density_file",
-    "dents", "facets", "frequency", "gradient", "granite", "hexagon", "image_pattern", "julia",
-    "lambda", "leopard", "magnet", "mandel", "marble", "noise_generator", "octaves", "omega",
-    "onion", "pavement", "phase", "pigment_map", "planar", "poly_wave", "quilted", "radial",
-    "ramp_wave", "ripples", "scallop_wave", "sine_wave", "slope", "solid", "spherical", "spiral1",
-    "spiral2", "spotted", "square", "tiling", "triangle_wave", "triangular", "turbulence",
-    "uv_mapping", "warp", "waves", "wood", "wrinkles",
+    "agate",        "agate_turb", "aoi",         "average",      "boxed",         "bozo",
+    "brick",        "bumps",      "cells",       "color_map",    "colour_map",    "crackle",
+    "cubic",        "cubic_wave", "cylindrical", "density_file", "dents",         "facets",
+    "frequency",    "gradient",   "granite",     "hexagon",      "image_pattern", "julia",
+    "lambda",       "leopard",    "magnet",      "mandel",       "marble",        "noise_generator",
+    "octaves",      "omega",      "onion",       "pavement",     "phase",         "pigment_map",
+    "planar",       "poly_wave",  "quilted",     "radial",       "ramp_wave",     "ripples",
+    "scallop_wave", "sine_wave",  "slope",       "solid",        "spherical",     "spiral1",
+    "spiral2",      "spotted",    "square",      "tiling",       "triangle_wave", "triangular",
+    "turbulence",   "uv_mapping", "warp",        "waves",        "wood",          "wrinkles",
 };
 
 Value BuildPigment(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
@@ -118,11 +120,11 @@ Value BuildPigment(Interp& in, Stream& s, const grammar::Expr& block, const Bloc
     ReadBody(in, s, st);
     // The block's own transforms apply where the pattern currently is: conjugate them by
     // the placement so that `translate x  pigment { scale 2 }` scales the moved pattern.
-    scene::Transform local = st.placement.IsIdentity()
-                                 ? st.local
-                                 : st.placement.Inverted() * st.local * st.placement;
+    scene::Transform local =
+        st.placement.IsIdentity() ? st.local : st.placement.Inverted() * st.local * st.placement;
     st.pigment.textureFromPigment = local * st.pigment.textureFromPigment;
-    return Value::Block(ValueKind::Pigment, std::make_shared<scene::Pigment>(std::move(st.pigment)));
+    return Value::Block(ValueKind::Pigment,
+                        std::make_shared<scene::Pigment>(std::move(st.pigment)));
 }
 
 // ------------------------------------------------------------------------------ image_map
@@ -135,7 +137,7 @@ Value BuildPigment(Interp& in, Stream& s, const grammar::Expr& block, const Bloc
 ///   interpolate  0 none, 2 bilinear, 4 normalized distance
 ///   once         no tiling
 class ImageMapState : public BlockState {
-public:
+  public:
     using BlockState::BlockState;
     bool TakeValue(Interp&, Stream&, Token& t) override {
         if (!t.value.Is(ValueKind::String) || !image.path.empty()) return false;
@@ -198,16 +200,24 @@ Value BuildImageMap(Interp& in, Stream& s, const grammar::Expr& block, const Blo
     if (im.format.empty()) {
         std::string ext = fs::path(im.path).extension().string();
         for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        if (ext == ".png") im.format = "png";
-        else if (ext == ".jpg" || ext == ".jpeg") im.format = "jpeg";
-        else if (ext == ".tif" || ext == ".tiff") im.format = "tiff";
-        else if (ext == ".exr") im.format = "exr";
-        else if (ext == ".ppm") im.format = "ppm";
-        else if (ext == ".tga") im.format = "tga";
-        else if (ext == ".gif") im.format = "gif";
-        else in.Fail(st.pathRange, fmt::format("cannot tell the image format of '{}'; write it "
-                                               "before the name (png, jpeg, tiff, exr...)",
-                                               im.path));
+        if (ext == ".png")
+            im.format = "png";
+        else if (ext == ".jpg" || ext == ".jpeg")
+            im.format = "jpeg";
+        else if (ext == ".tif" || ext == ".tiff")
+            im.format = "tiff";
+        else if (ext == ".exr")
+            im.format = "exr";
+        else if (ext == ".ppm")
+            im.format = "ppm";
+        else if (ext == ".tga")
+            im.format = "tga";
+        else if (ext == ".gif")
+            im.format = "gif";
+        else
+            in.Fail(st.pathRange, fmt::format("cannot tell the image format of '{}'; write it "
+                                              "before the name (png, jpeg, tiff, exr...)",
+                                              im.path));
     }
     // Found like an include file.
     std::vector<fs::path> dirs{fs::path(in.sources.Path(st.pathRange.file)).parent_path()};
@@ -241,13 +251,12 @@ Value BuildImageMap(Interp& in, Stream& s, const grammar::Expr& block, const Blo
 ///   exponent F   reflection = reflection^(1/F) (default 1)
 ///   metallic F   tints the reflection by the pigment (default amount 1)
 class ReflectionState : public BlockState {
-public:
+  public:
     using BlockState::BlockState;
     bool TakeValue(Interp& in, Stream&, Token& t) override {
         if (!IsColourToken(t) || colours == 2) return false;
-        glm::dvec3 c = Convert(in, t.value, ArgType::Colour, t.range, "a reflection colour")
-                           .AsColour()
-                           .rgb;
+        glm::dvec3 c =
+            Convert(in, t.value, ArgType::Colour, t.range, "a reflection colour").AsColour().rgb;
         (colours == 0 ? value.reflection.min : value.reflection.max) = c;
         ++colours;
         return true;
@@ -271,7 +280,8 @@ bool ReadFresnel(Interp& in, Stream& s, std::optional<scene::FresnelMode>* mode)
 void ReflectionFresnel(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     auto& r = static_cast<ReflectionState&>(st);
     r.value.reflection.fresnel = ReadFresnel(in, s, &r.value.mode);
-    r.value.reflection.fresnelRange = r.value.reflection.fresnel ? kw.range : support::SourceRange{};
+    r.value.reflection.fresnelRange =
+        r.value.reflection.fresnel ? kw.range : support::SourceRange{};
 }
 
 void Falloff(Interp& in, Stream& s, BlockState& st, const Token&) {
@@ -287,7 +297,8 @@ void Exponent(Interp& in, Stream& s, BlockState& st, const Token&) {
 }
 
 void ReflectionMetallic(Interp& in, Stream& s, BlockState& st, const Token&) {
-    static_cast<ReflectionState&>(st).value.reflection.metallic = OptionalFloat(in, s).value_or(1.0);
+    static_cast<ReflectionState&>(st).value.reflection.metallic =
+        OptionalFloat(in, s).value_or(1.0);
 }
 
 Value BuildReflection(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
@@ -298,7 +309,8 @@ Value BuildReflection(Interp& in, Stream& s, const grammar::Expr& block, const B
         r.max = r.min;
         if (r.fresnel) r.min = glm::dvec3(0.0);
     }
-    return Value::Block(ValueKind::Reflection, std::make_shared<ReflectionValue>(std::move(st.value)));
+    return Value::Block(ValueKind::Reflection,
+                        std::make_shared<ReflectionValue>(std::move(st.value)));
 }
 
 // ------------------------------------------------------------------------------ finish
@@ -317,7 +329,7 @@ Value BuildReflection(Interp& in, Stream& s, const grammar::Expr& block, const B
 ///   ior F          POV-Ray moves it to the object's interior (deprecated there, kept here)
 ///   fresnel        snell extension: Fresnel reflection from 0 to 1 (with the ior above)
 class FinishState : public BlockState {
-public:
+  public:
     FinishState(const grammar::Expr& block, const BlockState* context)
         : BlockState(ctx::Finish, block) {
         if (context && context->CurrentFinish()) value.finish = *context->CurrentFinish();
@@ -371,8 +383,9 @@ void Diffuse(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     if (s.Peek().IsValue(ValueKind::Float)) {
         // POV-Ray 3.7's optional second value: light through thin surfaces (backside).
         Token t = s.Take();
-        in.Warn(t.range, "the second 'diffuse' value (backside illumination) is not supported "
-                         "by snell; ignored");
+        in.Warn(t.range,
+                "the second 'diffuse' value (backside illumination) is not supported "
+                "by snell; ignored");
     }
 }
 void Brilliance(Interp& in, Stream& s, BlockState& st, const Token&) {
@@ -462,7 +475,7 @@ Value BuildFinish(Interp& in, Stream& s, const grammar::Expr& block, const Block
 ///   fade_distance F, fade_power F   attenuation inside (kept; the renderer may ignore it)
 ///   caustics, fade_colour, dispersion_samples, media: POV-Ray extras, ignored with a warning
 class InteriorState : public BlockState {
-public:
+  public:
     InteriorState(const grammar::Expr& block, const BlockState* context)
         : BlockState(ctx::Interior, block) {
         if (context && context->CurrentInterior()) interior = *context->CurrentInterior();
@@ -498,7 +511,8 @@ void FadePower(Interp& in, Stream& s, BlockState& st, const Token&) {
 Value BuildInterior(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
     InteriorState st(block, context);
     ReadBody(in, s, st);
-    return Value::Block(ValueKind::Interior, std::make_shared<scene::Interior>(std::move(st.interior)));
+    return Value::Block(ValueKind::Interior,
+                        std::make_shared<scene::Interior>(std::move(st.interior)));
 }
 
 // ------------------------------------------------------------------------------ texture
@@ -507,7 +521,7 @@ Value BuildInterior(Interp& in, Stream& s, const grammar::Expr& block, const Blo
 ///   Ident       a declared texture to start from
 ///   modifiers   translate rotate scale matrix transform: move the whole texture
 class TextureState : public BlockState {
-public:
+  public:
     explicit TextureState(const grammar::Expr& block) : BlockState(ctx::Texture, block) {
         value.texture.range = block.range;
     }
@@ -520,15 +534,20 @@ public:
                 value = t.value.Payload<TextureValue>();
                 value.texture.range = block.range;
                 return true;
-            case ValueKind::Pigment: value.texture.pigment = t.value.Payload<scene::Pigment>(); return true;
+            case ValueKind::Pigment:
+                value.texture.pigment = t.value.Payload<scene::Pigment>();
+                return true;
             case ValueKind::Finish: {
                 const FinishValue& f = t.value.Payload<FinishValue>();
                 value.texture.finish = f.finish;
                 if (f.ior) value.finishIor = f.ior;
                 return true;
             }
-            case ValueKind::Normal: value.texture.hasNormal = true; return true;
-            default: return false;
+            case ValueKind::Normal:
+                value.texture.hasNormal = true;
+                return true;
+            default:
+                return false;
         }
     }
     const scene::Pigment* CurrentPigment() const override { return &value.texture.pigment; }
@@ -560,7 +579,7 @@ Value BuildNormal(Interp& in, Stream&, const grammar::Expr& block, const BlockSt
 
 /// material { [Ident] [texture { }] [interior { }] [modifiers] }
 class MaterialState : public BlockState {
-public:
+  public:
     using BlockState::BlockState;
     void ApplyTransform(Interp&, const scene::Transform& t, support::SourceRange) override {
         if (!value.texture) value.texture = std::make_shared<TextureValue>();
@@ -570,14 +589,18 @@ public:
     }
     bool TakeValue(Interp&, Stream&, Token& t) override {
         switch (t.value.Kind()) {
-            case ValueKind::Material: value = t.value.Payload<MaterialValue>(); return true;
+            case ValueKind::Material:
+                value = t.value.Payload<MaterialValue>();
+                return true;
             case ValueKind::Texture:
                 value.texture = std::make_shared<TextureValue>(t.value.Payload<TextureValue>());
                 return true;
             case ValueKind::Interior:
-                value.interior = std::make_shared<scene::Interior>(t.value.Payload<scene::Interior>());
+                value.interior =
+                    std::make_shared<scene::Interior>(t.value.Payload<scene::Interior>());
                 return true;
-            default: return false;
+            default:
+                return false;
         }
     }
     MaterialValue value;
@@ -613,8 +636,8 @@ const KeywordInfo kMaterialKeywords[] = {
      "bump pattern (parsed; not rendered yet)"},
     {"material", 0, nullptr, BuildMaterial, "material { [Ident] texture interior }",
      "a texture and an interior together"},
-    {"image_map", 0, nullptr, BuildImageMap, "image_map { [format] \"file\" map_type interpolate once }",
-     "an image as a pigment pattern"},
+    {"image_map", 0, nullptr, BuildImageMap,
+     "image_map { [format] \"file\" map_type interpolate once }", "an image as a pigment pattern"},
 
     {"checker", kPig, Checker, nullptr, "checker [colour [, colour]]",
      "alternating unit cubes of two colours"},
@@ -629,8 +652,10 @@ const KeywordInfo kMaterialKeywords[] = {
     {"tga", kImg, ImageFormat, nullptr, "tga", "image format"},
     {"gif", kImg, ImageFormat, nullptr, "gif", "image format"},
     {"sys", kImg, ImageFormat, nullptr, "sys", "image format (the system's default)"},
-    {"map_type", kImg, MapType, nullptr, "map_type N", "0 planar, 1 spherical, 2 cylindrical, 5 torus"},
-    {"interpolate", kImg, Interpolate, nullptr, "interpolate N", "0 none, 2 bilinear, 4 normalized"},
+    {"map_type", kImg, MapType, nullptr, "map_type N",
+     "0 planar, 1 spherical, 2 cylindrical, 5 torus"},
+    {"interpolate", kImg, Interpolate, nullptr, "interpolate N",
+     "0 none, 2 bilinear, 4 normalized"},
     {"once", kImg, Once, nullptr, "once", "the image is not repeated"},
     {"filter", kImg, ImageAll, nullptr, "filter all F", "filter amount for every pixel"},
     {"transmit", kImg, ImageAll, nullptr, "transmit all F", "transmit amount for every pixel"},
@@ -643,7 +668,8 @@ const KeywordInfo kMaterialKeywords[] = {
     {"phong_size", kFin, PhongSize, nullptr, "phong_size F", "Phong highlight tightness (40)"},
     {"specular", kFin, Specular, nullptr, "specular [albedo] F", "Blinn highlight amount (0)"},
     {"roughness", kFin, Roughness, nullptr, "roughness F", "Blinn highlight roughness (0.05)"},
-    {"metallic", kFin, FinishMetallic, nullptr, "metallic [F]", "highlights take the pigment colour"},
+    {"metallic", kFin, FinishMetallic, nullptr, "metallic [F]",
+     "highlights take the pigment colour"},
     {"reflection", kFin, ReflectionAmount, nullptr, "reflection colour | reflection { ... }",
      "mirror reflection amount"},
     {"reflection_exponent", kFin, ReflectionExponent, nullptr, "reflection_exponent F",
@@ -669,8 +695,10 @@ const KeywordInfo kMaterialKeywords[] = {
     {"fade_distance", kInt, FadeDistance, nullptr, "fade_distance F", "attenuation distance"},
     {"fade_power", kInt, FadePower, nullptr, "fade_power F", "attenuation exponent"},
     {"caustics", kInt, IgnoredFinishItem, nullptr, "caustics F", "fake caustics (ignored)"},
-    {"fade_color", kInt, IgnoredFinishItem, nullptr, "fade_color C", "attenuation colour (ignored)"},
-    {"fade_colour", kInt, IgnoredFinishItem, nullptr, "fade_colour C", "attenuation colour (ignored)"},
+    {"fade_color", kInt, IgnoredFinishItem, nullptr, "fade_color C",
+     "attenuation colour (ignored)"},
+    {"fade_colour", kInt, IgnoredFinishItem, nullptr, "fade_colour C",
+     "attenuation colour (ignored)"},
     {"dispersion_samples", kInt, IgnoredFinishItem, nullptr, "dispersion_samples N", "(ignored)"},
 };
 

@@ -1,15 +1,14 @@
 // Object blocks: the primitives, CSG, object { }, and the modifiers every object takes.
-#include <sys/mman.h>
-
-#include <algorithm>
-#include <cmath>
-#include <new>
+#include "interpreter/builder.h"
+#include "interpreter/registry.h"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
-#include "interpreter/builder.h"
-#include "interpreter/registry.h"
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <sys/mman.h>
 
 namespace snell::interp {
 
@@ -45,7 +44,7 @@ struct PageAllocator {
 /// fills fixed chunks instead, moved once into an exactly sized vector at the end, each chunk
 /// returned to the system as soon as it is emptied: about 1x the final size at the peak.
 class ChildBuffer {
-public:
+  public:
     void Push(scene::Object&& o) {
         if (chunks.empty() && first.size() < kFirst) {
             first.push_back(std::move(o));
@@ -73,7 +72,7 @@ public:
         return all;
     }
 
-private:
+  private:
     static constexpr std::size_t kFirst = 4096;  // small CSGs: an ordinary vector
     static constexpr std::size_t kChunk = 8192;  // about 1.3 MB of objects
     using Chunk = std::vector<scene::Object, PageAllocator<scene::Object>>;
@@ -89,7 +88,7 @@ private:
 ///     Object::objectFromTexture, so later transforms apply to both;
 ///   - CSG children without a texture inherit the CSG's (null texture = inherit).
 class ObjectState : public BlockState {
-public:
+  public:
     ObjectState(Interp& in, const grammar::Expr& block, bool csg)
         : BlockState(ctx::Object, block), csg(csg), fallback(in.defaultTexture.get()) {
         v.object.range = block.range;
@@ -109,7 +108,9 @@ public:
     const scene::Pigment* CurrentPigment() const override {
         return Base() ? &Base()->pigment : nullptr;
     }
-    const scene::Finish* CurrentFinish() const override { return Base() ? &Base()->finish : nullptr; }
+    const scene::Finish* CurrentFinish() const override {
+        return Base() ? &Base()->finish : nullptr;
+    }
     const scene::Interior* CurrentInterior() const override { return v.object.interior.get(); }
     scene::Transform PigmentPlacement() const override {
         if (!Tex()) return {};  // a new texture is placed where the object is now
@@ -123,8 +124,8 @@ public:
             if (v.object.texture) {
                 tex = std::make_shared<scene::Texture>(*v.object.texture);
             } else {
-                tex = std::make_shared<scene::Texture>(in.defaultTexture ? *in.defaultTexture
-                                                                         : *scene::DefaultTexture());
+                tex = std::make_shared<scene::Texture>(
+                    in.defaultTexture ? *in.defaultTexture : *scene::DefaultTexture());
                 tex->range = at;
                 v.object.objectFromTexture = v.object.parentFromObject.Inverted();
             }
@@ -134,7 +135,8 @@ public:
 
     void AttachTexture(Interp& in, const TextureValue& tv, support::SourceRange at) {
         if (textureAt.IsValid()) {
-            support::Diagnostic d{support::Severity::Warning, at,
+            support::Diagnostic d{support::Severity::Warning,
+                                  at,
                                   "a second texture replaces the first: layered textures are not "
                                   "supported",
                                   {}};
@@ -153,8 +155,8 @@ public:
     void AttachPigment(Interp& in, const scene::Pigment& p, support::SourceRange at) {
         scene::Texture& t = EditTexture(in, at);
         if (pigmentAt.IsValid() && (t.pigment.kind != p.kind || !(t.pigment.colour == p.colour))) {
-            support::Diagnostic d{support::Severity::Warning, at,
-                                  "this pigment replaces the one given before", {}};
+            support::Diagnostic d{
+                support::Severity::Warning, at, "this pigment replaces the one given before", {}};
             d.Note(pigmentAt, "the earlier pigment");
             in.Warn(std::move(d));
         }
@@ -198,12 +200,21 @@ public:
 
 bool ObjectState::TakeValue(Interp& in, Stream& s, Token& t) {
     switch (t.value.Kind()) {
-        case ValueKind::Texture: AttachTexture(in, t.value.Payload<TextureValue>(), t.range); return true;
-        case ValueKind::Pigment: AttachPigment(in, t.value.Payload<scene::Pigment>(), t.range); return true;
-        case ValueKind::Finish: AttachFinish(in, t.value.Payload<FinishValue>(), t.range); return true;
-        case ValueKind::Normal: EditTexture(in, t.range).hasNormal = true; return true;
+        case ValueKind::Texture:
+            AttachTexture(in, t.value.Payload<TextureValue>(), t.range);
+            return true;
+        case ValueKind::Pigment:
+            AttachPigment(in, t.value.Payload<scene::Pigment>(), t.range);
+            return true;
+        case ValueKind::Finish:
+            AttachFinish(in, t.value.Payload<FinishValue>(), t.range);
+            return true;
+        case ValueKind::Normal:
+            EditTexture(in, t.range).hasNormal = true;
+            return true;
         case ValueKind::Interior:
-            v.object.interior = std::make_shared<scene::Interior>(t.value.Payload<scene::Interior>());
+            v.object.interior =
+                std::make_shared<scene::Interior>(t.value.Payload<scene::Interior>());
             return true;
         case ValueKind::Material: {
             const MaterialValue& m = t.value.Payload<MaterialValue>();
@@ -223,11 +234,11 @@ bool ObjectState::TakeValue(Interp& in, Stream& s, Token& t) {
             return true;
         }
         case ValueKind::Light:
-            if (!csg)
-                in.Fail(t.range, fmt::format("a light_source cannot be inside {}", Name()));
+            if (!csg) in.Fail(t.range, fmt::format("a light_source cannot be inside {}", Name()));
             v.lights.push_back(t.value.Payload<scene::Light>());
             return true;
-        default: return false;
+        default:
+            return false;
     }
 }
 
@@ -249,16 +260,21 @@ void Inverse(Interp&, Stream&, BlockState& st, const Token&) {
 // open: cylinder and cone without end caps
 void Open(Interp& in, Stream&, BlockState& st, const Token& kw) {
     auto& shape = Obj(st).v.object.shape;
-    if (auto* c = std::get_if<scene::Cylinder>(&shape)) c->open = true;
-    else if (auto* k = std::get_if<scene::Cone>(&shape)) k->open = true;
-    else in.Fail(kw.range, fmt::format("'open' applies to cylinder and cone, not {}", st.Name()));
+    if (auto* c = std::get_if<scene::Cylinder>(&shape))
+        c->open = true;
+    else if (auto* k = std::get_if<scene::Cone>(&shape))
+        k->open = true;
+    else
+        in.Fail(kw.range, fmt::format("'open' applies to cylinder and cone, not {}", st.Name()));
 }
 
 // sturm: the torus is solved with Sturm sequences (more robust, slower)
 void Sturm(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     OptionalBool(in, s);
-    if (auto* t = std::get_if<scene::Torus>(&Obj(st).v.object.shape)) t->sturm = true;
-    else in.Warn(kw.range, fmt::format("'sturm' has no effect on {}", st.Name()));
+    if (auto* t = std::get_if<scene::Torus>(&Obj(st).v.object.shape))
+        t->sturm = true;
+    else
+        in.Warn(kw.range, fmt::format("'sturm' has no effect on {}", st.Name()));
 }
 
 void IgnoredObjectFlag(Interp& in, Stream& s, BlockState&, const Token& kw) {
@@ -387,7 +403,7 @@ Value BuildCsg(Interp& in, Stream& s, const grammar::Expr& block, const BlockSta
 /// object { Ident | object-block [modifiers] }
 ///   a copy of a declared (or literal) object, with further modifiers
 class ObjectCopyState : public ObjectState {
-public:
+  public:
     using ObjectState::ObjectState;
     bool TakeValue(Interp& in, Stream& s, Token& t) override {
         if (!t.value.Is(ValueKind::Object)) return ObjectState::TakeValue(in, s, t);
@@ -449,7 +465,8 @@ const KeywordInfo kObjectKeywords[] = {
     {"open", kObj, Open, nullptr, "open", "no end caps (cylinder, cone)"},
     {"sturm", kObj, Sturm, nullptr, "sturm", "robust root solver (torus)"},
     {"no_image", kObj, IgnoredObjectFlag, nullptr, "no_image", "(not supported, ignored)"},
-    {"no_reflection", kObj, IgnoredObjectFlag, nullptr, "no_reflection", "(not supported, ignored)"},
+    {"no_reflection", kObj, IgnoredObjectFlag, nullptr, "no_reflection",
+     "(not supported, ignored)"},
     {"no_radiosity", kObj, IgnoredObjectFlag, nullptr, "no_radiosity", "(not supported, ignored)"},
     {"double_illuminate", kObj, IgnoredObjectFlag, nullptr, "double_illuminate",
      "(not supported, ignored)"},

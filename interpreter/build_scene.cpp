@@ -1,14 +1,14 @@
 // Scene-level blocks: camera, light_source, global_settings, background, #default, and the
 // POV-Ray blocks snell does not support (ignored with a warning, or refused).
-#include <algorithm>
-#include <cmath>
+#include "interpreter/builder.h"
+#include "interpreter/registry.h"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "interpreter/builder.h"
-#include "interpreter/registry.h"
+#include <algorithm>
+#include <cmath>
 
 namespace snell::interp {
 
@@ -33,7 +33,7 @@ void WarnIgnored(Interp& in, const Token& kw, std::string_view effect) {
 ///     and the handedness of right), then the transforms.
 ///   After a declared camera only transforms may follow (POV-Ray's rule).
 class CameraState : public BlockState {
-public:
+  public:
     using BlockState::BlockState;
     void ApplyTransform(Interp&, const scene::Transform& t, support::SourceRange) override {
         transform = t * transform;
@@ -52,7 +52,8 @@ public:
     /// Settings other than transforms cannot modify a declared camera.
     void Setting(Interp& in, const Token& kw) {
         if (fromDeclared) {
-            support::Diagnostic d{support::Severity::Error, kw.range,
+            support::Diagnostic d{support::Severity::Error,
+                                  kw.range,
                                   fmt::format("only transforms may follow a declared camera, "
                                               "not '{}'",
                                               kw.name),
@@ -124,7 +125,9 @@ void CamAngle(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     Cam(st).angle = a;
     Cam(st).angleAt = at;
 }
-void CamPerspective(Interp& in, Stream&, BlockState& st, const Token& kw) { Cam(st).Setting(in, kw); }
+void CamPerspective(Interp& in, Stream&, BlockState& st, const Token& kw) {
+    Cam(st).Setting(in, kw);
+}
 void CamOtherType(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     Cam(st).Setting(in, kw);
     Cam(st).otherType = kw.name;
@@ -164,8 +167,9 @@ Value BuildCamera(Interp& in, Stream& s, const grammar::Expr& block, const Block
             d = glm::normalize(d);
             glm::dvec3 r = glm::cross(st.sky, d);
             if (glm::length(r) <= 1e-12 * glm::length(st.sky)) {
-                in.Warn(st.lookAtRange, "the look_at direction is parallel to the sky vector; "
-                                        "keeping the right vector given");
+                in.Warn(st.lookAtRange,
+                        "the look_at direction is parallel to the sky vector; "
+                        "keeping the right vector given");
                 r = c.right;
             }
             r = Safe(r);
@@ -196,15 +200,16 @@ Value BuildCamera(Interp& in, Stream& s, const grammar::Expr& block, const Block
 ///   spotlight, cylinder, parallel, area_light, fade_* and friends are accepted and the
 ///   light is treated as a point light, with a warning.
 class LightState : public BlockState {
-public:
+  public:
     using BlockState::BlockState;
     void ApplyTransform(Interp&, const scene::Transform& t, support::SourceRange) override {
         light.position = t.ApplyPoint(light.position);
     }
     bool TakeValue(Interp& in, Stream&, Token& t) override {
         if (t.value.Is(ValueKind::Object)) {
-            in.Warn(t.range, "objects inside a light_source (looks_like) are not supported by "
-                             "snell; ignored");
+            in.Warn(t.range,
+                    "objects inside a light_source (looks_like) are not supported by "
+                    "snell; ignored");
             return true;
         }
         return false;
@@ -216,8 +221,9 @@ void Shadowless(Interp&, Stream&, BlockState& st, const Token&) {
     static_cast<LightState&>(st).light.shadowless = true;
 }
 void LightNoShadow(Interp& in, Stream&, BlockState&, const Token& kw) {
-    in.Warn(kw.range, "'no_shadow' has no effect on a light source; 'shadowless' makes it cast "
-                      "no shadows");
+    in.Warn(kw.range,
+            "'no_shadow' has no effect on a light source; 'shadowless' makes it cast "
+            "no shadows");
 }
 void LightType(Interp& in, Stream& s, BlockState&, const Token& kw) {
     SkipValues(s);
@@ -267,7 +273,7 @@ namespace {
 ///                    show self-intersection acne; snell's default offsets are robust
 ///   texture_filter   snell extension: none | distance | differentials
 class GlobalState : public BlockState {
-public:
+  public:
     GlobalState(const grammar::Expr& block, scene::GlobalSettings& g)
         : BlockState(ctx::Global, block), globals(g) {}
     scene::GlobalSettings& globals;
@@ -310,9 +316,12 @@ void RayOffset(Interp& in, Stream& s, BlockState& st, const Token&) {
 void TextureFilterSetting(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     const Token& next = s.Peek();
     scene::TextureFilter f;
-    if (next.IsKeyword("none")) f = scene::TextureFilter::None;
-    else if (next.IsKeyword("distance")) f = scene::TextureFilter::Distance;
-    else if (next.IsKeyword("differentials")) f = scene::TextureFilter::Differentials;
+    if (next.IsKeyword("none"))
+        f = scene::TextureFilter::None;
+    else if (next.IsKeyword("distance"))
+        f = scene::TextureFilter::Distance;
+    else if (next.IsKeyword("differentials"))
+        f = scene::TextureFilter::Differentials;
     else
         in.Fail(next.kind == Token::Kind::End ? s.EndRange() : next.range,
                 fmt::format("expected none, distance or differentials after 'texture_filter', "
@@ -347,7 +356,7 @@ Value BuildGlobals(Interp& in, Stream& s, const grammar::Expr& block, const Bloc
 
 /// background { colour }
 class BackgroundState : public BlockState {
-public:
+  public:
     using BlockState::BlockState;
     bool TakeValue(Interp& in, Stream&, Token& t) override {
         if (set) return false;
@@ -360,7 +369,8 @@ public:
     bool set = false;
 };
 
-Value BuildBackground(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
+Value BuildBackground(Interp& in, Stream& s, const grammar::Expr& block,
+                      const BlockState* context) {
     if (context)
         in.Fail(block.nameRange.IsValid() ? block.nameRange : block.range,
                 "background is only allowed at the top level of a scene");
@@ -390,11 +400,19 @@ Value UnsupportedBlock(Interp& in, Stream&, const grammar::Expr& block, const Bl
 }
 
 constexpr std::string_view kIgnoredBlocks[] = {
-    "sky_sphere", "fog", "rainbow", "media", "photons", "radiosity", "subsurface", "bounded_by", "looks_like", "projected_through", "irid", "bokeh", "interior_texture", "density",
+    "sky_sphere", "fog",        "rainbow",          "media",      "photons",
+    "radiosity",  "subsurface", "bounded_by",       "looks_like", "projected_through",
+    "irid",       "bokeh",      "interior_texture", "density",
 };
 
 constexpr std::string_view kUnsupportedBlocks[] = {
-    "clipped_by", "material_map", "color_map", "colour_map", "pigment_map", "normal_map", "texture_map", "slope_map", "warp", "function", "spline", "mesh", "mesh2", "triangle", "smooth_triangle", "polygon", "height_field", "text", "lathe", "sor", "prism", "blob", "superellipsoid", "isosurface", "parametric", "julia_fractal", "bicubic_patch", "quadric", "poly", "cubic", "quartic", "ovus", "lemon", "sphere_sweep", "light_group",
+    "clipped_by",    "material_map",  "color_map",      "colour_map",   "pigment_map",
+    "normal_map",    "texture_map",   "slope_map",      "warp",         "function",
+    "spline",        "mesh",          "mesh2",          "triangle",     "smooth_triangle",
+    "polygon",       "height_field",  "text",           "lathe",        "sor",
+    "prism",         "blob",          "superellipsoid", "isosurface",   "parametric",
+    "julia_fractal", "bicubic_patch", "quadric",        "poly",         "cubic",
+    "quartic",       "ovus",          "lemon",          "sphere_sweep", "light_group",
 };
 
 constexpr CtxSet kCam = ctx::Camera;
@@ -422,7 +440,8 @@ const KeywordInfo kSceneKeywords[] = {
     {"perspective", kCam, CamPerspective, nullptr, "perspective", "the perspective camera"},
     {"orthographic", kCam, CamOtherType, nullptr, "orthographic", "(rendered as perspective)"},
     {"fisheye", kCam, CamOtherType, nullptr, "fisheye", "(rendered as perspective)"},
-    {"ultra_wide_angle", kCam, CamOtherType, nullptr, "ultra_wide_angle", "(rendered as perspective)"},
+    {"ultra_wide_angle", kCam, CamOtherType, nullptr, "ultra_wide_angle",
+     "(rendered as perspective)"},
     {"omnimax", kCam, CamOtherType, nullptr, "omnimax", "(rendered as perspective)"},
     {"panoramic", kCam, CamOtherType, nullptr, "panoramic", "(rendered as perspective)"},
     {"spherical", kCam, CamOtherType, nullptr, "spherical", "(rendered as perspective)"},
@@ -472,11 +491,9 @@ const KeywordInfo kSceneKeywords[] = {
     {"irid_wavelength", kGlob, GlobalIgnored, nullptr, "irid_wavelength colour", "(ignored)"},
     {"mm_per_unit", kGlob, GlobalIgnored, nullptr, "mm_per_unit F", "(ignored)"},
 
-
 };
 
 }  // namespace
-
 
 // ------------------------------------------------------------------------------ #default
 
@@ -485,16 +502,25 @@ namespace {
 /// #default { [texture { }] [pigment { }] [finish { }] [normal { }] }
 ///   changes POV-Ray's default texture for the objects that follow
 class DefaultState : public BlockState {
-public:
+  public:
     DefaultState(const grammar::Expr& block, const scene::Texture& start)
         : BlockState(ctx::Default, block), texture(start) {}
     bool TakeValue(Interp&, Stream&, Token& t) override {
         switch (t.value.Kind()) {
-            case ValueKind::Texture: texture = t.value.Payload<TextureValue>().texture; return true;
-            case ValueKind::Pigment: texture.pigment = t.value.Payload<scene::Pigment>(); return true;
-            case ValueKind::Finish: texture.finish = t.value.Payload<FinishValue>().finish; return true;
-            case ValueKind::Normal: texture.hasNormal = true; return true;
-            default: return false;
+            case ValueKind::Texture:
+                texture = t.value.Payload<TextureValue>().texture;
+                return true;
+            case ValueKind::Pigment:
+                texture.pigment = t.value.Payload<scene::Pigment>();
+                return true;
+            case ValueKind::Finish:
+                texture.finish = t.value.Payload<FinishValue>().finish;
+                return true;
+            case ValueKind::Normal:
+                texture.hasNormal = true;
+                return true;
+            default:
+                return false;
         }
     }
     const scene::Pigment* CurrentPigment() const override { return &texture.pigment; }

@@ -1,12 +1,12 @@
 // Transform modifiers shared by every transformable block, and the transform { } block.
-#include <cmath>
+#include "interpreter/builder.h"
+#include "interpreter/registry.h"
+#include "scene/transform.h"
 
 #include <fmt/format.h>
 #include <glm/mat4x4.hpp>
 
-#include "interpreter/builder.h"
-#include "interpreter/registry.h"
-#include "scene/transform.h"
+#include <cmath>
 
 namespace snell::interp {
 
@@ -21,8 +21,7 @@ support::SourceRange Span(const Token& keyword, support::SourceRange arg) {
 //   vector  offset (a float f means <f, f, f>)
 void Translate(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     Arg a = ReadArg(in, s, ArgType::Vector, "the offset of 'translate' (a vector)");
-    if (IsLiteral(a.source, 0.0))
-        in.Warn(Span(kw, a.range), "'translate 0' has no effect");
+    if (IsLiteral(a.source, 0.0)) in.Warn(Span(kw, a.range), "'translate 0' has no effect");
     st.ApplyTransform(in, scene::Transform::Translate(a.value.AsVec3()), Span(kw, a.range));
 }
 
@@ -81,7 +80,8 @@ void TransformModifier(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     const Token& next = s.Peek();
     if (!next.IsValue(ValueKind::Transform)) {
         support::SourceRange at = next.kind == Token::Kind::End ? s.EndRange() : next.range;
-        in.Fail(at, fmt::format("expected a transform after 'transform', found {}", Describe(next)));
+        in.Fail(at,
+                fmt::format("expected a transform after 'transform', found {}", Describe(next)));
     }
     Token t = s.Take();
     st.ApplyTransform(in, t.value.Payload<scene::Transform>(), Span(kw, t.range));
@@ -90,7 +90,7 @@ void TransformModifier(Interp& in, Stream& s, BlockState& st, const Token& kw) {
 /// The state of `transform { }`: modifiers compose in order; `inverse` anywhere inverts the
 /// whole block at the end, as in POV-Ray.
 class TransformState : public BlockState {
-public:
+  public:
     using BlockState::BlockState;
     void ApplyTransform(Interp&, const scene::Transform& t, support::SourceRange) override {
         result = t * result;

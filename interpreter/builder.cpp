@@ -1,12 +1,12 @@
 #include "interpreter/builder.h"
 
-#include <algorithm>
-#include <cmath>
+#include "interpreter/registry.h"
+#include "support/spelling.h"
 
 #include <fmt/format.h>
 
-#include "interpreter/registry.h"
-#include "support/spelling.h"
+#include <algorithm>
+#include <cmath>
 
 namespace snell::interp {
 
@@ -16,15 +16,18 @@ void BlockState::ApplyTransform(Interp& in, const scene::Transform&, support::So
 
 std::string Describe(const Token& t) {
     switch (t.kind) {
-        case Token::Kind::End: return "the end of the block";
-        case Token::Kind::Keyword: return fmt::format("keyword '{}'", t.name);
-        case Token::Kind::Word: return fmt::format("'{}'", t.name);
+        case Token::Kind::End:
+            return "the end of the block";
+        case Token::Kind::Keyword:
+            return fmt::format("keyword '{}'", t.name);
+        case Token::Kind::Word:
+            return fmt::format("'{}'", t.name);
         case Token::Kind::Value: {
             ValueKind k = t.value.Kind();
             std::string_view n = KindName(k);
-            bool vowel = !n.empty() && std::string_view("aeiou").find(n[0]) != std::string_view::npos;
-            if (k == ValueKind::Vector)
-                return fmt::format("a {}-component vector", t.value.Dims());
+            bool vowel =
+                !n.empty() && std::string_view("aeiou").find(n[0]) != std::string_view::npos;
+            if (k == ValueKind::Vector) return fmt::format("a {}-component vector", t.value.Dims());
             return fmt::format("{} {}", vowel ? "an" : "a", n);
         }
     }
@@ -64,8 +67,8 @@ void UnknownKeyword(Interp& in, const Token& t, const BlockState& state) {
         std::vector<std::string_view> all = keywords;
         all.insert(all.end(), idents.begin(), idents.end());
         std::string best = support::ClosestMatch(t.name, all);
-        bool isIdent = !best.empty() && std::find(keywords.begin(), keywords.end(), best) ==
-                                            keywords.end();
+        bool isIdent =
+            !best.empty() && std::find(keywords.begin(), keywords.end(), best) == keywords.end();
         d.message = isIdent ? fmt::format("undeclared identifier '{}'", t.name)
                             : fmt::format("unknown keyword '{}' in {}", t.name, state.Name());
         if (!best.empty()) d.Note({}, fmt::format("did you mean '{}'?", best));
@@ -85,8 +88,10 @@ bool IsBlockValue(const Value& v) {
         case ValueKind::Vector:
         case ValueKind::Colour:
         case ValueKind::String:
-        case ValueKind::Matrix: return false;
-        default: return true;
+        case ValueKind::Matrix:
+            return false;
+        default:
+            return true;
     }
 }
 }  // namespace
@@ -160,8 +165,10 @@ Arg ReadArg(Interp& in, Stream& s, ArgType type, std::string_view what) {
     if (next.kind == Token::Kind::Word) {
         // A value was expected: this is an identifier nobody declared, not a keyword.
         Token t = s.Take();
-        support::Diagnostic d{support::Severity::Error, t.range,
-                              fmt::format("undeclared identifier '{}'", t.name), {}};
+        support::Diagnostic d{support::Severity::Error,
+                              t.range,
+                              fmt::format("undeclared identifier '{}'", t.name),
+                              {}};
         Interp::AddSuggestion(d, t.name, in.IdentifierCandidates());
         in.Fail(std::move(d));
     }
@@ -212,14 +219,17 @@ bool IsLiteral(const grammar::Expr* e, double value) {
     using K = grammar::Expr::Kind;
     if (!e) return false;
     switch (e->kind) {
-        case K::Number: return e->number == value;
+        case K::Number:
+            return e->number == value;
         case K::Unary:
             return e->unaryOp == grammar::UnaryOp::Negate && !e->args.empty() &&
                    IsLiteral(e->args[0].get(), -value);
         case K::Vector:
-            return std::all_of(e->args.begin(), e->args.end(),
-                               [&](const grammar::ExprPtr& a) { return IsLiteral(a.get(), value); });
-        default: return false;
+            return std::all_of(e->args.begin(), e->args.end(), [&](const grammar::ExprPtr& a) {
+                return IsLiteral(a.get(), value);
+            });
+        default:
+            return false;
     }
 }
 

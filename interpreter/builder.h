@@ -1,15 +1,15 @@
 #pragma once
 
-#include <optional>
-#include <string>
-#include <string_view>
-
-#include <glm/vec3.hpp>
-
 #include "interpreter/evaluator.h"
 #include "interpreter/registry.h"
 #include "scene/scene.h"
 #include "scene/transform.h"
+
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <string>
+#include <string_view>
 
 /// What every block builder shares: the state base class, the body loop that dispatches
 /// keywords through the registry, and the one set of argument readers (float, vector, colour)
@@ -19,7 +19,7 @@ namespace snell::interp {
 /// The block being built. Builders derive from it; modifiers registered for its context cast
 /// it to the concrete type.
 class BlockState {
-public:
+  public:
     BlockState(CtxSet where, const grammar::Expr& block) : where(where), block(block) {}
     virtual ~BlockState() = default;
 

@@ -1,5 +1,12 @@
 #include "interpreter/builtins.h"
 
+#include "interpreter/builder.h"
+#include "interpreter/evaluator.h"
+#include "scene/transform.h"
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,13 +14,6 @@
 #include <filesystem>
 #include <numbers>
 #include <string>
-
-#include <fmt/format.h>
-#include <glm/geometric.hpp>
-
-#include "interpreter/builder.h"
-#include "interpreter/evaluator.h"
-#include "scene/transform.h"
 
 namespace snell::interp {
 
@@ -84,8 +84,8 @@ struct Args {
     support::SourceRange Range(std::size_t i) const { return call.args[i]->range; }
 
     [[noreturn]] void Wrong(std::size_t i, std::string_view expected) const {
-        in.Fail(Range(i), fmt::format("argument {} of '{}' must be {}, not {}", i + 1,
-                                      call.text, expected, Describe(v[i])));
+        in.Fail(Range(i), fmt::format("argument {} of '{}' must be {}, not {}", i + 1, call.text,
+                                      expected, Describe(v[i])));
     }
     double F(std::size_t i) const {
         if (!v[i].Is(ValueKind::Float)) Wrong(i, "a float");
@@ -109,15 +109,15 @@ struct Args {
 
 Value Finite(Args& a, double r) {
     if (!std::isfinite(r))
-        a.in.Fail(a.call.range, fmt::format("'{}' gives a result that is not a finite number",
-                                            a.call.text));
+        a.in.Fail(a.call.range,
+                  fmt::format("'{}' gives a result that is not a finite number", a.call.text));
     return Value::Float(r);
 }
 
 Value Vec3(const glm::dvec3& p) { return Value::Vector3(p); }
 
 Value Str(Interp& in, std::string s) {
-    in.CountString(s.size());
+    in.CountBytes(s.size());
     return Value::String(std::move(s));
 }
 
@@ -162,14 +162,16 @@ const Function kFunctions[] = {
     {"acos", 1, 1,
      [](Args& a) {
          double x = a.F(0);
-         return Domain1(a, [](double t) { return std::acos(t); }, x >= -1 && x <= 1,
-                        "the argument must lie in [-1, 1]");
+         return Domain1(
+             a, [](double t) { return std::acos(t); }, x >= -1 && x <= 1,
+             "the argument must lie in [-1, 1]");
      },
      false},
     {"acosh", 1, 1,
      [](Args& a) {
-         return Domain1(a, [](double t) { return std::acosh(t); }, a.F(0) >= 1,
-                        "the argument must be at least 1");
+         return Domain1(
+             a, [](double t) { return std::acosh(t); }, a.F(0) >= 1,
+             "the argument must be at least 1");
      },
      false},
     {"asc", 1, 1,
@@ -181,8 +183,9 @@ const Function kFunctions[] = {
     {"asin", 1, 1,
      [](Args& a) {
          double x = a.F(0);
-         return Domain1(a, [](double t) { return std::asin(t); }, x >= -1 && x <= 1,
-                        "the argument must lie in [-1, 1]");
+         return Domain1(
+             a, [](double t) { return std::asin(t); }, x >= -1 && x <= 1,
+             "the argument must lie in [-1, 1]");
      },
      false},
     {"asinh", 1, 1, Unary<Asinh>, false},
@@ -191,8 +194,9 @@ const Function kFunctions[] = {
     {"atanh", 1, 1,
      [](Args& a) {
          double x = a.F(0);
-         return Domain1(a, [](double t) { return std::atanh(t); }, x > -1 && x < 1,
-                        "the argument must lie in (-1, 1)");
+         return Domain1(
+             a, [](double t) { return std::atanh(t); }, x > -1 && x < 1,
+             "the argument must lie in (-1, 1)");
      },
      false},
     {"ceil", 1, 1, Unary<Ceil>, false},
@@ -273,14 +277,15 @@ const Function kFunctions[] = {
     {"int", 1, 1, Unary<Trunc>, false},
     {"ln", 1, 1,
      [](Args& a) {
-         return Domain1(a, [](double t) { return std::log(t); }, a.F(0) > 0,
-                        "the argument must be positive");
+         return Domain1(
+             a, [](double t) { return std::log(t); }, a.F(0) > 0, "the argument must be positive");
      },
      false},
     {"log", 1, 1,
      [](Args& a) {
-         return Domain1(a, [](double t) { return std::log10(t); }, a.F(0) > 0,
-                        "the argument must be positive");
+         return Domain1(
+             a, [](double t) { return std::log10(t); }, a.F(0) > 0,
+             "the argument must be positive");
      },
      false},
     {"max", 1, -1,
@@ -337,14 +342,15 @@ const Function kFunctions[] = {
     {"sinh", 1, 1, Unary<Sinh>, false},
     {"sqrt", 1, 1,
      [](Args& a) {
-         return Domain1(a, [](double t) { return std::sqrt(t); }, a.F(0) >= 0,
-                        "the argument must not be negative");
+         return Domain1(
+             a, [](double t) { return std::sqrt(t); }, a.F(0) >= 0,
+             "the argument must not be negative");
      },
      false},
-    {"str", 3, 3,
-     [](Args& a) { return Str(a.in, FormatNumber(a.F(0), a.Int(1), a.Int(2))); }, false},
-    {"strlen", 1, 1,
-     [](Args& a) { return Value::Float(static_cast<double>(a.S(0).size())); }, false},
+    {"str", 3, 3, [](Args& a) { return Str(a.in, FormatNumber(a.F(0), a.Int(1), a.Int(2))); },
+     false},
+    {"strlen", 1, 1, [](Args& a) { return Value::Float(static_cast<double>(a.S(0).size())); },
+     false},
     {"strlwr", 1, 1,
      [](Args& a) {
          std::string s = a.S(0);
@@ -365,7 +371,8 @@ const Function kFunctions[] = {
      [](Args& a) {
          const std::string& s = a.S(0);
          double p = a.F(1), n = a.F(2);
-         if (p < 1 || p > static_cast<double>(s.size()) + 1) a.Domain(1, "start is outside the string");
+         if (p < 1 || p > static_cast<double>(s.size()) + 1)
+             a.Domain(1, "start is outside the string");
          if (n < 0 || p + n - 1 > static_cast<double>(s.size()))
              a.Domain(2, "length runs past the end of the string");
          return Str(a.in, s.substr(static_cast<std::size_t>(p) - 1, static_cast<std::size_t>(n)));
@@ -414,7 +421,8 @@ const Function kFunctions[] = {
          int width = a.Int(3), precision = a.Int(4);
          std::string s;
          for (int i = 0; i < n; ++i) {
-             double c = vec.Is(ValueKind::Float) ? vec.AsFloat() : (i < vec.Dims() ? vec.Num(i) : 0);
+             double c =
+                 vec.Is(ValueKind::Float) ? vec.AsFloat() : (i < vec.Dims() ? vec.Num(i) : 0);
              if (i) s += sep;
              s += FormatNumber(c, width, precision);
          }
@@ -459,11 +467,10 @@ Value CallFunction(int index, Interp& in, const grammar::Expr& call) {
     const Function& f = kFunctions[index];
     int n = static_cast<int>(call.args.size());
     if (n < f.minArgs || (f.maxArgs >= 0 && n > f.maxArgs)) {
-        std::string expected =
-            f.maxArgs < 0 ? fmt::format("at least {}", f.minArgs)
-            : f.minArgs == f.maxArgs
-                ? fmt::format("{}", f.minArgs)
-                : fmt::format("{} or {}", f.minArgs, f.maxArgs);
+        std::string expected = f.maxArgs < 0 ? fmt::format("at least {}", f.minArgs)
+                               : f.minArgs == f.maxArgs
+                                   ? fmt::format("{}", f.minArgs)
+                                   : fmt::format("{} or {}", f.minArgs, f.maxArgs);
         bool singular = f.minArgs == 1 && (f.maxArgs == 1 || f.maxArgs < 0);
         in.Fail(call.range, fmt::format("'{}' takes {} argument{}, not {}", f.name, expected,
                                         singular ? "" : "s", n));

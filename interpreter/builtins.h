@@ -1,11 +1,11 @@
 #pragma once
 
+#include "grammar/ast.h"
+#include "interpreter/value.h"
+
 #include <span>
 #include <string_view>
 #include <vector>
-
-#include "grammar/ast.h"
-#include "interpreter/value.h"
 
 /// POV-Ray 3.7's built-in constants (pi, x, on, clock...) and functions (sin, vcross, str...).
 /// Names resolve once per AST node; a call checks arity and argument types and reports errors

@@ -1,16 +1,16 @@
 // The item stream: frames, directives, macro expansion and #include.
-#include <array>
-#include <cmath>
-#include <filesystem>
-#include <ostream>
-
-#include <fmt/format.h>
-
 #include "grammar/parser.h"
 #include "interpreter/builder.h"
 #include "interpreter/builtins.h"
 #include "interpreter/evaluator.h"
 #include "interpreter/registry.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <ostream>
 
 namespace snell::interp {
 
@@ -191,7 +191,9 @@ void Interp::FinishFrame() {
             }
             return;
         }
-        default: PopFrame(); return;
+        default:
+            PopFrame();
+            return;
     }
 }
 
@@ -199,20 +201,22 @@ void Interp::PushMacro(const grammar::Expr& call, const MacroDef& macro) {
     const grammar::Item& m = *macro.item;
     support::SourceRange callAt = call.range;
     if (call.args.size() != m.params.size()) {
-        support::Diagnostic d{support::Severity::Error, callAt,
-                              fmt::format("macro '{}' takes {} argument{}, not {}", m.name,
-                                          m.params.size(), m.params.size() == 1 ? "" : "s",
-                                          call.args.size()),
-                              {}};
+        support::Diagnostic d{
+            support::Severity::Error,
+            callAt,
+            fmt::format("macro '{}' takes {} argument{}, not {}", m.name, m.params.size(),
+                        m.params.size() == 1 ? "" : "s", call.args.size()),
+            {}};
         d.Note(m.nameRange.IsValid() ? m.nameRange : m.range,
                fmt::format("macro '{}' is defined here", m.name));
         Fail(std::move(d));
     }
     if (macroStack.size() >= static_cast<std::size_t>(options.budget.macroDepth)) {
         currentItem = callAt;
-        BudgetExceeded(fmt::format("macro calls nested more than {} deep (raise with "
-                                   "--max-depth)",
-                                   options.budget.macroDepth));
+        BudgetExceeded(
+            fmt::format("macro calls nested more than {} deep (raise with "
+                        "--max-depth)",
+                        options.budget.macroDepth));
     }
     // Arguments are evaluated once, in the caller's scope, before the macro's scope opens.
     constexpr std::size_t kInline = 8;
@@ -314,7 +318,8 @@ void Interp::ExecuteDirective(const grammar::Item& item, Stream& s) {
     using I = grammar::Item::Kind;
     switch (item.kind) {
         case I::Keyword:
-        case I::Expr: return;  // handled by the stream
+        case I::Expr:
+            return;  // handled by the stream
 
         case I::Declare: {
             support::SourceRange nameAt = item.nameRange.IsValid() ? item.nameRange : item.range;
@@ -392,10 +397,9 @@ void Interp::ExecuteDirective(const grammar::Item& item, Stream& s) {
 
         case I::Ifdef:
         case I::Ifndef: {
-            bool defined = item.exprs.empty()
-                               ? FindConstant(item.name) >= 0 ||
-                                     symbols.IsDefined(SymbolOf(&item, item.name))
-                               : ElementDefined(item);
+            bool defined = item.exprs.empty() ? FindConstant(item.name) >= 0 ||
+                                                    symbols.IsDefined(SymbolOf(&item, item.name))
+                                              : ElementDefined(item);
             bool take = item.kind == I::Ifdef ? defined : !defined;
             if (take)
                 PushBody(item.body);
@@ -418,7 +422,8 @@ void Interp::ExecuteDirective(const grammar::Item& item, Stream& s) {
         case I::For: {
             support::SourceRange nameAt = item.nameRange.IsValid() ? item.nameRange : item.range;
             if (IsBuiltinName(item.name))
-                Fail(nameAt, fmt::format("cannot use the built-in '{}' as a loop variable", item.name));
+                Fail(nameAt,
+                     fmt::format("cannot use the built-in '{}' as a loop variable", item.name));
             if (item.exprs.size() < 2) Fail(item.range, "#for needs a start and an end");
             double start = EvalFloat(*item.exprs[0], "the #for start");
             double end = EvalFloat(*item.exprs[1], "the #for end");
@@ -450,14 +455,18 @@ void Interp::ExecuteDirective(const grammar::Item& item, Stream& s) {
                 bool match = false;
                 switch (b.kind) {
                     case grammar::Branch::Kind::Case:
-                        match = std::fabs(v - EvalFloat(*b.exprs.at(0), "the #case value")) < kEpsilon;
+                        match =
+                            std::fabs(v - EvalFloat(*b.exprs.at(0), "the #case value")) < kEpsilon;
                         break;
                     case grammar::Branch::Kind::Range:
                         match = v >= EvalFloat(*b.exprs.at(0), "the #range start") &&
                                 v <= EvalFloat(*b.exprs.at(1), "the #range end");
                         break;
-                    case grammar::Branch::Kind::Else: match = true; break;
-                    case grammar::Branch::Kind::If: break;
+                    case grammar::Branch::Kind::Else:
+                        match = true;
+                        break;
+                    case grammar::Branch::Kind::If:
+                        break;
                 }
                 if (match) {
                     Frame f;
@@ -498,16 +507,21 @@ void Interp::ExecuteDirective(const grammar::Item& item, Stream& s) {
                 Fail(nameAt, fmt::format("cannot redefine the built-in '{}'", item.name));
             for (const grammar::MacroParam& p : item.params)
                 if (IsBuiltinName(p.name))
-                    Fail(p.range, fmt::format("the built-in '{}' cannot be a macro parameter",
-                                              p.name));
+                    Fail(p.range,
+                         fmt::format("the built-in '{}' cannot be a macro parameter", p.name));
             auto def = std::make_shared<MacroDef>(MacroDef{&item});
-            symbols.Declare(SymbolOf(&item, item.name), Value::Block(ValueKind::Macro, std::move(def)));
+            symbols.Declare(SymbolOf(&item, item.name),
+                            Value::Block(ValueKind::Macro, std::move(def)));
             return;
         }
 
-        case I::Include: Include(item); return;
+        case I::Include:
+            Include(item);
+            return;
 
-        case I::Default: RunDefault(*this, item); return;
+        case I::Default:
+            RunDefault(*this, item);
+            return;
 
         case I::Version: {
             double v = EvalFloat(*item.expr, "#version");
@@ -522,21 +536,22 @@ void Interp::ExecuteDirective(const grammar::Item& item, Stream& s) {
             Value v = Eval(*item.expr);
             if (v.Is(ValueKind::Error)) throw EvalError{};
             if (!v.Is(ValueKind::String))
-                Fail(item.expr->range,
-                     fmt::format("#{} needs a string, not {}",
-                                 item.kind == I::Debug     ? "debug"
-                                 : item.kind == I::Warning ? "warning"
-                                                           : "error",
-                                 Describe(v)));
+                Fail(item.expr->range, fmt::format("#{} needs a string, not {}",
+                                                   item.kind == I::Debug     ? "debug"
+                                                   : item.kind == I::Warning ? "warning"
+                                                                             : "error",
+                                                   Describe(v)));
             std::string text = v.AsString();
             if (item.kind == I::Debug) {
                 if (options.debugOut) *options.debugOut << text;
                 return;
             }
             while (!text.empty() && text.back() == '\n') text.pop_back();
-            support::Diagnostic d{item.kind == I::Warning ? support::Severity::Warning
-                                                          : support::Severity::Error,
-                                  item.range, text, {}};
+            support::Diagnostic d{
+                item.kind == I::Warning ? support::Severity::Warning : support::Severity::Error,
+                item.range,
+                text,
+                {}};
             AddMacroNotes(d);
             diags.Report(std::move(d));
             // POV-Ray stops at #error.
@@ -552,11 +567,12 @@ void Interp::Include(const grammar::Item& item) {
     Value v = Eval(*item.expr);
     if (v.Is(ValueKind::Error)) throw EvalError{};
     if (!v.Is(ValueKind::String))
-        Fail(item.expr->range, fmt::format("#include needs a file name string, not {}", Describe(v)));
+        Fail(item.expr->range,
+             fmt::format("#include needs a file name string, not {}", Describe(v)));
     const std::string& name = v.AsString();
     if (includeStack.size() > static_cast<std::size_t>(options.budget.includeDepth))
-        Fail(item.range, fmt::format("#include nested more than {} files deep",
-                                     options.budget.includeDepth));
+        Fail(item.range,
+             fmt::format("#include nested more than {} files deep", options.budget.includeDepth));
 
     // Search: the including file's folder, then -L folders, then snell's stdlib.
     std::string found;
@@ -575,8 +591,10 @@ void Interp::Include(const grammar::Item& item) {
         if (!options.stdlibPath.empty()) consider(fs::path(options.stdlibPath) / asked);
     }
     if (found.empty()) {
-        support::Diagnostic d{support::Severity::Error, item.expr->range,
-                              fmt::format("cannot find include file '{}'", name), {}};
+        support::Diagnostic d{support::Severity::Error,
+                              item.expr->range,
+                              fmt::format("cannot find include file '{}'", name),
+                              {}};
         if (!asked.is_absolute()) {
             // Name the places in words: absolute paths would differ from machine to machine.
             std::string where = "the including file's folder";
@@ -591,9 +609,11 @@ void Interp::Include(const grammar::Item& item) {
     if (ec) canonical = found;
     for (const std::string& open : includeStack) {
         if (open == canonical) {
-            support::Diagnostic d{support::Severity::Error, item.expr->range,
-                                  fmt::format("#include cycle: '{}' is already being included", name),
-                                  {}};
+            support::Diagnostic d{
+                support::Severity::Error,
+                item.expr->range,
+                fmt::format("#include cycle: '{}' is already being included", name),
+                {}};
             Fail(std::move(d));
         }
     }
@@ -604,7 +624,8 @@ void Interp::Include(const grammar::Item& item) {
     if (!entry.ast) {
         std::string error;
         entry.id = sources.Load(found, item.range, &error);
-        if (!entry.id) Fail(item.expr->range, fmt::format("cannot read include file '{}': {}", name, error));
+        if (!entry.id)
+            Fail(item.expr->range, fmt::format("cannot read include file '{}': {}", name, error));
         std::size_t before = diags.ErrorCount();
         entry.ast = grammar::Parse(sources, entry.id, diags);
         entry.ok = diags.ErrorCount() == before;

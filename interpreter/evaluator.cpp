@@ -1,14 +1,14 @@
 #include "interpreter/evaluator.h"
 
-#include <algorithm>
-#include <cmath>
-
-#include <fmt/format.h>
-
 #include "interpreter/builder.h"
 #include "interpreter/builtins.h"
 #include "interpreter/registry.h"
 #include "support/spelling.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace snell::interp {
 
@@ -27,18 +27,30 @@ constexpr double kEpsilon = 1e-10;  // POV-Ray's parser EPSILON
 const char* OpText(grammar::BinaryOp op) {
     using B = grammar::BinaryOp;
     switch (op) {
-        case B::Add: return "+";
-        case B::Sub: return "-";
-        case B::Mul: return "*";
-        case B::Div: return "/";
-        case B::Less: return "<";
-        case B::LessEqual: return "<=";
-        case B::Greater: return ">";
-        case B::GreaterEqual: return ">=";
-        case B::Equal: return "=";
-        case B::NotEqual: return "!=";
-        case B::And: return "&";
-        case B::Or: return "|";
+        case B::Add:
+            return "+";
+        case B::Sub:
+            return "-";
+        case B::Mul:
+            return "*";
+        case B::Div:
+            return "/";
+        case B::Less:
+            return "<";
+        case B::LessEqual:
+            return "<=";
+        case B::Greater:
+            return ">";
+        case B::GreaterEqual:
+            return ">=";
+        case B::Equal:
+            return "=";
+        case B::NotEqual:
+            return "!=";
+        case B::And:
+            return "&";
+        case B::Or:
+            return "|";
     }
     return "?";
 }
@@ -47,8 +59,7 @@ std::string DescribeValue(const Value& v) { return Describe(v); }
 
 }  // namespace
 
-Interp::Interp(support::SourceManager& sources, support::Diagnostics& diags,
-               const Options& options)
+Interp::Interp(support::SourceManager& sources, support::Diagnostics& diags, const Options& options)
     : sources(sources), diags(diags), options(options), registry(Registry::Get()) {
     frames.reserve(64);
     macroStack.reserve(64);
@@ -148,8 +159,8 @@ void Interp::BudgetExceeded(std::string message) {
 }
 
 void Interp::StepsExceeded() {
-    BudgetExceeded(fmt::format("evaluation exceeded {} steps (raise with --max-steps)",
-                               options.budget.steps));
+    BudgetExceeded(
+        fmt::format("evaluation exceeded {} steps (raise with --max-steps)", options.budget.steps));
 }
 
 std::string Interp::LineCol(support::SourceRange r) const {
@@ -180,22 +191,25 @@ void Interp::CountObjects(std::uint64_t n, support::SourceRange where) {
     if (objects > options.budget.objects || objects * kBytesPerObject > options.budget.memoryBytes)
         currentItem = where;
     if (objects > options.budget.objects)
-        BudgetExceeded(fmt::format("evaluation created more than {} objects (raise with "
-                                   "--max-objects)",
-                                   options.budget.objects));
+        BudgetExceeded(
+            fmt::format("evaluation created more than {} objects (raise with "
+                        "--max-objects)",
+                        options.budget.objects));
     if (objects * kBytesPerObject > options.budget.memoryBytes)
-        BudgetExceeded(fmt::format("evaluation needs more than {} of memory (raise with "
-                                   "--max-memory)",
-                                   Bytes(options.budget.memoryBytes)));
+        BudgetExceeded(
+            fmt::format("evaluation needs more than {} of memory (raise with "
+                        "--max-memory)",
+                        Bytes(options.budget.memoryBytes)));
 }
 
-void Interp::CountString(std::size_t bytes) {
+void Interp::CountBytes(std::size_t bytes) {
     // Strings are bounded one at a time: a loop that keeps doubling a string stops here
     // before the allocation, whatever else is alive.
     if (objects * kBytesPerObject + bytes > options.budget.memoryBytes)
-        BudgetExceeded(fmt::format("evaluation needs more than {} of memory (raise with "
-                                   "--max-memory)",
-                                   Bytes(options.budget.memoryBytes)));
+        BudgetExceeded(
+            fmt::format("evaluation needs more than {} of memory (raise with "
+                        "--max-memory)",
+                        Bytes(options.budget.memoryBytes)));
 }
 
 void Interp::CheckNativeStack(support::SourceRange where) {
@@ -203,9 +217,10 @@ void Interp::CheckNativeStack(support::SourceRange where) {
     const char* here = static_cast<const char*>(__builtin_frame_address(0));
     if (static_cast<std::size_t>(stackBase - here) > stackLimit) {
         currentItem = where;
-        BudgetExceeded(fmt::format("evaluation nested too deeply: blocks, expressions and "
-                                   "macro calls inside each other used more than {} of stack",
-                                   Bytes(stackLimit)));
+        BudgetExceeded(
+            fmt::format("evaluation nested too deeply: blocks, expressions and "
+                        "macro calls inside each other used more than {} of stack",
+                        Bytes(stackLimit)));
     }
 }
 
@@ -245,10 +260,12 @@ std::uint32_t Interp::Resolve(const grammar::Expr& e) {
     if (r != NodeCache::kMissing) return r;
     if (e.kind == grammar::Expr::Kind::Call) {
         int f = FindFunction(e.text);
-        r = f >= 0 ? (kTagFunction | static_cast<std::uint32_t>(f)) : (kTagSymbol | symbols.Intern(e.text));
+        r = f >= 0 ? (kTagFunction | static_cast<std::uint32_t>(f))
+                   : (kTagSymbol | symbols.Intern(e.text));
     } else {
         int c = FindConstant(e.text);
-        r = c >= 0 ? (kTagConstant | static_cast<std::uint32_t>(c)) : (kTagSymbol | symbols.Intern(e.text));
+        r = c >= 0 ? (kTagConstant | static_cast<std::uint32_t>(c))
+                   : (kTagSymbol | symbols.Intern(e.text));
     }
     nodeCache.Insert(&e, r);
     return r;
@@ -265,16 +282,18 @@ Value Interp::EvalIdent(const grammar::Expr& e) {
     if ((r & kTagMask) == kTagConstant) return ConstantValue(static_cast<int>(r & kIdMask), *this);
     const Value* v = symbols.Lookup(r & kIdMask);
     if (!v) {
-        support::Diagnostic d{support::Severity::Error, e.range,
-                              fmt::format("undeclared identifier '{}'", e.text), {}};
+        support::Diagnostic d{support::Severity::Error,
+                              e.range,
+                              fmt::format("undeclared identifier '{}'", e.text),
+                              {}};
         AddSuggestion(d, e.text, IdentifierCandidates());
         Fail(std::move(d));
     }
     if (v->Is(ValueKind::Error)) throw EvalError{};
     if (v->Is(ValueKind::Deferred)) UseDeferred(*v, e.text, e.range);
     if (v->Is(ValueKind::Macro))
-        Fail(e.range, fmt::format("macro '{}' is called with parentheses: {}(...)", e.text,
-                                  e.text));
+        Fail(e.range,
+             fmt::format("macro '{}' is called with parentheses: {}(...)", e.text, e.text));
     return *v;
 }
 
@@ -324,18 +343,23 @@ Value Interp::Eval(const grammar::Expr& e) {
     CountStep();
     switch (e.kind) {
         case K::Number:
-            if (!std::isfinite(e.number))
-                Fail(e.range, "number is too large to represent");
+            if (!std::isfinite(e.number)) Fail(e.range, "number is too large to represent");
             return Value::Float(e.number);
         case K::String:
-            CountString(e.text.size());
+            CountBytes(e.text.size());
             return Value::String(e.text);
-        case K::Ident: return EvalIdent(e);
-        case K::Vector: return EvalVector(e);
-        case K::Call: return EvalCall(e);
-        case K::Member: return EvalMember(e);
-        case K::Colour: return EvalColour(e);
-        case K::Block: return BuildBlock(e, nullptr);
+        case K::Ident:
+            return EvalIdent(e);
+        case K::Vector:
+            return EvalVector(e);
+        case K::Call:
+            return EvalCall(e);
+        case K::Member:
+            return EvalMember(e);
+        case K::Colour:
+            return EvalColour(e);
+        case K::Block:
+            return BuildBlock(e, nullptr);
         case K::Ternary: {
             bool c = Truthy(EvalFloat(*e.args[0], "the condition of '?:'"));
             return Eval(*e.args[c ? 1 : 2]);
@@ -350,30 +374,38 @@ Value Interp::Eval(const grammar::Expr& e) {
                 return Value::Float(Truthy(v.AsFloat()) ? 0.0 : 1.0);
             }
             if (!v.IsNumeric())
-                Fail(e.args[0]->range, fmt::format("'{}' needs a number, not {}",
-                                                   e.unaryOp == grammar::UnaryOp::Negate ? "-" : "+",
-                                                   DescribeValue(v)));
+                Fail(e.args[0]->range,
+                     fmt::format("'{}' needs a number, not {}",
+                                 e.unaryOp == grammar::UnaryOp::Negate ? "-" : "+",
+                                 DescribeValue(v)));
             if (e.unaryOp == grammar::UnaryOp::Plus) return v;
             if (v.Is(ValueKind::Float)) return Value::Float(-v.AsFloat());
             double c[5];
             for (int i = 0; i < v.Dims(); ++i) c[i] = -v.Num(i);
             return v.Is(ValueKind::Colour) ? Value::Colour5(c) : Value::Vector(c, v.Dims());
         }
-        case K::Binary: break;
-        case K::Index: return EvalIndex(e);
-        case K::Array: return EvalArray(e);
-        case K::List: Fail(e.range, "a { } list only appears inside an array initialiser");
-        case K::Entry: Fail(e.range, "a [ ] entry only appears in a map, which snell does not support");
+        case K::Binary:
+            break;
+        case K::Index:
+            return EvalIndex(e);
+        case K::Array:
+            return EvalArray(e);
+        case K::List:
+            Fail(e.range, "a { } list only appears inside an array initialiser");
+        case K::Entry:
+            Fail(e.range, "a [ ] entry only appears in a map, which snell does not support");
     }
 
     using B = grammar::BinaryOp;
     // Logical operators short-circuit (POV-Ray evaluates both sides; the results agree
     // wherever POV-Ray accepts the expression).
     if (e.binaryOp == B::And || e.binaryOp == B::Or) {
-        bool l = Truthy(EvalFloat(*e.args[0], fmt::format("the left side of '{}'", OpText(e.binaryOp))));
+        bool l =
+            Truthy(EvalFloat(*e.args[0], fmt::format("the left side of '{}'", OpText(e.binaryOp))));
         if (e.binaryOp == B::And && !l) return Value::Float(0.0);
         if (e.binaryOp == B::Or && l) return Value::Float(1.0);
-        bool r = Truthy(EvalFloat(*e.args[1], fmt::format("the right side of '{}'", OpText(e.binaryOp))));
+        bool r = Truthy(
+            EvalFloat(*e.args[1], fmt::format("the right side of '{}'", OpText(e.binaryOp))));
         return Value::Float(r ? 1.0 : 0.0);
     }
     Value a = Eval(*e.args[0]);
@@ -389,43 +421,63 @@ Value Interp::Eval(const grammar::Expr& e) {
             for (int side = 0; side < 2; ++side) {
                 const Value& v = side ? b : a;
                 if (!v.Is(ValueKind::Float))
-                    Fail(e.args[side]->range,
-                         fmt::format("'{}' compares floats, not {}", OpText(e.binaryOp),
-                                     DescribeValue(v)));
+                    Fail(e.args[side]->range, fmt::format("'{}' compares floats, not {}",
+                                                          OpText(e.binaryOp), DescribeValue(v)));
             }
             double x = a.AsFloat(), y = b.AsFloat();
             bool r = false;
             switch (e.binaryOp) {
-                case B::Less: r = x < y; break;
-                case B::LessEqual: r = x <= y; break;
-                case B::Greater: r = x > y; break;
-                case B::GreaterEqual: r = x >= y; break;
+                case B::Less:
+                    r = x < y;
+                    break;
+                case B::LessEqual:
+                    r = x <= y;
+                    break;
+                case B::Greater:
+                    r = x > y;
+                    break;
+                case B::GreaterEqual:
+                    r = x >= y;
+                    break;
                 // POV-Ray compares for equality within its EPSILON.
-                case B::Equal: r = std::fabs(x - y) < kEpsilon; break;
-                case B::NotEqual: r = std::fabs(x - y) >= kEpsilon; break;
-                default: break;
+                case B::Equal:
+                    r = std::fabs(x - y) < kEpsilon;
+                    break;
+                case B::NotEqual:
+                    r = std::fabs(x - y) >= kEpsilon;
+                    break;
+                default:
+                    break;
             }
             return Value::Float(r ? 1.0 : 0.0);
         }
-        default: break;
+        default:
+            break;
     }
     for (int side = 0; side < 2; ++side) {
         const Value& v = side ? b : a;
         if (!v.IsNumeric())
-            Fail(e.args[side]->range, fmt::format("'{}' needs numbers, not {}",
-                                                  OpText(e.binaryOp), DescribeValue(v)));
+            Fail(e.args[side]->range,
+                 fmt::format("'{}' needs numbers, not {}", OpText(e.binaryOp), DescribeValue(v)));
     }
     if (a.Is(ValueKind::Float) && b.Is(ValueKind::Float)) {
         double x = a.AsFloat(), y = b.AsFloat(), r = 0;
         switch (e.binaryOp) {
-            case B::Add: r = x + y; break;
-            case B::Sub: r = x - y; break;
-            case B::Mul: r = x * y; break;
+            case B::Add:
+                r = x + y;
+                break;
+            case B::Sub:
+                r = x - y;
+                break;
+            case B::Mul:
+                r = x * y;
+                break;
             case B::Div:
                 if (y == 0) Fail(e.args[1]->range, "division by zero");
                 r = x / y;
                 break;
-            default: break;
+            default:
+                break;
         }
         if (!std::isfinite(r)) Fail(e.range, "the result is too large to represent");
         return Value::Float(r);
@@ -436,15 +488,22 @@ Value Interp::Eval(const grammar::Expr& e) {
     Promote(a, b, ca, cb, &dims, &colour);
     for (int i = 0; i < dims; ++i) {
         switch (e.binaryOp) {
-            case B::Add: cr[i] = ca[i] + cb[i]; break;
-            case B::Sub: cr[i] = ca[i] - cb[i]; break;
-            case B::Mul: cr[i] = ca[i] * cb[i]; break;
+            case B::Add:
+                cr[i] = ca[i] + cb[i];
+                break;
+            case B::Sub:
+                cr[i] = ca[i] - cb[i];
+                break;
+            case B::Mul:
+                cr[i] = ca[i] * cb[i];
+                break;
             case B::Div:
                 if (cb[i] == 0)
                     Fail(e.args[1]->range, fmt::format("division by zero (component {})", i + 1));
                 cr[i] = ca[i] / cb[i];
                 break;
-            default: break;
+            default:
+                break;
         }
         if (!std::isfinite(cr[i])) Fail(e.range, "the result is too large to represent");
     }
@@ -459,13 +518,19 @@ Value Interp::EvalMember(const grammar::Expr& e) {
         Fail(e.args[0]->range,
              fmt::format("'.{}' needs a vector or colour, not {}", m, DescribeValue(v)));
     int index = -1;
-    if (m == "x" || m == "u" || m == "red") index = 0;
-    else if (m == "y" || m == "v" || m == "green") index = 1;
-    else if (m == "z" || m == "blue") index = 2;
-    else if (m == "t" || m == "filter") index = 3;
-    else if (m == "transmit") index = 4;
+    if (m == "x" || m == "u" || m == "red")
+        index = 0;
+    else if (m == "y" || m == "v" || m == "green")
+        index = 1;
+    else if (m == "z" || m == "blue")
+        index = 2;
+    else if (m == "t" || m == "filter")
+        index = 3;
+    else if (m == "transmit")
+        index = 4;
     else if (m == "gray" || m == "grey") {
-        return Value::Float(0.297 * v.Num(0) + 0.589 * v.Num(1) + (v.Dims() > 2 ? 0.114 * v.Num(2) : 0));
+        return Value::Float(0.297 * v.Num(0) + 0.589 * v.Num(1) +
+                            (v.Dims() > 2 ? 0.114 * v.Num(2) : 0));
     }
     if (index < 0) Fail(e.range, fmt::format("unknown component '.{}'", m));
     if (index >= v.Dims())
@@ -488,10 +553,11 @@ Value Interp::EvalColour(const grammar::Expr& e) {
                 return;
             }
             if (!v.Is(ValueKind::Vector) && !v.Is(ValueKind::Colour))
-                Fail(at, fmt::format("'{}' needs a float or vector, not {}", keyword, DescribeValue(v)));
+                Fail(at, fmt::format("'{}' needs a float or vector, not {}", keyword,
+                                     DescribeValue(v)));
             if (v.Dims() < count)
-                Fail(at, fmt::format("'{}' needs {} components, the vector has {}", keyword,
-                                     count, v.Dims()));
+                Fail(at, fmt::format("'{}' needs {} components, the vector has {}", keyword, count,
+                                     v.Dims()));
             if (v.Dims() > count)
                 Warn(at, fmt::format("'{}' uses {} components; the rest of this {}-component "
                                      "vector is ignored",
@@ -514,7 +580,9 @@ Value Interp::EvalColour(const grammar::Expr& e) {
                     Fail(at, fmt::format("expected a colour, found {}", DescribeValue(v)));
                 }
                 break;
-            case P::Rgb: set(0, 3, "rgb"); break;
+            case P::Rgb:
+                set(0, 3, "rgb");
+                break;
             case P::Rgbf: {
                 double t = c[4];
                 set(0, 4, "rgbf");
@@ -529,12 +597,24 @@ Value Interp::EvalColour(const grammar::Expr& e) {
                 c[3] = f;
                 break;
             }
-            case P::Rgbft: set(0, 5, "rgbft"); break;
-            case P::Red: one(0, "red"); break;
-            case P::Green: one(1, "green"); break;
-            case P::Blue: one(2, "blue"); break;
-            case P::Filter: one(3, "filter"); break;
-            case P::Transmit: one(4, "transmit"); break;
+            case P::Rgbft:
+                set(0, 5, "rgbft");
+                break;
+            case P::Red:
+                one(0, "red");
+                break;
+            case P::Green:
+                one(1, "green");
+                break;
+            case P::Blue:
+                one(2, "blue");
+                break;
+            case P::Filter:
+                one(3, "filter");
+                break;
+            case P::Transmit:
+                one(4, "transmit");
+                break;
         }
     }
     return Value::Colour5(c);
@@ -542,11 +622,14 @@ Value Interp::EvalColour(const grammar::Expr& e) {
 
 Value Interp::EvalCall(const grammar::Expr& e) {
     std::uint32_t r = Resolve(e);
-    if ((r & kTagMask) == kTagFunction) return CallFunction(static_cast<int>(r & kIdMask), *this, e);
+    if ((r & kTagMask) == kTagFunction)
+        return CallFunction(static_cast<int>(r & kIdMask), *this, e);
     const Value* v = symbols.Lookup(r & kIdMask);
     if (!v) {
-        support::Diagnostic d{support::Severity::Error, e.nameRange.IsValid() ? e.nameRange : e.range,
-                              fmt::format("unknown function or macro '{}'", e.text), {}};
+        support::Diagnostic d{support::Severity::Error,
+                              e.nameRange.IsValid() ? e.nameRange : e.range,
+                              fmt::format("unknown function or macro '{}'", e.text),
+                              {}};
         AddSuggestion(d, e.text, IdentifierCandidates());
         Fail(std::move(d));
     }
@@ -570,11 +653,12 @@ Value Interp::CallMacroForValue(const grammar::Expr& call, const MacroDef& macro
         Fail(call.range, fmt::format("macro '{}' produced no value", macro.item->name));
     }
     if (t.kind != Token::Kind::Value)
-        Fail(t.range, fmt::format("macro '{}' is used as a value but produced {}",
-                                  macro.item->name, Describe(t)));
+        Fail(t.range, fmt::format("macro '{}' is used as a value but produced {}", macro.item->name,
+                                  Describe(t)));
     Token extra = s.Take();
     if (extra.kind != Token::Kind::End) {
-        support::Diagnostic d{support::Severity::Error, call.range,
+        support::Diagnostic d{support::Severity::Error,
+                              call.range,
                               fmt::format("macro '{}' is used as a value but produced more than "
                                           "one item",
                                           macro.item->name),
@@ -595,16 +679,16 @@ Value Interp::BuildBlock(const grammar::Expr& block, const BlockState* context) 
     }
     support::SourceRange nameAt = block.nameRange.IsValid() ? block.nameRange : block.range;
     if (r == NodeCache::kMissing - 1) {
-        support::Diagnostic d{support::Severity::Error, nameAt,
-                              fmt::format("unknown keyword '{}'", block.text), {}};
+        support::Diagnostic d{
+            support::Severity::Error, nameAt, fmt::format("unknown keyword '{}'", block.text), {}};
         AddSuggestion(d, block.text, registry.BlockNames());
         Fail(std::move(d));
     }
     const KeywordInfo& k = registry.All()[r];
     CheckNativeStack(block.range);
     Stream s(*this, block.body);
-    s.SetEndRange({block.range.file, block.range.end > block.range.begin ? block.range.end - 1
-                                                                         : block.range.end,
+    s.SetEndRange({block.range.file,
+                   block.range.end > block.range.begin ? block.range.end - 1 : block.range.end,
                    block.range.end});
     return k.block(*this, s, block, context);
 }

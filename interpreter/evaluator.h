@@ -1,15 +1,5 @@
 #pragma once
 
-#include <cstdint>
-#include <map>
-#include <optional>
-#include <memory>
-#include <set>
-#include <string>
-#include <string_view>
-#include <tuple>
-#include <vector>
-
 #include "grammar/ast.h"
 #include "interpreter/interpreter.h"
 #include "interpreter/symbols.h"
@@ -17,6 +7,16 @@
 #include "scene/scene.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <vector>
 
 /// The evaluator core: expressions, the item stream with directives and macro expansion, and
 /// the shared state every builder uses (diagnostics, budget, the scene under construction).
@@ -73,7 +73,7 @@ const grammar::Item* LayerOfDeclaredTexture(const grammar::Body& items, std::siz
 /// The token stream of one body. Pushes its frames on the interpreter's shared stack and pops
 /// whatever is left of them when destroyed (also during error unwinding).
 class Stream {
-public:
+  public:
     /// A stream over nothing yet; Push* fills it.
     explicit Stream(Interp& in);
     Stream(Interp& in, const grammar::Body& body);
@@ -94,7 +94,7 @@ public:
     /// current pigment/finish/interior, as POV-Ray edits those in place.
     BlockState* consumer = nullptr;
 
-private:
+  private:
     bool Advance(Token& out);
     std::size_t base;
     Token peeked;
@@ -104,7 +104,7 @@ private:
 
 /// The state every builder shares. One per Evaluate call.
 class Interp {
-public:
+  public:
     Interp(support::SourceManager& sources, support::Diagnostics& diags, const Options& options);
     ~Interp();
 
@@ -140,8 +140,8 @@ public:
     }
     /// Accounts for `n` new scene objects made by the block at `where`.
     void CountObjects(std::uint64_t n, support::SourceRange where);
-    /// Accounts for a new string of `bytes` (checked against the memory budget).
-    void CountString(std::size_t bytes);
+    /// Accounts for a new string or array of `bytes` (checked against the memory budget).
+    void CountBytes(std::size_t bytes);
     /// Guards native recursion (block and expression nesting, expression-level macro calls):
     /// fails cleanly long before the evaluation thread's stack runs out.
     void CheckNativeStack(support::SourceRange where);
@@ -200,7 +200,7 @@ public:
         bool otherErrors = false;
     };
     Deferral* deferral = nullptr;
-    support::SourceRange currentItem;       ///< the item being evaluated (budget errors)
+    support::SourceRange currentItem;  ///< the item being evaluated (budget errors)
 
     scene::Scene scene;
     /// `default { texture {...} }`: applied to top-level objects without a texture.
@@ -211,7 +211,7 @@ public:
     /// as in POV-Ray, and rand(S) advances that stream.
     std::vector<std::uint32_t> randomStreams;
 
-private:
+  private:
     friend class Stream;
     [[noreturn]] void StepsExceeded();
     std::uint32_t Resolve(const grammar::Expr& e);
@@ -250,7 +250,7 @@ private:
     std::map<std::string, IncludedFile> includeCache;
     std::vector<std::unique_ptr<grammar::File>> ownedFiles;
 
-public:
+  public:
     /// Set by the evaluation thread: where its stack begins and how much of it may be used.
     void SetNativeStack(const char* base, std::size_t usable) {
         stackBase = base;

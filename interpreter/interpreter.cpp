@@ -1,18 +1,17 @@
 #include "interpreter/interpreter.h"
 
-#include <pthread.h>
+#include "grammar/parser.h"
+#include "interpreter/builder.h"
+#include "interpreter/evaluator.h"
+#include "interpreter/registry.h"
+
+#include <fmt/format.h>
 
 #include <exception>
 #include <filesystem>
 #include <functional>
 #include <new>
-
-#include <fmt/format.h>
-
-#include "grammar/parser.h"
-#include "interpreter/builder.h"
-#include "interpreter/evaluator.h"
-#include "interpreter/registry.h"
+#include <pthread.h>
 
 namespace snell::interp {
 
@@ -110,9 +109,11 @@ void Interp::RunDeclares() {
 
 void Interp::AddTopLevel(Token& t) {
     static BlockState top(0, TopLevelBlock());
-    if (t.kind == Token::Kind::Keyword || t.kind == Token::Kind::Word) UnknownKeyword(*this, t, top);
+    if (t.kind == Token::Kind::Keyword || t.kind == Token::Kind::Word)
+        UnknownKeyword(*this, t, top);
     switch (t.value.Kind()) {
-        case ValueKind::Error: return;  // reported already
+        case ValueKind::Error:
+            return;  // reported already
         case ValueKind::Object: {
             ObjectValue v = t.value.TakePayload<ObjectValue>();
             if (!v.object.texture && defaultTexture) v.object.texture = defaultTexture;
@@ -121,11 +122,13 @@ void Interp::AddTopLevel(Token& t) {
             scene.objects.push_back(std::move(v.object));
             return;
         }
-        case ValueKind::Light: scene.lights.push_back(t.value.Payload<scene::Light>()); return;
+        case ValueKind::Light:
+            scene.lights.push_back(t.value.Payload<scene::Light>());
+            return;
         case ValueKind::Camera:
             if (scene.hasCamera) {
-                support::Diagnostic d{support::Severity::Warning, t.range,
-                                      "a second camera replaces the first", {}};
+                support::Diagnostic d{
+                    support::Severity::Warning, t.range, "a second camera replaces the first", {}};
                 d.Note(scene.camera.range, "the first camera");
                 Warn(std::move(d));
             }

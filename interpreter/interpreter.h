@@ -1,5 +1,9 @@
 #pragma once
 
+#include "scene/scene.h"
+#include "support/diagnostics.h"
+#include "support/source.h"
+
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
@@ -7,20 +11,16 @@
 #include <utility>
 #include <vector>
 
-#include "scene/scene.h"
-#include "support/diagnostics.h"
-#include "support/source.h"
-
 namespace snell::interp {
 
 /// Limits on evaluation. The language is Turing-complete (#while, recursive #macro), so every
 /// run is bounded; hitting a limit is an error that names the limit and the option raising it.
 struct Budget {
-    std::uint64_t steps = 200'000'000;        ///< --max-steps: evaluated nodes
-    int macroDepth = 1000;                    ///< --max-depth: nested macro calls
-    int includeDepth = 10;                    ///< POV-Ray's limit for nested #include
-    std::uint64_t objects = 20'000'000;       ///< --max-objects: objects created
-    std::uint64_t memoryBytes = 8ull << 30;   ///< --max-memory: estimated bytes of values
+    std::uint64_t steps = 200'000'000;       ///< --max-steps: evaluated nodes
+    int macroDepth = 1000;                   ///< --max-depth: nested macro calls
+    int includeDepth = 10;                   ///< POV-Ray's limit for nested #include
+    std::uint64_t objects = 20'000'000;      ///< --max-objects: objects created
+    std::uint64_t memoryBytes = 8ull << 30;  ///< --max-memory: estimated bytes of values
 };
 
 struct Options {

@@ -73,21 +73,36 @@ std::string KeywordHelp(std::string_view name) {
 
 std::string_view ContextName(CtxSet c) {
     switch (c) {
-        case ctx::Object: return "object";
-        case ctx::Texture: return "texture";
-        case ctx::Pigment: return "pigment";
-        case ctx::Finish: return "finish";
-        case ctx::Reflection: return "reflection";
-        case ctx::Interior: return "interior";
-        case ctx::Camera: return "camera";
-        case ctx::Light: return "light_source";
-        case ctx::Global: return "global_settings";
-        case ctx::Transform: return "transform";
-        case ctx::ImageMap: return "image_map";
-        case ctx::Material: return "material";
-        case ctx::Background: return "background";
-        case ctx::Default: return "default";
-        default: return "block";
+        case ctx::Object:
+            return "object";
+        case ctx::Texture:
+            return "texture";
+        case ctx::Pigment:
+            return "pigment";
+        case ctx::Finish:
+            return "finish";
+        case ctx::Reflection:
+            return "reflection";
+        case ctx::Interior:
+            return "interior";
+        case ctx::Camera:
+            return "camera";
+        case ctx::Light:
+            return "light_source";
+        case ctx::Global:
+            return "global_settings";
+        case ctx::Transform:
+            return "transform";
+        case ctx::ImageMap:
+            return "image_map";
+        case ctx::Material:
+            return "material";
+        case ctx::Background:
+            return "background";
+        case ctx::Default:
+            return "default";
+        default:
+            return "block";
     }
 }
 

@@ -1,14 +1,14 @@
 #pragma once
 
+#include "grammar/ast.h"
+#include "interpreter/value.h"
+
 #include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
-
-#include "grammar/ast.h"
-#include "interpreter/value.h"
 
 /// The keyword registry: one table of every block keyword (sphere, texture, camera...) and
 /// every modifier keyword (translate, ambient, look_at...) with its builder, syntax and a
@@ -61,7 +61,7 @@ struct KeywordInfo {
 };
 
 class Registry {
-public:
+  public:
     /// The registry with every family's rows.
     static const Registry& Get();
 
@@ -76,7 +76,7 @@ public:
     std::vector<std::string_view> BlockNames() const;
     std::span<const KeywordInfo> All() const { return rows; }
 
-private:
+  private:
     Registry();
     std::vector<KeywordInfo> rows;
     std::unordered_map<std::string_view, std::vector<std::size_t>> byName;

@@ -1,12 +1,12 @@
 #pragma once
 
+#include "interpreter/value.h"
+
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
-
-#include "interpreter/value.h"
 
 namespace snell::interp {
 
@@ -26,7 +26,7 @@ using SymbolId = std::uint32_t;
 ///   macro parameters passed a plain identifier write assignments through to it (POV-Ray
 ///   passes identifiers by reference; here the value is copied in and written back).
 class SymbolTable {
-public:
+  public:
     SymbolTable();
 
     SymbolId Intern(std::string_view name);
@@ -59,7 +59,7 @@ public:
     /// Names with a visible binding (for "did you mean" hints).
     std::vector<std::string_view> VisibleNames() const;
 
-private:
+  private:
     struct Binding {
         Value value;
         int depth = 0;
@@ -80,7 +80,7 @@ private:
 
     std::vector<Symbol> symbols;
     std::unordered_map<std::string, SymbolId> byName;
-    std::vector<SymbolId> log;           ///< symbols bound in non-global scopes, in order
+    std::vector<SymbolId> log;            ///< symbols bound in non-global scopes, in order
     std::vector<std::size_t> scopeMarks;  ///< log size when each open scope began
     int depth = 0;
 };
@@ -88,13 +88,13 @@ private:
 /// A map from AST node addresses to small integers, for caching name resolution per node
 /// (the AST is immutable and outlives the run). Open addressing, linear probing.
 class NodeCache {
-public:
+  public:
     static constexpr std::uint32_t kMissing = 0xFFFFFFFFu;
     NodeCache();
     std::uint32_t Find(const void* key) const;
     void Insert(const void* key, std::uint32_t value);
 
-private:
+  private:
     struct Slot {
         const void* key = nullptr;
         std::uint32_t value = 0;

@@ -6,28 +6,50 @@ namespace snell::interp {
 
 std::string_view KindName(ValueKind kind) {
     switch (kind) {
-        case ValueKind::None: return "nothing";
-        case ValueKind::Error: return "error";
-        case ValueKind::Float: return "float";
-        case ValueKind::Vector: return "vector";
-        case ValueKind::Colour: return "colour";
-        case ValueKind::String: return "string";
-        case ValueKind::Matrix: return "matrix";
-        case ValueKind::Macro: return "macro";
-        case ValueKind::Object: return "object";
-        case ValueKind::Light: return "light_source";
-        case ValueKind::Camera: return "camera";
-        case ValueKind::Texture: return "texture";
-        case ValueKind::Pigment: return "pigment";
-        case ValueKind::Finish: return "finish";
-        case ValueKind::Normal: return "normal";
-        case ValueKind::Interior: return "interior";
-        case ValueKind::Material: return "material";
-        case ValueKind::Transform: return "transform";
-        case ValueKind::Reflection: return "reflection";
-        case ValueKind::ImageMap: return "image_map";
-        case ValueKind::Array: return "array";
-        case ValueKind::Deferred: return "unsupported value";
+        case ValueKind::None:
+            return "nothing";
+        case ValueKind::Error:
+            return "error";
+        case ValueKind::Float:
+            return "float";
+        case ValueKind::Vector:
+            return "vector";
+        case ValueKind::Colour:
+            return "colour";
+        case ValueKind::String:
+            return "string";
+        case ValueKind::Matrix:
+            return "matrix";
+        case ValueKind::Macro:
+            return "macro";
+        case ValueKind::Object:
+            return "object";
+        case ValueKind::Light:
+            return "light_source";
+        case ValueKind::Camera:
+            return "camera";
+        case ValueKind::Texture:
+            return "texture";
+        case ValueKind::Pigment:
+            return "pigment";
+        case ValueKind::Finish:
+            return "finish";
+        case ValueKind::Normal:
+            return "normal";
+        case ValueKind::Interior:
+            return "interior";
+        case ValueKind::Material:
+            return "material";
+        case ValueKind::Transform:
+            return "transform";
+        case ValueKind::Reflection:
+            return "reflection";
+        case ValueKind::ImageMap:
+            return "image_map";
+        case ValueKind::Array:
+            return "array";
+        case ValueKind::Deferred:
+            return "unsupported value";
     }
     return "value";
 }
@@ -102,8 +124,10 @@ std::string Value::ToString() const {
             }
             return s + ">";
         }
-        case ValueKind::String: return "\"" + AsString() + "\"";
-        default: return std::string(KindName(kind));
+        case ValueKind::String:
+            return "\"" + AsString() + "\"";
+        default:
+            return std::string(KindName(kind));
     }
 }
 

@@ -1,5 +1,11 @@
 #pragma once
 
+#include "scene/scene.h"
+#include "support/diagnostics.h"
+#include "support/source.h"
+
+#include <glm/vec3.hpp>
+
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -7,12 +13,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <glm/vec3.hpp>
-
-#include "scene/scene.h"
-#include "support/diagnostics.h"
-#include "support/source.h"
 
 namespace snell::grammar {
 struct Item;
@@ -25,8 +25,8 @@ struct Item;
 namespace snell::interp {
 
 enum class ValueKind : std::uint8_t {
-    None,    ///< no value (a statement such as global_settings produced nothing)
-    Error,   ///< the result of a failed evaluation: using it fails silently (no cascade)
+    None,   ///< no value (a statement such as global_settings produced nothing)
+    Error,  ///< the result of a failed evaluation: using it fails silently (no cascade)
     Float,
     Vector,  ///< 2 to 5 components
     Colour,  ///< 5 components: r g b filter transmit
@@ -96,7 +96,7 @@ struct StringValue {
 };
 
 class Value {
-public:
+  public:
     Value() = default;
 
     static Value Float(double f);
@@ -147,7 +147,7 @@ public:
     /// Readable text for #debug and messages ("<1, 2, 3>", "object"...).
     std::string ToString() const;
 
-private:
+  private:
     ValueKind kind = ValueKind::None;
     std::uint8_t dims = 0;
     std::array<double, 5> c{};

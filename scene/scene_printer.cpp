@@ -16,7 +16,9 @@ std::string Num(double v) {
     return buf;
 }
 
-std::string Vec(const glm::dvec3& v) { return "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">"; }
+std::string Vec(const glm::dvec3& v) {
+    return "<" + Num(v.x) + ", " + Num(v.y) + ", " + Num(v.z) + ">";
+}
 
 std::string Col(const Colour& c) {
     return "rgbft <" + Num(c.rgb.r) + ", " + Num(c.rgb.g) + ", " + Num(c.rgb.b) + ", " +
@@ -34,38 +36,52 @@ std::string Matrix(const Transform& t) { return t.ToString(); }
 
 const char* PigmentKindName(PigmentKind k) {
     switch (k) {
-        case PigmentKind::Solid: return "solid";
-        case PigmentKind::Checker: return "checker";
-        case PigmentKind::ImageMap: return "image_map";
+        case PigmentKind::Solid:
+            return "solid";
+        case PigmentKind::Checker:
+            return "checker";
+        case PigmentKind::ImageMap:
+            return "image_map";
     }
     return "?";
 }
 
 const char* CsgName(CsgOp op) {
     switch (op) {
-        case CsgOp::Union: return "union";
-        case CsgOp::Merge: return "merge";
-        case CsgOp::Intersection: return "intersection";
-        case CsgOp::Difference: return "difference";
+        case CsgOp::Union:
+            return "union";
+        case CsgOp::Merge:
+            return "merge";
+        case CsgOp::Intersection:
+            return "intersection";
+        case CsgOp::Difference:
+            return "difference";
     }
     return "?";
 }
 
 const char* FresnelName(FresnelMode m) {
     switch (m) {
-        case FresnelMode::Exact: return "exact";
-        case FresnelMode::Schlick: return "schlick";
-        case FresnelMode::Polarized: return "polarized";
+        case FresnelMode::Exact:
+            return "exact";
+        case FresnelMode::Schlick:
+            return "schlick";
+        case FresnelMode::Polarized:
+            return "polarized";
     }
     return "?";
 }
 
 const char* FilterName(TextureFilter f) {
     switch (f) {
-        case TextureFilter::Default: return "default";
-        case TextureFilter::None: return "none";
-        case TextureFilter::Distance: return "distance";
-        case TextureFilter::Differentials: return "differentials";
+        case TextureFilter::Default:
+            return "default";
+        case TextureFilter::None:
+            return "none";
+        case TextureFilter::Distance:
+            return "distance";
+        case TextureFilter::Differentials:
+            return "differentials";
     }
     return "?";
 }
@@ -73,7 +89,7 @@ const char* FilterName(TextureFilter f) {
 // ------------------------------------------------------------------------------ text
 
 class TextPrinter {
-public:
+  public:
     explicit TextPrinter(const support::SourceManager& sources) : sources(sources) {}
 
     void Line(int depth, const std::string& text) {
@@ -112,7 +128,8 @@ public:
         add("roughness", f.roughness, d.roughness);
         add("metallic", f.metallic, d.metallic);
         if (f.conserveEnergy) s += " conserve_energy";
-        if (f.fresnelMode != FresnelMode::Exact) s += std::string(" fresnel_mode ") + FresnelName(f.fresnelMode);
+        if (f.fresnelMode != FresnelMode::Exact)
+            s += std::string(" fresnel_mode ") + FresnelName(f.fresnelMode);
         const Reflection& r = f.reflection;
         if (r.min != glm::dvec3(0.0) || r.max != glm::dvec3(0.0) || r.fresnel) {
             s += " reflection { min " + Vec(r.min) + " max " + Vec(r.max);
@@ -159,10 +176,12 @@ public:
                     Num(x.radius) + (x.holeRadius != 0 ? " hole " + Num(x.holeRadius) : "");
             }
             void operator()(const Torus& x) {
-                s = "torus major " + Num(x.major) + " minor " + Num(x.minor) + (x.sturm ? " sturm" : "");
+                s = "torus major " + Num(x.major) + " minor " + Num(x.minor) +
+                    (x.sturm ? " sturm" : "");
             }
             void operator()(const Csg& x) {
-                s = std::string(CsgName(x.op)) + " (" + std::to_string(x.children.size()) + " children)";
+                s = std::string(CsgName(x.op)) + " (" + std::to_string(x.children.size()) +
+                    " children)";
             }
         };
         std::visit(Shape{s}, o.shape);
@@ -171,7 +190,8 @@ public:
         if (o.noShadow) s += " no_shadow";
         if (o.hollow) s += " hollow";
         Line(depth, s);
-        if (!o.parentFromObject.IsIdentity()) Line(depth + 1, "parentFromObject " + Matrix(o.parentFromObject));
+        if (!o.parentFromObject.IsIdentity())
+            Line(depth + 1, "parentFromObject " + Matrix(o.parentFromObject));
         if (o.texture) {
             PrintTexture(depth + 1, *o.texture);
             if (!o.objectFromTexture.IsIdentity())
@@ -205,7 +225,8 @@ public:
         Line(1, "adc_bailout " + Num(g.adcBailout));
         Line(1, "assumed_gamma " + Num(g.assumedGamma) + (g.assumedGammaSet ? "" : " (default)"));
         Line(1, "ambient_light " + Vec(g.ambientLight));
-        if (g.rayOffset == RayOffsetMode::Fixed) Line(1, "ray_offset fixed " + Num(g.rayOffsetEpsilon));
+        if (g.rayOffset == RayOffsetMode::Fixed)
+            Line(1, "ray_offset fixed " + Num(g.rayOffsetEpsilon));
         if (g.textureFilter != TextureFilter::Default)
             Line(1, std::string("texture_filter ") + FilterName(g.textureFilter));
         Line(0, "background " + Col(scene.background));
@@ -227,7 +248,7 @@ public:
 // ------------------------------------------------------------------------------ JSON
 
 class JsonWriter {
-public:
+  public:
     explicit JsonWriter(const support::SourceManager& sources) : sources(sources) {}
 
     static std::string Quote(std::string_view s) {
@@ -254,7 +275,9 @@ public:
         std::snprintf(buf, sizeof buf, "%.9g", v);
         return buf;
     }
-    static std::string V(const glm::dvec3& v) { return "[" + N(v.x) + "," + N(v.y) + "," + N(v.z) + "]"; }
+    static std::string V(const glm::dvec3& v) {
+        return "[" + N(v.x) + "," + N(v.y) + "," + N(v.z) + "]";
+    }
     static std::string C(const Colour& c) {
         return "[" + N(c.rgb.r) + "," + N(c.rgb.g) + "," + N(c.rgb.b) + "," + N(c.filter) + "," +
                N(c.transmit) + "]";
@@ -276,16 +299,19 @@ public:
     }
 
     std::string PigmentJson(const scene::Pigment& p) {
-        std::string s = "{\"kind\":" + Quote(PigmentKindName(p.kind)) + ",\"colour\":" + C(p.colour) +
-                        ",\"checker\":[" + C(p.checker[0]) + "," + C(p.checker[1]) + "]";
+        std::string s = "{\"kind\":" + Quote(PigmentKindName(p.kind)) +
+                        ",\"colour\":" + C(p.colour) + ",\"checker\":[" + C(p.checker[0]) + "," +
+                        C(p.checker[1]) + "]";
         if (p.image) {
             const ImageMap& im = *p.image;
             s += ",\"image\":{\"format\":" + Quote(im.format) + ",\"path\":" + Quote(im.path) +
-                 ",\"resolvedPath\":" + Quote(im.resolvedPath) + ",\"mapType\":" +
-                 std::to_string(im.mapType) + ",\"interpolate\":" + std::to_string(im.interpolate) +
-                 ",\"once\":" + B(im.once) + "}";
+                 ",\"resolvedPath\":" + Quote(im.resolvedPath) +
+                 ",\"mapType\":" + std::to_string(im.mapType) +
+                 ",\"interpolate\":" + std::to_string(im.interpolate) + ",\"once\":" + B(im.once) +
+                 "}";
         }
-        return s + ",\"textureFromPigment\":" + M(p.textureFromPigment) + ",\"at\":" + At(p.range) + "}";
+        return s + ",\"textureFromPigment\":" + M(p.textureFromPigment) + ",\"at\":" + At(p.range) +
+               "}";
     }
     std::string FinishJson(const scene::Finish& f) {
         const Reflection& r = f.reflection;
@@ -302,8 +328,8 @@ public:
     }
     std::string TextureJson(const scene::Texture& t) {
         return "{\"pigment\":" + PigmentJson(t.pigment) + ",\"finish\":" + FinishJson(t.finish) +
-               ",\"hasNormal\":" + B(t.hasNormal) + ",\"objectFromTexture\":" +
-               M(t.objectFromTexture) + ",\"at\":" + At(t.range) + "}";
+               ",\"hasNormal\":" + B(t.hasNormal) +
+               ",\"objectFromTexture\":" + M(t.objectFromTexture) + ",\"at\":" + At(t.range) + "}";
     }
     std::string ObjectJson(const scene::Object& o) {
         std::string s = "{";
@@ -314,18 +340,21 @@ public:
                 s += "\"kind\":\"sphere\",\"center\":" + V(x.center) + ",\"radius\":" + N(x.radius);
             }
             void operator()(const Plane& x) {
-                s += "\"kind\":\"plane\",\"normal\":" + V(x.normal) + ",\"distance\":" + N(x.distance);
+                s += "\"kind\":\"plane\",\"normal\":" + V(x.normal) +
+                     ",\"distance\":" + N(x.distance);
             }
             void operator()(const Box& x) {
-                s += "\"kind\":\"box\",\"corner1\":" + V(x.corner1) + ",\"corner2\":" + V(x.corner2);
+                s +=
+                    "\"kind\":\"box\",\"corner1\":" + V(x.corner1) + ",\"corner2\":" + V(x.corner2);
             }
             void operator()(const Cylinder& x) {
                 s += "\"kind\":\"cylinder\",\"base\":" + V(x.base) + ",\"cap\":" + V(x.cap) +
                      ",\"radius\":" + N(x.radius) + ",\"open\":" + B(x.open);
             }
             void operator()(const Cone& x) {
-                s += "\"kind\":\"cone\",\"base\":" + V(x.base) + ",\"baseRadius\":" + N(x.baseRadius) +
-                     ",\"cap\":" + V(x.cap) + ",\"capRadius\":" + N(x.capRadius) + ",\"open\":" + B(x.open);
+                s += "\"kind\":\"cone\",\"base\":" + V(x.base) +
+                     ",\"baseRadius\":" + N(x.baseRadius) + ",\"cap\":" + V(x.cap) +
+                     ",\"capRadius\":" + N(x.capRadius) + ",\"open\":" + B(x.open);
             }
             void operator()(const Disc& x) {
                 s += "\"kind\":\"disc\",\"center\":" + V(x.center) + ",\"normal\":" + V(x.normal) +
@@ -361,29 +390,32 @@ public:
 
     std::string SceneJson(const scene::Scene& sc) {
         const Camera& c = sc.camera;
-        std::string s = "{\"camera\":{\"default\":" + B(!sc.hasCamera) + ",\"location\":" +
-                        V(c.location) + ",\"direction\":" + V(c.direction) + ",\"right\":" +
-                        V(c.right) + ",\"up\":" + V(c.up) + ",\"at\":" + At(c.range) + "}";
+        std::string s = "{\"camera\":{\"default\":" + B(!sc.hasCamera) +
+                        ",\"location\":" + V(c.location) + ",\"direction\":" + V(c.direction) +
+                        ",\"right\":" + V(c.right) + ",\"up\":" + V(c.up) +
+                        ",\"at\":" + At(c.range) + "}";
         s += ",\"lights\":[";
         for (std::size_t i = 0; i < sc.lights.size(); ++i) {
             const Light& l = sc.lights[i];
-            s += std::string(i ? "," : "") + "{\"position\":" + V(l.position) + ",\"colour\":" +
-                 V(l.colour) + ",\"shadowless\":" + B(l.shadowless) + ",\"at\":" + At(l.range) + "}";
+            s += std::string(i ? "," : "") + "{\"position\":" + V(l.position) +
+                 ",\"colour\":" + V(l.colour) + ",\"shadowless\":" + B(l.shadowless) +
+                 ",\"at\":" + At(l.range) + "}";
         }
         const GlobalSettings& g = sc.globals;
         s += "],\"globals\":{\"maxTraceLevel\":" + std::to_string(g.maxTraceLevel) +
              ",\"adcBailout\":" + N(g.adcBailout) + ",\"assumedGamma\":" + N(g.assumedGamma) +
-             ",\"assumedGammaSet\":" + B(g.assumedGammaSet) + ",\"ambientLight\":" +
-             V(g.ambientLight) + ",\"rayOffset\":" +
-             Quote(g.rayOffset == RayOffsetMode::Fixed ? "fixed" : "robust") +
-             ",\"rayOffsetEpsilon\":" + N(g.rayOffsetEpsilon) + ",\"textureFilter\":" +
-             Quote(FilterName(g.textureFilter)) + "}";
+             ",\"assumedGammaSet\":" + B(g.assumedGammaSet) +
+             ",\"ambientLight\":" + V(g.ambientLight) +
+             ",\"rayOffset\":" + Quote(g.rayOffset == RayOffsetMode::Fixed ? "fixed" : "robust") +
+             ",\"rayOffsetEpsilon\":" + N(g.rayOffsetEpsilon) +
+             ",\"textureFilter\":" + Quote(FilterName(g.textureFilter)) + "}";
         s += ",\"background\":" + C(sc.background) + ",\"version\":" + N(sc.version);
         s += ",\"extensions\":[";
         for (std::size_t i = 0; i < sc.features.extensions.size(); ++i)
             s += (i ? "," : "") + Quote(sc.features.extensions[i]);
         s += "],\"objects\":[";
-        for (std::size_t i = 0; i < sc.objects.size(); ++i) s += (i ? "," : "") + ObjectJson(sc.objects[i]);
+        for (std::size_t i = 0; i < sc.objects.size(); ++i)
+            s += (i ? "," : "") + ObjectJson(sc.objects[i]);
         return s + "]}\n";
     }
 

@@ -1,9 +1,9 @@
 #pragma once
 
-#include <string>
-
 #include "scene/scene.h"
 #include "support/source.h"
+
+#include <string>
 
 namespace snell::scene {
 

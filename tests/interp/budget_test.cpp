@@ -1,8 +1,8 @@
 // The evaluation budget: runaway scenes stop with an error naming the limit and its option,
 // quickly, and without exhausting the native stack.
-#include <gtest/gtest.h>
-
 #include "interp_test_util.h"
+
+#include <gtest/gtest.h>
 
 namespace snell::interp::testing {
 namespace {
@@ -79,8 +79,10 @@ TEST(Budget, ObjectCount) {
 TEST(Budget, CopiesOfADeclaredObjectCount) {
     Options o;
     o.budget.objects = 1000;
-    Eval e("#declare U = union { #for (I, 1, 100) sphere { 0, 1 } #end }\n"
-           "#for (I, 1, 20) object { U } #end\n", o);
+    Eval e(
+        "#declare U = union { #for (I, 1, 100) sphere { 0, 1 } #end }\n"
+        "#for (I, 1, 20) object { U } #end\n",
+        o);
     EXPECT_NE(e.Headlines().find("error: evaluation created more than 1000 objects"),
               std::string::npos)
         << e.Headlines();

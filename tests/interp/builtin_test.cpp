@@ -1,7 +1,7 @@
 // Built-in constants and functions: values (checked against POV-Ray 3.7) and argument errors.
-#include <gtest/gtest.h>
-
 #include "interp_test_util.h"
+
+#include <gtest/gtest.h>
 
 namespace snell::interp::testing {
 namespace {
@@ -115,8 +115,9 @@ TEST(Builtin, StrFormatsLikePovRay) {
 }
 
 TEST(Builtin, DefinedTakesAnIdentifier) {
-    Eval e("#declare A = 1;\n"
-           "#debug concat(str(defined(A), 0, 0), str(defined(B), 0, 0), str(defined(pi), 0, 0))\n");
+    Eval e(
+        "#declare A = 1;\n"
+        "#debug concat(str(defined(A), 0, 0), str(defined(B), 0, 0), str(defined(pi), 0, 0))\n");
     EXPECT_EQ(e.Debug(), "101");
 }
 
@@ -128,8 +129,9 @@ TEST(Builtin, WrongArityIsReportedAtTheCall) {
               "              ^~~~~~~~~~\n");
     EXPECT_EQ(Num("select(1, 2)"),
               "ERROR: test.pov:1:12: error: 'select' takes 3 or 4 arguments, not 2\n");
-    EXPECT_EQ(Print("concat()"), "ERROR: test.pov:1:8: error: 'concat' takes at least 1 "
-                                 "argument, not 0\n");
+    EXPECT_EQ(Print("concat()"),
+              "ERROR: test.pov:1:8: error: 'concat' takes at least 1 "
+              "argument, not 0\n");
 }
 
 TEST(Builtin, WrongTypeIsReportedAtTheArgument) {
@@ -138,14 +140,17 @@ TEST(Builtin, WrongTypeIsReportedAtTheArgument) {
               "test.pov:1:18: error: argument 1 of 'sin' must be a float, not a string\n"
               " #declare A = sin(\"x\");\n"
               "                  ^~~\n");
-    EXPECT_EQ(Print("concat(\"a\", 1)"),
-              "ERROR: test.pov:1:20: error: argument 2 of 'concat' must be a string, not a float\n");
+    EXPECT_EQ(
+        Print("concat(\"a\", 1)"),
+        "ERROR: test.pov:1:20: error: argument 2 of 'concat' must be a string, not a float\n");
 }
 
 TEST(Builtin, DomainErrors) {
-    EXPECT_EQ(Num("sqrt(-1)"), "ERROR: test.pov:1:17: error: sqrt: the argument must not be negative\n");
+    EXPECT_EQ(Num("sqrt(-1)"),
+              "ERROR: test.pov:1:17: error: sqrt: the argument must not be negative\n");
     EXPECT_EQ(Num("ln(0)"), "ERROR: test.pov:1:15: error: ln: the argument must be positive\n");
-    EXPECT_EQ(Num("asin(2)"), "ERROR: test.pov:1:17: error: asin: the argument must lie in [-1, 1]\n");
+    EXPECT_EQ(Num("asin(2)"),
+              "ERROR: test.pov:1:17: error: asin: the argument must lie in [-1, 1]\n");
     EXPECT_EQ(Num("mod(1, 0)"), "ERROR: test.pov:1:19: error: mod: division by zero\n");
     EXPECT_EQ(Num("exp(1000)"),
               "ERROR: test.pov:1:12: error: 'exp' gives a result that is not a finite number\n");

@@ -1,10 +1,10 @@
 // The camera after POV-Ray 3.7's rules (Parse_Camera, language version >= 3.5). The same
 // rules were cross-checked against povray 3.7 renders of marker spheres (sub-pixel agreement).
-#include <cmath>
+#include "interp_test_util.h"
 
 #include <gtest/gtest.h>
 
-#include "interp_test_util.h"
+#include <cmath>
 
 namespace snell::interp::testing {
 namespace {
@@ -76,9 +76,9 @@ TEST(Camera, SkyTiltsTheImage) {
 }
 
 TEST(Camera, DirectionUpAndRightLengthsSurviveLookAt) {
-    scene::Camera c =
-        CameraOf("location <0, 0, -4> direction <0, 0, 1.5> right <1.6, 0, 0> up <0, 1.2, 0> "
-                 "look_at <1, 0, 0>");
+    scene::Camera c = CameraOf(
+        "location <0, 0, -4> direction <0, 0, 1.5> right <1.6, 0, 0> up <0, 1.2, 0> "
+        "look_at <1, 0, 0>");
     EXPECT_NEAR(glm::length(c.direction), 1.5, 1e-12);
     EXPECT_NEAR(glm::length(c.right), 1.6, 1e-12);
     EXPECT_NEAR(glm::length(c.up), 1.2, 1e-12);
@@ -94,8 +94,9 @@ TEST(Camera, TransformsApplyAfterLookAt) {
 }
 
 TEST(Camera, DeclaredCameraTakesTransforms) {
-    Eval e("#declare C = camera { location <0, 0, -5> look_at 0 }\n"
-           "camera { C translate <1, 2, 3> }\n");
+    Eval e(
+        "#declare C = camera { location <0, 0, -5> look_at 0 }\n"
+        "camera { C translate <1, 2, 3> }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     ExpectNear(e.scene->camera.location, {1, 2, -2}, "location");
     ExpectNear(e.scene->camera.direction, {0, 0, 1}, "direction");

@@ -1,7 +1,7 @@
 // Diagnostics behaviour across the stage: recovery, limits, de-duplication, robustness.
-#include <gtest/gtest.h>
-
 #include "interp_test_util.h"
+
+#include <gtest/gtest.h>
 
 namespace snell::interp::testing {
 namespace {
@@ -76,17 +76,19 @@ namespace {
 
 TEST(Deferred, UnsupportedFeaturesInUnusedDeclarationsDoNoHarm) {
     // POV-Ray include files declare textures with patterns snell lacks; unused, they are fine.
-    Eval e("#declare Jade = texture { pigment { marble color_map { [0 rgb 0] [1 rgb 1] } } }\n"
-           "#declare F = function { x * y }\n"
-           "sphere { 0, 1 }\n");
+    Eval e(
+        "#declare Jade = texture { pigment { marble color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+        "#declare F = function { x * y }\n"
+        "sphere { 0, 1 }\n");
     EXPECT_TRUE(e.Ok()) << e.Messages();
     EXPECT_EQ(e.diags.ErrorCount(), 0u);
 }
 
 TEST(Deferred, TheErrorAppearsWhereTheNameIsUsed) {
-    Eval e("#declare Jade = texture { pigment { marble } }\n"
-           "sphere { 0, 1 texture { Jade } }\n"
-           "sphere { 0, 1 texture { Jade } }\n");
+    Eval e(
+        "#declare Jade = texture { pigment { marble } }\n"
+        "sphere { 0, 1 texture { Jade } }\n"
+        "sphere { 0, 1 texture { Jade } }\n");
     EXPECT_FALSE(e.Ok());
     EXPECT_EQ(e.Messages(),
               "test.pov:1:37: error: the 'marble' pattern is not supported by snell (pigments are "
@@ -110,9 +112,10 @@ TEST(Deferred, OutsideADeclarationTheErrorIsImmediate) {
 }
 
 TEST(Deferred, LayeredTextureDeclarationsKeepTheFirstLayer) {
-    Eval e("#declare PinkAlabaster = texture { pigment { rgb 1 } }\n"
-           "texture { pigment { granite color_map { [0 rgb 0] [1 rgb 1] } } }\n"
-           "sphere { 0, 1 texture { PinkAlabaster } }\n");
+    Eval e(
+        "#declare PinkAlabaster = texture { pigment { rgb 1 } }\n"
+        "texture { pigment { granite color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+        "sphere { 0, 1 texture { PinkAlabaster } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     EXPECT_EQ(e.Headlines(),
               "test.pov:2:1: warning: layered textures are not supported: only the first layer of "

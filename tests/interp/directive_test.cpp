@@ -1,19 +1,20 @@
 // Directives: conditionals, loops, #switch, scoping of #declare and #local.
-#include <gtest/gtest.h>
-
 #include "interp_test_util.h"
+
+#include <gtest/gtest.h>
 
 namespace snell::interp::testing {
 namespace {
 
 TEST(Directive, IfElseifElse) {
-    Eval e("#for (I, 0, 3)\n"
-           "  #if (I = 0) #debug \"zero \"\n"
-           "  #elseif (I = 1) #debug \"one \"\n"
-           "  #elseif (I = 2) #debug \"two \"\n"
-           "  #else #debug \"many \"\n"
-           "  #end\n"
-           "#end\n");
+    Eval e(
+        "#for (I, 0, 3)\n"
+        "  #if (I = 0) #debug \"zero \"\n"
+        "  #elseif (I = 1) #debug \"one \"\n"
+        "  #elseif (I = 2) #debug \"two \"\n"
+        "  #else #debug \"many \"\n"
+        "  #end\n"
+        "#end\n");
     EXPECT_EQ(e.Debug(), "zero one two many ");
 }
 
@@ -25,32 +26,36 @@ TEST(Directive, ConditionMustBeAFloat) {
 }
 
 TEST(Directive, IfdefIfndefUndef) {
-    Eval e("#declare D = 1;\n"
-           "#ifdef (D) #debug \"a\" #else #debug \"b\" #end\n"
-           "#undef D\n"
-           "#ifdef (D) #debug \"c\" #else #debug \"d\" #end\n"
-           "#ifndef (Missing) #debug \"e\" #end\n");
+    Eval e(
+        "#declare D = 1;\n"
+        "#ifdef (D) #debug \"a\" #else #debug \"b\" #end\n"
+        "#undef D\n"
+        "#ifdef (D) #debug \"c\" #else #debug \"d\" #end\n"
+        "#ifndef (Missing) #debug \"e\" #end\n");
     EXPECT_EQ(e.Debug(), "ade");
 }
 
 TEST(Directive, While) {
-    Eval e("#declare I = 0; #declare Sum = 0;\n"
-           "#while (I < 10) #declare Sum = Sum + I; #declare I = I + 1; #end\n"
-           "#debug str(Sum, 0, 0)\n");
+    Eval e(
+        "#declare I = 0; #declare Sum = 0;\n"
+        "#while (I < 10) #declare Sum = Sum + I; #declare I = I + 1; #end\n"
+        "#debug str(Sum, 0, 0)\n");
     EXPECT_EQ(e.Debug(), "45");
 }
 
 TEST(Directive, ForWithSteps) {
-    Eval e("#for (I, 1, 10, 3) #debug str(I, 0, 0) #end #debug \"|\"\n"
-           "#for (J, 3, 1, -1) #debug str(J, 0, 0) #end #debug \"|\"\n"
-           "#for (K, 0, 1, 0.25) #debug concat(str(K, 0, 2), \" \") #end\n");
+    Eval e(
+        "#for (I, 1, 10, 3) #debug str(I, 0, 0) #end #debug \"|\"\n"
+        "#for (J, 3, 1, -1) #debug str(J, 0, 0) #end #debug \"|\"\n"
+        "#for (K, 0, 1, 0.25) #debug concat(str(K, 0, 2), \" \") #end\n");
     EXPECT_EQ(e.Debug(), "14710|321|0.00 0.25 0.50 0.75 1.00 ");
 }
 
 TEST(Directive, ForToleratesRoundingAtTheEnd) {
     // 0.1 + 0.1 + 0.1 = 0.30000000000000004: POV-Ray still runs the last step (EPSILON).
-    Eval e("#declare N = 0; #for (I, 0, 0.3, 0.1) #declare N = N + 1; #end\n"
-           "#debug str(N, 0, 0)\n");
+    Eval e(
+        "#declare N = 0; #for (I, 0, 0.3, 0.1) #declare N = N + 1; #end\n"
+        "#debug str(N, 0, 0)\n");
     EXPECT_EQ(e.Debug(), "4");
 }
 
@@ -66,8 +71,9 @@ TEST(Directive, ForThatDoesNotStartRunsNothing) {
 
 TEST(Directive, ForBodyMayChangeTheVariable) {
     // As POV-Ray: the next value is the variable's current value plus the step.
-    Eval e("#declare K = 0; #for (I, 0, 5) #declare I = I + 1; #declare K = K + 1; #end\n"
-           "#debug concat(str(K, 0, 0), \" \", str(I, 0, 0))\n");
+    Eval e(
+        "#declare K = 0; #for (I, 0, 5) #declare I = I + 1; #declare K = K + 1; #end\n"
+        "#debug concat(str(K, 0, 0), \" \", str(I, 0, 0))\n");
     EXPECT_EQ(e.Debug(), "3 6");
 }
 
@@ -80,21 +86,23 @@ TEST(Directive, ForZeroStepIsAnError) {
 }
 
 TEST(Directive, ForVariableIsLocalToTheMacro) {
-    Eval e("#macro F() #for (J, 1, 2) #end #end\nF()\n"
-           "#ifdef (J) #debug \"global\" #else #debug \"local\" #end\n");
+    Eval e(
+        "#macro F() #for (J, 1, 2) #end #end\nF()\n"
+        "#ifdef (J) #debug \"global\" #else #debug \"local\" #end\n");
     EXPECT_EQ(e.Debug(), "local");
 }
 
 TEST(Directive, SwitchFallsThroughUntilBreak) {
     // Checked with povray 3.7: case 2 falls into case 3, stops at #break.
-    Eval e("#switch (2)\n"
-           " #case (1) #debug \"1\"\n"
-           " #case (2) #debug \"2\"\n"
-           " #case (3) #debug \"3\"\n"
-           " #break\n"
-           " #case (4) #debug \"4\"\n"
-           " #else #debug \"e\"\n"
-           "#end\n");
+    Eval e(
+        "#switch (2)\n"
+        " #case (1) #debug \"1\"\n"
+        " #case (2) #debug \"2\"\n"
+        " #case (3) #debug \"3\"\n"
+        " #break\n"
+        " #case (4) #debug \"4\"\n"
+        " #else #debug \"e\"\n"
+        "#end\n");
     EXPECT_EQ(e.Debug(), "23");
 }
 
@@ -104,21 +112,23 @@ TEST(Directive, SwitchFallsIntoElse) {
 }
 
 TEST(Directive, SwitchRangeAndElse) {
-    Eval e("#for (I, 0, 4)\n"
-           "  #switch (I)\n"
-           "    #case (0) #debug \"a\" #break\n"
-           "    #range (2, 3) #debug \"r\" #break\n"
-           "    #else #debug \"e\"\n"
-           "  #end\n"
-           "#end\n");
+    Eval e(
+        "#for (I, 0, 4)\n"
+        "  #switch (I)\n"
+        "    #case (0) #debug \"a\" #break\n"
+        "    #range (2, 3) #debug \"r\" #break\n"
+        "    #else #debug \"e\"\n"
+        "  #end\n"
+        "#end\n");
     EXPECT_EQ(e.Debug(), "aerre");
 }
 
 TEST(Directive, BreakLeavesWhileAndFor) {
-    Eval e("#declare N = 0;\n"
-           "#while (1) #declare N = N + 1; #if (N > 3) #break #end #end\n"
-           "#for (J, 1, 10) #if (J = 3) #break #end #end\n"
-           "#debug concat(str(N, 0, 0), \" \", str(J, 0, 0))\n");
+    Eval e(
+        "#declare N = 0;\n"
+        "#while (1) #declare N = N + 1; #if (N > 3) #break #end #end\n"
+        "#for (J, 1, 10) #if (J = 3) #break #end #end\n"
+        "#debug concat(str(N, 0, 0), \" \", str(J, 0, 0))\n");
     EXPECT_EQ(e.Debug(), "4 3");
 }
 
@@ -128,48 +138,53 @@ TEST(Directive, BreakOutsideALoopIsAnError) {
 }
 
 TEST(Directive, LocalIsLocalToTheMacro) {
-    Eval e("#declare A = 1;\n"
-           "#macro SetLocal() #local A = 2; #debug str(A, 0, 0) #end\n"
-           "SetLocal()\n"
-           "#debug str(A, 0, 0)\n"
-           "#macro SetGlobal() #declare A = 3; #end\n"
-           "SetGlobal()\n"
-           "#debug str(A, 0, 0)\n");
+    Eval e(
+        "#declare A = 1;\n"
+        "#macro SetLocal() #local A = 2; #debug str(A, 0, 0) #end\n"
+        "SetLocal()\n"
+        "#debug str(A, 0, 0)\n"
+        "#macro SetGlobal() #declare A = 3; #end\n"
+        "SetGlobal()\n"
+        "#debug str(A, 0, 0)\n");
     EXPECT_EQ(e.Debug(), "213");
 }
 
 TEST(Directive, MacrosSeeTheirCallersLocals) {
     // POV-Ray scopes dynamically: a called macro sees (and #declare changes) the caller's
     // locals; a new name is global. Checked with povray 3.7.
-    Eval e("#macro Outer() #local W = 1; Inner() #debug str(W, 0, 0) #end\n"
-           "#macro Inner() #declare W = 7; #declare G = 3; #end\n"
-           "Outer()\n"
-           "#ifdef (W) #debug \" W global\" #end\n"
-           "#ifdef (G) #debug \" G global\" #end\n");
+    Eval e(
+        "#macro Outer() #local W = 1; Inner() #debug str(W, 0, 0) #end\n"
+        "#macro Inner() #declare W = 7; #declare G = 3; #end\n"
+        "Outer()\n"
+        "#ifdef (W) #debug \" W global\" #end\n"
+        "#ifdef (G) #debug \" G global\" #end\n");
     EXPECT_EQ(e.Debug(), "7 G global");
 }
 
 TEST(Directive, DeclareChangesAnExistingLocal) {
-    Eval e("#macro M() #local Q = 1; #declare Q = 2; #debug str(Q, 0, 0) #end\nM()\n"
-           "#ifdef (Q) #debug \" leaked\" #end\n");
+    Eval e(
+        "#macro M() #local Q = 1; #declare Q = 2; #debug str(Q, 0, 0) #end\nM()\n"
+        "#ifdef (Q) #debug \" leaked\" #end\n");
     EXPECT_EQ(e.Debug(), "2");
 }
 
 TEST(Directive, ParametersPassedAsIdentifiersAreByReference) {
     // POV-Ray passes identifiers by reference: both #declare and #local on the parameter
     // change the caller's variable.
-    Eval e("#declare X = 1;\n"
-           "#macro Inc(A) #declare A = A + 1; #end\n"
-           "Inc(X) Inc(X)\n"
-           "#macro SetL(A) #local A = 9; #end\n"
-           "#declare Y = 1; SetL(Y)\n"
-           "#debug concat(str(X, 0, 0), \" \", str(Y, 0, 0))\n");
+    Eval e(
+        "#declare X = 1;\n"
+        "#macro Inc(A) #declare A = A + 1; #end\n"
+        "Inc(X) Inc(X)\n"
+        "#macro SetL(A) #local A = 9; #end\n"
+        "#declare Y = 1; SetL(Y)\n"
+        "#debug concat(str(X, 0, 0), \" \", str(Y, 0, 0))\n");
     EXPECT_EQ(e.Debug(), "3 9");
 }
 
 TEST(Directive, ParametersPassedAsExpressionsAreValues) {
-    Eval e("#declare X = 1;\n#macro Set(A) #declare A = 5; #end\nSet(X + 0)\n"
-           "#debug str(X, 0, 0)\n");
+    Eval e(
+        "#declare X = 1;\n#macro Set(A) #declare A = 5; #end\nSet(X + 0)\n"
+        "#debug str(X, 0, 0)\n");
     EXPECT_EQ(e.Debug(), "1");
 }
 
@@ -181,10 +196,11 @@ TEST(Directive, UndefOfAnUndefinedNameWarns) {
 
 TEST(Directive, UndefInsideAMacroScope) {
     // #undef of a caller's local inside a nested scope must not disturb the scope marks.
-    Eval e("#macro Inner() #local Y = 2; #undef X #end\n"
-           "#macro Outer() #local X = 1; Inner() #ifdef (X) #debug \"X\" #end #end\n"
-           "Outer()\n"
-           "#ifdef (X) #debug \"leak\" #end #ifdef (Y) #debug \"leakY\" #end\n");
+    Eval e(
+        "#macro Inner() #local Y = 2; #undef X #end\n"
+        "#macro Outer() #local X = 1; Inner() #ifdef (X) #debug \"X\" #end #end\n"
+        "Outer()\n"
+        "#ifdef (X) #debug \"leak\" #end #ifdef (Y) #debug \"leakY\" #end\n");
     EXPECT_TRUE(e.Ok()) << e.Messages();
     EXPECT_EQ(e.Debug(), "");
 }
@@ -220,8 +236,10 @@ TEST(Directive, DebugNeedsAString) {
 TEST(Directive, CommandLineDeclares) {
     Options o;
     o.declares = {{"N", "4"}, {"Name", "2.5 * 2"}};
-    Eval e("#ifndef (N) #declare N = 1; #end\n"
-           "#debug concat(str(N, 0, 0), \" \", str(Name, 0, 1))\n", o);
+    Eval e(
+        "#ifndef (N) #declare N = 1; #end\n"
+        "#debug concat(str(N, 0, 0), \" \", str(Name, 0, 1))\n",
+        o);
     EXPECT_EQ(e.Debug(), "4 5.0");
 }
 

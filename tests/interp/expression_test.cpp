@@ -1,7 +1,7 @@
 // Expressions: arithmetic, promotion between floats, vectors and colours, members, errors.
-#include <gtest/gtest.h>
-
 #include "interp_test_util.h"
+
+#include <gtest/gtest.h>
 
 namespace snell::interp::testing {
 namespace {
@@ -59,9 +59,10 @@ TEST(Expression, ColoursHaveFiveComponents) {
 }
 
 TEST(Expression, DeclaredColourWithModifiers) {
-    Eval e("#declare C = rgb <1, 0, 0> filter 0.5 transmit 0.2;\n"
-           "#declare D = color C red 0.3;\n"
-           "#debug vstr(5, D, \",\", 0, 2)\n");
+    Eval e(
+        "#declare C = rgb <1, 0, 0> filter 0.5 transmit 0.2;\n"
+        "#declare D = color C red 0.3;\n"
+        "#debug vstr(5, D, \",\", 0, 2)\n");
     EXPECT_EQ(e.Debug(), "0.30,0.00,0.00,0.50,0.20");
 }
 

@@ -3,7 +3,6 @@
 #include <atomic>
 #include <fstream>
 #include <random>
-
 #include <unistd.h>
 
 namespace snell::interp::testing {

@@ -1,15 +1,15 @@
 #pragma once
 
+#include "interpreter/interpreter.h"
+#include "scene/scene.h"
+#include "support/diagnostics.h"
+#include "support/source.h"
+
 #include <filesystem>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
-
-#include "interpreter/interpreter.h"
-#include "scene/scene.h"
-#include "support/diagnostics.h"
-#include "support/source.h"
 
 namespace snell::interp::testing {
 

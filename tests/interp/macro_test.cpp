@@ -1,27 +1,30 @@
 // Macros: token-level expansion, values, recursion, arity, call stacks in diagnostics.
-#include <gtest/gtest.h>
-
 #include "interp_test_util.h"
+
+#include <gtest/gtest.h>
 
 namespace snell::interp::testing {
 namespace {
 
 TEST(Macro, ReturnsTheSingleValueItsBodyEmits) {
-    Eval e("#macro Sq(X) X * X #end\n#declare A = Sq(3) + Sq(<1, 2, 3>).z;\n"
-           "#debug str(A, 0, 0)\n");
+    Eval e(
+        "#macro Sq(X) X * X #end\n#declare A = Sq(3) + Sq(<1, 2, 3>).z;\n"
+        "#debug str(A, 0, 0)\n");
     EXPECT_EQ(e.Debug(), "18");
 }
 
 TEST(Macro, RecursionAsAFunction) {
-    Eval e("#macro Fact(N) #if (N <= 1) 1 #else N * Fact(N - 1) #end #end\n"
-           "#debug str(Fact(10), 0, 0)\n");
+    Eval e(
+        "#macro Fact(N) #if (N <= 1) 1 #else N * Fact(N - 1) #end #end\n"
+        "#debug str(Fact(10), 0, 0)\n");
     EXPECT_EQ(e.Debug(), "3628800");
 }
 
 TEST(Macro, EmitsModifiersIntoTheEnclosingBlock) {
-    Eval e("#macro Lift(H) translate <0, H, 0> #end\n"
-           "#macro Shiny() finish { phong 1 } #end\n"
-           "sphere { 0, 1 Lift(2) Shiny() }\n");
+    Eval e(
+        "#macro Lift(H) translate <0, H, 0> #end\n"
+        "#macro Shiny() finish { phong 1 } #end\n"
+        "sphere { 0, 1 Lift(2) Shiny() }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     const scene::Object& o = e.Object(0);
     EXPECT_EQ(o.parentFromObject.ApplyPoint({0, 0, 0}), glm::dvec3(0, 2, 0));
@@ -36,12 +39,13 @@ TEST(Macro, KeywordAndArgumentMaySplitAcrossTheMacroBoundary) {
 }
 
 TEST(Macro, EmitsObjectsWithLoopsAndLocals) {
-    Eval e("#macro Row(N, R)\n"
-           "  #local I = 0;\n"
-           "  #while (I < N) sphere { <I, 0, 0>, R } #local I = I + 1; #end\n"
-           "#end\n"
-           "union { Row(3, 0.25) pigment { rgb <1, 0, 0> } }\n"
-           "#ifdef (I) #debug \"leaked\" #end\n");
+    Eval e(
+        "#macro Row(N, R)\n"
+        "  #local I = 0;\n"
+        "  #while (I < N) sphere { <I, 0, 0>, R } #local I = I + 1; #end\n"
+        "#end\n"
+        "union { Row(3, 0.25) pigment { rgb <1, 0, 0> } }\n"
+        "#ifdef (I) #debug \"leaked\" #end\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     ASSERT_EQ(e.scene->objects.size(), 1u);
     const scene::Csg* csg = e.Object(0).AsCsg();
@@ -52,17 +56,19 @@ TEST(Macro, EmitsObjectsWithLoopsAndLocals) {
 }
 
 TEST(Macro, ArgumentsAreEvaluatedOnceInTheCallersScope) {
-    Eval e("#declare Count = 0;\n"
-           "#macro Next() #declare Count = Count + 1; Count #end\n"
-           "#macro Twice(V) V + V #end\n"
-           "#declare R = Twice(Next());\n"
-           "#debug concat(str(R, 0, 0), \" \", str(Count, 0, 0))\n");
+    Eval e(
+        "#declare Count = 0;\n"
+        "#macro Next() #declare Count = Count + 1; Count #end\n"
+        "#macro Twice(V) V + V #end\n"
+        "#declare R = Twice(Next());\n"
+        "#debug concat(str(R, 0, 0), \" \", str(Count, 0, 0))\n");
     EXPECT_EQ(e.Debug(), "2 1");
 }
 
 TEST(Macro, DeclaredObjectIsCopiedPerUse) {
-    Eval e("#declare Ball = sphere { 0, 1 }\n"
-           "object { Ball translate x }\nobject { Ball translate -x }\n");
+    Eval e(
+        "#declare Ball = sphere { 0, 1 }\n"
+        "object { Ball translate x }\nobject { Ball translate -x }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     ASSERT_EQ(e.scene->objects.size(), 2u);
     EXPECT_EQ(e.Object(0).parentFromObject.ApplyPoint({0, 0, 0}), glm::dvec3(1, 0, 0));
@@ -81,9 +87,10 @@ TEST(Macro, WrongArgumentCountShowsTheDefinition) {
 }
 
 TEST(Macro, ErrorsCarryTheCallStack) {
-    Eval e("#macro Inner(R) sphere { 0, R / Zero } #end\n"
-           "#macro Outer(R) Inner(R * 2) #end\n"
-           "Outer(1)\n");
+    Eval e(
+        "#macro Inner(R) sphere { 0, R / Zero } #end\n"
+        "#macro Outer(R) Inner(R * 2) #end\n"
+        "Outer(1)\n");
     EXPECT_EQ(e.Messages(),
               "test.pov:1:33: error: undeclared identifier 'Zero'\n"
               " #macro Inner(R) sphere { 0, R / Zero } #end\n"

@@ -1,10 +1,10 @@
 // Textures, pigments, finishes, interiors: POV-Ray's attachment rules, folding of transforms
 // into the texture placement, CSG inheritance, the snell extensions and the gotcha warnings.
-#include <algorithm>
+#include "interp_test_util.h"
 
 #include <gtest/gtest.h>
 
-#include "interp_test_util.h"
+#include <algorithm>
 
 namespace snell::interp::testing {
 namespace {
@@ -25,9 +25,10 @@ void ExpectPoint(const Transform& t, glm::dvec3 p, glm::dvec3 expected) {
 }
 
 TEST(Material, TextureBeforeATransformMovesWithTheObject) {
-    Eval e("sphere { 0, 1 pigment { checker rgb 0, rgb 1 } translate <2, 0, 0> }\n"
-           "sphere { 0, 1 translate <2, 0, 0> pigment { checker rgb 0, rgb 1 } }\n"
-           "sphere { 0, 1 texture { pigment { checker rgb 0, rgb 1 scale 0.5 } } scale 2 }\n");
+    Eval e(
+        "sphere { 0, 1 pigment { checker rgb 0, rgb 1 } translate <2, 0, 0> }\n"
+        "sphere { 0, 1 translate <2, 0, 0> pigment { checker rgb 0, rgb 1 } }\n"
+        "sphere { 0, 1 texture { pigment { checker rgb 0, rgb 1 scale 0.5 } } scale 2 }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     ExpectPoint(WorldFromPigment(e.Object(0)), {0, 0, 0}, {2, 0, 0});
     ExpectPoint(WorldFromPigment(e.Object(1)), {0, 0, 0}, {0, 0, 0});
@@ -38,7 +39,8 @@ TEST(Material, TextureBeforeATransformMovesWithTheObject) {
 TEST(Material, PigmentInAnObjectEditsTheCurrentPigment) {
     // POV-Ray edits the existing pigment in place; its transforms apply where the pattern
     // already is. Checked with povray 3.7: the checker edges land at 2k + 1.
-    Eval e("plane { y, 0 pigment { checker rgb 0, rgb 1 } translate x * 0.5 pigment { scale 2 } }\n");
+    Eval e(
+        "plane { y, 0 pigment { checker rgb 0, rgb 1 } translate x * 0.5 pigment { scale 2 } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     const scene::Object& o = e.Object(0);
     EXPECT_EQ(o.texture->pigment.kind, scene::PigmentKind::Checker);
@@ -48,9 +50,10 @@ TEST(Material, PigmentInAnObjectEditsTheCurrentPigment) {
 }
 
 TEST(Material, FinishInATextureStartsFromTheDeclaredFinish) {
-    Eval e("#declare T = texture { pigment { rgb 1 } finish { phong 1 specular 0.5 } }\n"
-           "sphere { 0, 1 texture { T finish { reflection 0.5 } } }\n"
-           "sphere { 0, 1 texture { T } finish { diffuse 0.2 } }\n");
+    Eval e(
+        "#declare T = texture { pigment { rgb 1 } finish { phong 1 specular 0.5 } }\n"
+        "sphere { 0, 1 texture { T finish { reflection 0.5 } } }\n"
+        "sphere { 0, 1 texture { T } finish { diffuse 0.2 } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     const scene::Finish& a = e.Object(0).texture->finish;
     EXPECT_EQ(a.phong, 1.0);
@@ -62,17 +65,19 @@ TEST(Material, FinishInATextureStartsFromTheDeclaredFinish) {
 }
 
 TEST(Material, DeclaredFinishIsNotChangedByItsUses) {
-    Eval e("#declare F = finish { phong 1 }\n"
-           "sphere { 0, 1 finish { F ambient 0.5 } }\n"
-           "sphere { 0, 1 finish { F } }\n");
+    Eval e(
+        "#declare F = finish { phong 1 }\n"
+        "sphere { 0, 1 finish { F ambient 0.5 } }\n"
+        "sphere { 0, 1 finish { F } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     EXPECT_EQ(e.Object(0).texture->finish.ambient, glm::dvec3(0.5));
     EXPECT_EQ(e.Object(1).texture->finish.ambient, glm::dvec3(0.1));
 }
 
 TEST(Material, CsgChildrenWithoutATextureInherit) {
-    Eval e("union { sphere { 0, 1 } sphere { x, 1 pigment { rgb <1, 0, 0> } } "
-           "pigment { rgb <0, 0, 1> } }\n");
+    Eval e(
+        "union { sphere { 0, 1 } sphere { x, 1 pigment { rgb <1, 0, 0> } } "
+        "pigment { rgb <0, 0, 1> } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     const scene::Object& u = e.Object(0);
     ASSERT_TRUE(u.texture);
@@ -83,11 +88,12 @@ TEST(Material, CsgChildrenWithoutATextureInherit) {
 }
 
 TEST(Material, ColoursAndChecker) {
-    Eval e("sphere { 0, 1 pigment { color rgb <1, 0, 0> } }\n"
-           "sphere { 0, 1 pigment { rgbf <1, 1, 1, 0.9> } }\n"
-           "sphere { 0, 1 pigment { checker } }\n"
-           "sphere { 0, 1 pigment { checker rgb 1 } }\n"
-           "sphere { 0, 1 pigment { checker rgb <1, 0, 0>, rgb <0, 0, 1> } }\n");
+    Eval e(
+        "sphere { 0, 1 pigment { color rgb <1, 0, 0> } }\n"
+        "sphere { 0, 1 pigment { rgbf <1, 1, 1, 0.9> } }\n"
+        "sphere { 0, 1 pigment { checker } }\n"
+        "sphere { 0, 1 pigment { checker rgb 1 } }\n"
+        "sphere { 0, 1 pigment { checker rgb <1, 0, 0>, rgb <0, 0, 1> } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     EXPECT_EQ(e.Object(0).texture->pigment.colour.rgb, glm::dvec3(1, 0, 0));
     EXPECT_EQ(e.Object(1).texture->pigment.colour.filter, 0.9);
@@ -100,9 +106,10 @@ TEST(Material, ColoursAndChecker) {
 }
 
 TEST(Material, FinishValuesAndDefaults) {
-    Eval e("sphere { 0, 1 finish { ambient 0.2 diffuse 0.7 brilliance 2 phong 0.5 phong_size 80 "
-           "specular 0.3 roughness 0.01 metallic conserve_energy } }\n"
-           "sphere { 0, 1 finish { ambient rgb <0.1, 0.2, 0.3> metallic 0.5 emission 1 } }\n");
+    Eval e(
+        "sphere { 0, 1 finish { ambient 0.2 diffuse 0.7 brilliance 2 phong 0.5 phong_size 80 "
+        "specular 0.3 roughness 0.01 metallic conserve_energy } }\n"
+        "sphere { 0, 1 finish { ambient rgb <0.1, 0.2, 0.3> metallic 0.5 emission 1 } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     const scene::Finish& f = e.Object(0).texture->finish;
     EXPECT_EQ(f.ambient, glm::dvec3(0.2));
@@ -122,15 +129,18 @@ TEST(Material, FinishValuesAndDefaults) {
 }
 
 TEST(Material, ReflectionForms) {
-    Eval e("#declare I = interior { ior 1.5 }\n"
-           "sphere { 0, 1 finish { reflection 0.3 } }\n"
-           "sphere { 0, 1 finish { reflection rgb <0.1, 0.2, 0.3> } }\n"
-           "sphere { 0, 1 finish { reflection { 0.1, 0.9 falloff 2 exponent 0.5 } } }\n"
-           "sphere { 0, 1 finish { reflection { 0.8 metallic 1 } } }\n"
-           "sphere { 0, 1 finish { reflection { 0.2, 1 fresnel on } } interior { I } }\n"
-           "sphere { 0, 1 finish { reflection { 1 fresnel } } interior { I } }\n");
+    Eval e(
+        "#declare I = interior { ior 1.5 }\n"
+        "sphere { 0, 1 finish { reflection 0.3 } }\n"
+        "sphere { 0, 1 finish { reflection rgb <0.1, 0.2, 0.3> } }\n"
+        "sphere { 0, 1 finish { reflection { 0.1, 0.9 falloff 2 exponent 0.5 } } }\n"
+        "sphere { 0, 1 finish { reflection { 0.8 metallic 1 } } }\n"
+        "sphere { 0, 1 finish { reflection { 0.2, 1 fresnel on } } interior { I } }\n"
+        "sphere { 0, 1 finish { reflection { 1 fresnel } } interior { I } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
-    auto r = [&](int i) { return e.Object(static_cast<std::size_t>(i)).texture->finish.reflection; };
+    auto r = [&](int i) {
+        return e.Object(static_cast<std::size_t>(i)).texture->finish.reflection;
+    };
     EXPECT_EQ(r(0).min, glm::dvec3(0.3));
     EXPECT_EQ(r(0).max, glm::dvec3(0.3));
     EXPECT_EQ(r(1).max, glm::dvec3(0.1, 0.2, 0.3));
@@ -164,8 +174,9 @@ TEST(Material, FresnelWithoutIorWarnsAtTheFresnel) {
 }
 
 TEST(Material, FresnelUsesTheInteriorInheritedFromCsg) {
-    Eval e("union { sphere { 0, 1 finish { reflection { 0, 1 fresnel } } } interior { ior 1.5 } }\n"
-           "union { sphere { 0, 1 } finish { reflection { 0, 1 fresnel } } }\n");
+    Eval e(
+        "union { sphere { 0, 1 finish { reflection { 0, 1 fresnel } } } interior { ior 1.5 } }\n"
+        "union { sphere { 0, 1 } finish { reflection { 0, 1 fresnel } } }\n");
     EXPECT_TRUE(e.Ok());
     // Only the second union warns: its sphere inherits no ior.
     EXPECT_EQ(e.diags.WarningCount(), 1u) << e.Messages();
@@ -182,8 +193,9 @@ TEST(Material, FinishIorMovesToTheInterior) {
 }
 
 TEST(Material, FinishFresnelShorthandIsAnExtension) {
-    Eval e("sphere { 0, 1 pigment { rgbf 1 } finish { ior 1.5 fresnel on } }\n"
-           "sphere { 0, 1 finish { reflection { 0, 1 fresnel schlick } } interior { ior 1.5 } }\n");
+    Eval e(
+        "sphere { 0, 1 pigment { rgbf 1 } finish { ior 1.5 fresnel on } }\n"
+        "sphere { 0, 1 finish { reflection { 0, 1 fresnel schlick } } interior { ior 1.5 } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     const scene::Finish& f = e.Object(0).texture->finish;
     EXPECT_TRUE(f.reflection.fresnel);
@@ -199,8 +211,9 @@ TEST(Material, FinishFresnelShorthandIsAnExtension) {
 }
 
 TEST(Material, MaterialBlockAttachesTextureAndInterior) {
-    Eval e("#declare M = material { texture { pigment { rgbf 1 } } interior { ior 1.5 } }\n"
-           "sphere { 0, 1 material { M } }\n");
+    Eval e(
+        "#declare M = material { texture { pigment { rgbf 1 } } interior { ior 1.5 } }\n"
+        "sphere { 0, 1 material { M } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     EXPECT_EQ(e.Object(0).interior->ior, 1.5);
     EXPECT_EQ(e.Object(0).texture->pigment.colour.filter, 1.0);
@@ -209,12 +222,14 @@ TEST(Material, MaterialBlockAttachesTextureAndInterior) {
 TEST(Material, PhongSizeWithoutPhongWarns) {
     Eval e("sphere { 0, 1 finish { phong_size 10 } }\n");
     EXPECT_TRUE(e.Ok());
-    EXPECT_EQ(e.Headlines(), "test.pov:1:24: warning: 'phong_size' has no effect without 'phong'\n");
+    EXPECT_EQ(e.Headlines(),
+              "test.pov:1:24: warning: 'phong_size' has no effect without 'phong'\n");
 }
 
 TEST(Material, SecondPigmentThatReplacesTheFirstWarns) {
-    Eval e("sphere { 0, 1 pigment { rgb 1 } pigment { rgb 0.5 } }\n"
-           "sphere { 0, 1 pigment { rgb 1 } pigment { scale 2 } }\n");
+    Eval e(
+        "sphere { 0, 1 pigment { rgb 1 } pigment { rgb 0.5 } }\n"
+        "sphere { 0, 1 pigment { rgb 1 } pigment { scale 2 } }\n");
     EXPECT_TRUE(e.Ok());
     EXPECT_EQ(e.Messages(),
               "test.pov:1:33: warning: this pigment replaces the one given before\n"
@@ -235,8 +250,9 @@ TEST(Material, SecondTextureWarnsThatLayersAreNotSupported) {
 }
 
 TEST(Material, NormalIsParsedAndReportedOnce) {
-    Eval e("sphere { 0, 1 normal { bumps 0.5 scale 0.1 } }\n"
-           "sphere { 0, 1 texture { normal { ripples 1 } } }\n");
+    Eval e(
+        "sphere { 0, 1 normal { bumps 0.5 scale 0.1 } }\n"
+        "sphere { 0, 1 texture { normal { ripples 1 } } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     EXPECT_TRUE(e.Object(0).texture->hasNormal);
     EXPECT_TRUE(e.Object(1).texture->hasNormal);
@@ -262,8 +278,9 @@ TEST(Material, ImageMapIsFoundLikeAnInclude) {
     Eval e(OnDisk{main}, {});
     ASSERT_EQ(e.diags.ErrorCount(), 1u) << e.Messages();
     EXPECT_NE(e.Headlines().find("error: cannot find image file 'missing.png'"), std::string::npos);
-    Eval ok(OnDisk{t.Write("ok.pov", "plane { y, 0 pigment { image_map { png \"tex/card.png\" map_type 1 "
-                              "interpolate 2 once } } }\n")},
+    Eval ok(OnDisk{t.Write("ok.pov",
+                           "plane { y, 0 pigment { image_map { png \"tex/card.png\" map_type 1 "
+                           "interpolate 2 once } } }\n")},
             {});
     ASSERT_TRUE(ok.Ok()) << ok.Messages();
     const scene::Pigment& p = ok.Object(0).texture->pigment;
@@ -276,9 +293,10 @@ TEST(Material, ImageMapIsFoundLikeAnInclude) {
 }
 
 TEST(Material, GlobalSettingsAndExtensions) {
-    Eval e("global_settings { max_trace_level 10 adc_bailout 0.01 assumed_gamma 1.0 "
-           "ambient_light rgb <0.5, 0.5, 0.5> }\n"
-           "background { color rgb <0.1, 0.2, 0.3> }\n");
+    Eval e(
+        "global_settings { max_trace_level 10 adc_bailout 0.01 assumed_gamma 1.0 "
+        "ambient_light rgb <0.5, 0.5, 0.5> }\n"
+        "background { color rgb <0.1, 0.2, 0.3> }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     const scene::GlobalSettings& g = e.scene->globals;
     EXPECT_EQ(g.maxTraceLevel, 10);
@@ -301,15 +319,17 @@ TEST(Material, TraceLevelIsClampedWithAWarning) {
     Eval e("global_settings { max_trace_level 1000 }\n");
     EXPECT_TRUE(e.Ok());
     EXPECT_EQ(e.scene->globals.maxTraceLevel, 256);
-    EXPECT_EQ(e.Headlines(), "test.pov:1:35: warning: max_trace_level 1000 is outside 1..256; using 256\n");
+    EXPECT_EQ(e.Headlines(),
+              "test.pov:1:35: warning: max_trace_level 1000 is outside 1..256; using 256\n");
 }
 
 TEST(Material, Lights) {
-    Eval e("light_source { <10, 10, -10>, rgb 1 }\n"
-           "light_source { <-5, 5, 0> color rgb <0.5, 0.5, 1> shadowless }\n"
-           "light_source { 0, rgb 1 translate <0, 3, 0> }\n"
-           "light_source { 0, 1 spotlight point_at <0, 0, 0> radius 10 }\n"
-           "light_source { 0, 1 no_shadow }\n");
+    Eval e(
+        "light_source { <10, 10, -10>, rgb 1 }\n"
+        "light_source { <-5, 5, 0> color rgb <0.5, 0.5, 1> shadowless }\n"
+        "light_source { 0, rgb 1 translate <0, 3, 0> }\n"
+        "light_source { 0, 1 spotlight point_at <0, 0, 0> radius 10 }\n"
+        "light_source { 0, 1 no_shadow }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     ASSERT_EQ(e.scene->lights.size(), 5u);
     EXPECT_EQ(e.scene->lights[0].position, glm::dvec3(10, 10, -10));

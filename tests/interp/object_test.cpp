@@ -1,8 +1,9 @@
 // Objects: primitives, transforms, CSG, object copies, modifiers and their diagnostics.
-#include <gtest/gtest.h>
-
 #include "interp_test_util.h"
+
 #include "interpreter/registry.h"
+
+#include <gtest/gtest.h>
 
 namespace snell::interp::testing {
 namespace {
@@ -19,13 +20,14 @@ void ExpectNear(const glm::dvec3& a, const glm::dvec3& b, const char* what = "")
 }
 
 TEST(Object, Primitives) {
-    Eval e("sphere { <0, 1, 0>, 0.5 }\n"
-           "plane { <0, 2, 0>, -1 }\n"
-           "box { <1, -1, 1>, <-1, 1, -1> }\n"
-           "cylinder { 0, <0, 2, 0>, 0.5 open }\n"
-           "cone { 0, 1, <0, 1, 0>, 0.25 }\n"
-           "disc { <0, 0, 0>, <0, 0, 3>, 2, 1 }\n"
-           "torus { 1, 0.25 sturm }\n");
+    Eval e(
+        "sphere { <0, 1, 0>, 0.5 }\n"
+        "plane { <0, 2, 0>, -1 }\n"
+        "box { <1, -1, 1>, <-1, 1, -1> }\n"
+        "cylinder { 0, <0, 2, 0>, 0.5 open }\n"
+        "cone { 0, 1, <0, 1, 0>, 0.25 }\n"
+        "disc { <0, 0, 0>, <0, 0, 3>, 2, 1 }\n"
+        "torus { 1, 0.25 sturm }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     ASSERT_EQ(e.scene->objects.size(), 7u);
     EXPECT_EQ(ShapeOf<scene::Sphere>(e.Object(0)).center, glm::dvec3(0, 1, 0));
@@ -73,8 +75,9 @@ TEST(Object, RotateIsXThenYThenZ) {
 }
 
 TEST(Object, MatrixUsesPovRaysRowOrder) {
-    Eval e("box { 0, 1 matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 5, 6, 7> }\n"
-           "box { 0, 1 matrix <0, 1, 0, -1, 0, 0, 0, 0, 1, 0, 0, 0> }\n");
+    Eval e(
+        "box { 0, 1 matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 5, 6, 7> }\n"
+        "box { 0, 1 matrix <0, 1, 0, -1, 0, 0, 0, 0, 1, 0, 0, 0> }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     ExpectNear(e.Object(0).parentFromObject.ApplyPoint({0, 0, 0}), {5, 6, 7});
     // Row vectors: x maps to the first row <0, 1, 0>.
@@ -82,10 +85,11 @@ TEST(Object, MatrixUsesPovRaysRowOrder) {
 }
 
 TEST(Object, TransformBlocksAndInverse) {
-    Eval e("#declare T = transform { scale 2 translate x }\n"
-           "sphere { 0, 1 transform T }\n"
-           "sphere { 0, 1 transform { T inverse } }\n"
-           "sphere { 0, 1 T }\n");
+    Eval e(
+        "#declare T = transform { scale 2 translate x }\n"
+        "sphere { 0, 1 transform T }\n"
+        "sphere { 0, 1 transform { T inverse } }\n"
+        "sphere { 0, 1 T }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     ExpectNear(e.Object(0).parentFromObject.ApplyPoint({1, 0, 0}), {3, 0, 0});
     ExpectNear(e.Object(1).parentFromObject.ApplyPoint({3, 0, 0}), {1, 0, 0});
@@ -135,9 +139,10 @@ TEST(Object, ComputedIdentityModifiersDoNotWarn) {
 }
 
 TEST(Object, CsgChildrenAndFlags) {
-    Eval e("difference { box { -1, 1 } cylinder { -2 * z, 2 * z, 0.5 } no_shadow }\n"
-           "intersection { sphere { 0, 1 } sphere { x, 1 inverse } hollow }\n"
-           "merge { sphere { 0, 1 } sphere { x, 1 } }\n");
+    Eval e(
+        "difference { box { -1, 1 } cylinder { -2 * z, 2 * z, 0.5 } no_shadow }\n"
+        "intersection { sphere { 0, 1 } sphere { x, 1 inverse } hollow }\n"
+        "merge { sphere { 0, 1 } sphere { x, 1 } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     ASSERT_EQ(e.Object(0).AsCsg()->op, scene::CsgOp::Difference);
     EXPECT_EQ(e.Object(0).AsCsg()->children.size(), 2u);
@@ -165,9 +170,10 @@ TEST(Object, EmptyCsgWarns) {
 }
 
 TEST(Object, ObjectCopiesKeepTheOriginalAndAddModifiers) {
-    Eval e("#declare Thing = union { sphere { 0, 1 } box { -0.5, 0.5 translate y } "
-           "pigment { rgb <0, 1, 0> } }\n"
-           "object { Thing translate x * 3 }\nobject { Thing scale 0.5 no_shadow }\n");
+    Eval e(
+        "#declare Thing = union { sphere { 0, 1 } box { -0.5, 0.5 translate y } "
+        "pigment { rgb <0, 1, 0> } }\n"
+        "object { Thing translate x * 3 }\nobject { Thing scale 0.5 no_shadow }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     ASSERT_EQ(e.scene->objects.size(), 2u);
     ExpectNear(e.Object(0).parentFromObject.ApplyPoint({0, 0, 0}), {3, 0, 0});
@@ -194,7 +200,8 @@ TEST(Object, LightsInsideCsgMoveWithIt) {
 
 TEST(Object, OpenAppliesToCylindersAndCones) {
     Eval e("sphere { 0, 1 open }\n");
-    EXPECT_EQ(e.Headlines(), "test.pov:1:15: error: 'open' applies to cylinder and cone, not sphere\n");
+    EXPECT_EQ(e.Headlines(),
+              "test.pov:1:15: error: 'open' applies to cylinder and cone, not sphere\n");
 }
 
 TEST(Object, ObjectsCannotNestOutsideCsg) {
@@ -206,7 +213,8 @@ TEST(Object, ObjectsCannotNestOutsideCsg) {
 
 TEST(Object, DegenerateCylinderIsAnError) {
     Eval e("cylinder { y, y, 1 }\n");
-    EXPECT_EQ(e.Headlines(), "test.pov:1:15: error: the cylinder's base and cap are the same point\n");
+    EXPECT_EQ(e.Headlines(),
+              "test.pov:1:15: error: the cylinder's base and cap are the same point\n");
 }
 
 TEST(Object, UnsupportedObjectsAreErrors) {
@@ -250,8 +258,9 @@ TEST(Object, KeywordFromAnotherBlockSaysWhereItBelongs) {
 }
 
 TEST(Object, SeveralErrorsInOneRun) {
-    Eval e("sphere { 0, Missing1 }\nbox { 0, 1 colr rgb 1 }\ncylinder { 0, y, Missing2 }\n"
-           "sphere { 0, 1 }\n");
+    Eval e(
+        "sphere { 0, Missing1 }\nbox { 0, 1 colr rgb 1 }\ncylinder { 0, y, Missing2 }\n"
+        "sphere { 0, 1 }\n");
     EXPECT_EQ(e.Headlines(),
               "test.pov:1:13: error: undeclared identifier 'Missing1'\n"
               "test.pov:2:12: error: unknown keyword 'colr' in box\n"
@@ -287,8 +296,9 @@ TEST(Object, DeclaredLightThroughObject) {
 }
 
 TEST(Object, DefaultStatementSetsTheDefaultTexture) {
-    Eval e("default { finish { ambient 0 } pigment { rgb <1, 0, 0> } }\nsphere { 0, 1 }\n"
-           "sphere { 0, 1 finish { diffuse 0.9 } }\n");
+    Eval e(
+        "default { finish { ambient 0 } pigment { rgb <1, 0, 0> } }\nsphere { 0, 1 }\n"
+        "sphere { 0, 1 finish { diffuse 0.9 } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
     EXPECT_EQ(e.Object(0).texture->finish.ambient, glm::dvec3(0));
     EXPECT_EQ(e.Object(0).texture->pigment.colour.rgb, glm::dvec3(1, 0, 0));

@@ -1,18 +1,19 @@
 // The scene printers: stable readable text, and JSON that parses.
-#include <cctype>
-#include <string>
+#include "interp_test_util.h"
+
+#include "scene/scene_printer.h"
 
 #include <gtest/gtest.h>
 
-#include "interp_test_util.h"
-#include "scene/scene_printer.h"
+#include <cctype>
+#include <string>
 
 namespace snell::interp::testing {
 namespace {
 
 /// A minimal JSON validator (RFC 8259 grammar, no semantics): true if `s` is one value.
 class JsonCheck {
-public:
+  public:
     explicit JsonCheck(const std::string& s) : s(s) {}
     bool Valid() {
         Ws();
@@ -21,7 +22,7 @@ public:
         return i == s.size();
     }
 
-private:
+  private:
     void Ws() {
         while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
     }
