@@ -22,7 +22,7 @@ add_library(snell_render STATIC
 )
 target_include_directories(snell_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(snell_render
-    PUBLIC snell_scene snell_support glm::glm Threads::Threads
+    PUBLIC snell_scene snell_support snell_texture glm::glm Threads::Threads
     PRIVATE snell_options)
 
 # The render driver's sources (film, sampler, image output) are listed by their owner.

@@ -25,6 +25,17 @@ dvec3 SafeNormalize(const dvec3& v, const dvec3& fallback) {
 
 }  // namespace
 
+PigmentColour WhittedIntegrator::PigmentAt(const Material& mat, const SurfaceInteraction& si,
+                                           RayStats& stats) const {
+    TextureStats ts;
+    if (!mat.HasPattern()) return mat.Evaluate(nullptr, scene.textureFilter, si, 0.0, ts);
+    PigmentColour c = mat.Evaluate(scene.textures.get(), scene.textureFilter, si, 0.0, ts);
+    stats.textureLookups += ts.lookups;
+    stats.filteredLookups += ts.filteredLookups;
+    stats.footprintSum += ts.footprintSum;
+    return c;
+}
+
 dvec3 WhittedIntegrator::Li(const RayDifferential& ray, double weight, int level, bool continued,
                             const InteriorStack& interiors, RayStats& stats) const {
     // POV-Ray's TraceRay: past max_trace_level or below adc_bailout the ray returns black.
@@ -68,8 +79,7 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
                                RayStats& stats) const {
     const Material& mat = scene.materials[si.shape->material];
     const scene::Finish& fin = mat.Finish();
-    if (mat.HasPattern()) ++stats.textureLookups;
-    PigmentColour pig = mat.Evaluate(si.pTexture);
+    PigmentColour pig = PigmentAt(mat, si, stats);
     // POV-Ray shades with the normal turned towards the viewer.
     dvec3 n = glm::dot(si.n, ray.d) > 0 ? -si.n : si.n;
     double cosI = std::clamp(-glm::dot(ray.d, n), 0.0, 1.0);
@@ -236,8 +246,8 @@ dvec3 WhittedIntegrator::LightThrough(const SurfaceInteraction& si, const dvec3&
         if (mat.opaque) return dvec3(0.0);
         SurfaceInteraction occ = hit.shape->Interact(shadow, hit, false);
         if (!scene.offset.robust) occ.p = shadow(hit.t);
-        if (mat.HasPattern()) ++stats.textureLookups;
-        filter *= mat.Evaluate(mat.PigmentPoint(occ.p)).Transmitted();
+        occ.pTexture = mat.PigmentPoint(occ.p);
+        filter *= PigmentAt(mat, occ, stats).Transmitted();
         if (IsBlack(filter)) return dvec3(0.0);
         dvec3 o = scene.offset.Origin(occ, l);
         double remaining = glm::length(lightPos - o);

@@ -25,6 +25,9 @@ class WhittedIntegrator {
                        const dvec3& colour, RayStats& stats) const;
 
   private:
+    /// The material's pigment at si, counting pattern lookups in `stats`.
+    PigmentColour PigmentAt(const Material& mat, const SurfaceInteraction& si,
+                            RayStats& stats) const;
     dvec3 Shade(const RayDifferential& ray, const SurfaceInteraction& si, double weight, int level,
                 const InteriorStack& interiors, RayStats& stats) const;
     dvec3 Reflect(const RayDifferential& ray, const SurfaceInteraction& si, const dvec3& n,

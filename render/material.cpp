@@ -10,30 +10,23 @@ bool IsOpaque(const scene::Colour& c) { return c.filter == 0 && c.transmit == 0;
 
 }  // namespace
 
-int CheckerIndex(const dvec3& p) {
-    // POV-Ray 3.7 adds EPSILON (1e-10) before flooring (checked against the povray binary:
-    // a plane at y = -1e-11 shows the first colour, one at y = -1e-10 the second).
-    constexpr double kTolerance = 1e-10;
-    double sum =
-        std::floor(p.x + kTolerance) + std::floor(p.y + kTolerance) + std::floor(p.z + kTolerance);
-    // fmod keeps huge coordinates (no int overflow); parity of a negative sum as POV's & 1.
-    double parity = std::fmod(std::abs(sum), 2.0);
-    return parity >= 1.0 ? 1 : 0;
-}
-
-PigmentColour Material::Evaluate(const dvec3& pPigment) const {
+PigmentColour Material::Evaluate(const TextureEvaluator* textures, scene::TextureFilter filter,
+                                 const SurfaceInteraction& si, double distanceWidth,
+                                 TextureStats& stats) const {
     const scene::Pigment& pig = texture->pigment;
-    switch (pig.kind) {
-        case scene::PigmentKind::Solid:
-            return FromScene(pig.colour);
-        case scene::PigmentKind::Checker:
-            return FromScene(pig.checker[CheckerIndex(pPigment)]);
-        case scene::PigmentKind::ImageMap:
-            // Stub until issue 4 renders image maps: fully clear, so the surface is visible
-            // only where its finish adds light.
-            return PigmentColour{dvec3(1.0), 0.0, 1.0};
+    if (pig.kind == scene::PigmentKind::Solid || !textures) return FromScene(pig.colour);
+    TextureContext ctx;
+    if (filter == scene::TextureFilter::None) {
+        // Point sampling at the core's own pigment-space point keeps the pictures bit-identical
+        // to POV-Ray-parity renders (no second, differently rounded transform of p).
+        ctx.p = si.pTexture;
+        ctx.filter = filter;
+    } else {
+        ctx = TextureContext::FromWorld(worldFromPigmentTransform, si.p, si.dpdx, si.dpdy, si.n,
+                                        filter, distanceWidth);
+        ctx.p = si.pTexture;
     }
-    return {};
+    return FromScene(textures->Evaluate(pig, ctx, stats));
 }
 
 Material MakeMaterial(std::shared_ptr<const scene::Texture> texture,
@@ -48,6 +41,7 @@ Material MakeMaterial(std::shared_ptr<const scene::Texture> texture,
         scene::Transform worldFromPigment =
             worldFromTexture * m.texture->objectFromTexture * pig.textureFromPigment;
         m.worldFromPigment = Affine(worldFromPigment.Matrix(), worldFromPigment.Inverse());
+        m.worldFromPigmentTransform = worldFromPigment;
     }
     switch (pig.kind) {
         case scene::PigmentKind::Solid:

@@ -1,7 +1,9 @@
 #pragma once
 
 #include "render/affine.h"
+#include "render/interaction.h"
 #include "render/math.h"
+#include "render/texture/texture_evaluator.h"
 #include "scene/scene.h"
 
 #include <memory>
@@ -30,6 +32,8 @@ struct Material {
     std::shared_ptr<const scene::Interior> interior;
     /// World from pigment space; empty for solid pigments (position-independent).
     std::optional<Affine> worldFromPigment;
+    /// The same map as a scene transform, for the texture module's TextureContext.
+    scene::Transform worldFromPigmentTransform;
     double ior = 1.0;
     bool opaque = true;              ///< the pigment never has filter or transmit
     bool reflective = false;         ///< some reflection colour is non-zero
@@ -43,17 +47,17 @@ struct Material {
     dvec3 PigmentPoint(const dvec3& pWorld) const {
         return worldFromPigment ? worldFromPigment->InversePoint(pWorld) : pWorld;
     }
-    /// The pigment at a point in pigment space (point-sampled, as POV-Ray).
-    PigmentColour Evaluate(const dvec3& pPigment) const;
+    /// The pigment at a hit (si.pTexture already filled): solid colours directly, patterns
+    /// through the texture module, point-sampled under TextureFilter::None (POV-Ray) and
+    /// filtered over si.dpdx/si.dpdy or `distanceWidth` otherwise.
+    PigmentColour Evaluate(const TextureEvaluator* textures, scene::TextureFilter filter,
+                           const SurfaceInteraction& si, double distanceWidth,
+                           TextureStats& stats) const;
 };
 
 /// Builds the material record of a texture placed by `worldFromTexture` with an interior.
 Material MakeMaterial(std::shared_ptr<const scene::Texture> texture,
                       const scene::Transform& worldFromTexture,
                       std::shared_ptr<const scene::Interior> interior);
-
-/// POV-Ray's checker: parity of floor(x + 1e-10) + floor(y + 1e-10) + floor(z + 1e-10), so that a
-/// plane through integer coordinates shows one colour, not rounding noise. Returns 0 or 1.
-int CheckerIndex(const dvec3& p);
 
 }  // namespace snell::render

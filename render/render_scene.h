@@ -87,6 +87,10 @@ struct RenderScene {
     bool transparency = false;
     bool interiorStack = false;  ///< refraction: rays track the interiors they are in
     bool differentials = false;
+    /// Pattern lookups (checker, image_map); null when the scene has no non-solid pigment.
+    std::unique_ptr<TextureEvaluator> textures;
+    /// The texture filter in force (EffectiveTextureFilter of the options and the scene).
+    scene::TextureFilter textureFilter = scene::TextureFilter::None;
     InteriorStack cameraInteriors;
     FeatureReport features;
 

@@ -417,7 +417,13 @@ bool Builder::Run() {
         if (m.HasPattern()) f.textures = true;
     }
     out.transparentShadows = out.shadows && out.transparency;
-    // No pattern is footprint-filtered yet (issue 4), so no ray needs differentials.
+    out.textureFilter = EffectiveTextureFilter(options.textureFilter, in.globals.textureFilter);
+    if (f.textures) {
+        // Loads every image_map now: a missing file is an error at its range, not black pixels.
+        out.textures = TextureEvaluator::Create(in, diags);
+        if (!out.textures) return false;
+    }
+    // Camera rays carry no differentials yet, so no ray pays for them.
     out.differentials = false;
     if (!out.interiorStack) out.interiorIor.assign(1, 1.0);
 
@@ -440,7 +446,6 @@ bool Builder::Run() {
                 out.cameraInteriors.Push(InteriorEntry{ids[i], out.interiorIor[ids[i]]});
         }
     }
-    (void)options;
     return true;
 }
 

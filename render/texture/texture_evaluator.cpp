@@ -21,6 +21,10 @@ scene::Colour Clear() {
 }
 
 scene::Colour Blend(const scene::Colour& a, const scene::Colour& b, double t) {
+    // Point samples return the colours exactly (a + (b - a) * 1 need not round to b): texture
+    // filter none must give POV-Ray-parity renders the very bits of the unfiltered core.
+    if (t <= 0.0) return a;
+    if (t >= 1.0) return b;
     scene::Colour c;
     c.rgb = a.rgb + (b.rgb - a.rgb) * t;
     c.filter = a.filter + (b.filter - a.filter) * t;

@@ -5,6 +5,7 @@ add_executable(render_tests
     core_features_test.cpp
     core_integrator_test.cpp
     core_shapes_test.cpp
+    core_texture_test.cpp
     core_torus_test.cpp
     # render driver
     driver_aa_test.cpp
