@@ -14,16 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// A keyword POV-Ray has that snell accepts and ignores, with a warning naming it.
-void WarnIgnored(Interp& in, const Token& kw, std::string_view what) {
-    in.Warn(kw.range, fmt::format("'{}' is not supported by snell; {}", kw.name, what));
-}
-
-/// Consumes the values following an ignored keyword (its arguments), whatever they are.
-void SkipValues(Stream& s) {
-    while (s.Peek().kind == Token::Kind::Value) s.Take();
-}
-
 // ------------------------------------------------------------------------------ pigment
 
 /// pigment { [Ident] [colour] [checker [colour [, colour]]] [image_map { ... }] [modifiers] }
@@ -444,8 +434,8 @@ void FinishFresnel(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     in.UseExtension("finish fresnel");
 }
 void IgnoredFinishItem(Interp& in, Stream& s, BlockState&, const Token& kw) {
-    SkipValues(s);
-    WarnIgnored(in, kw, "ignored");
+    SkipArguments(s);
+    WarnUnsupported(in, kw, "ignored");
 }
 
 Value BuildFinish(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {

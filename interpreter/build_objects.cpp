@@ -279,7 +279,7 @@ void Sturm(Interp& in, Stream& s, BlockState& st, const Token& kw) {
 
 void IgnoredObjectFlag(Interp& in, Stream& s, BlockState&, const Token& kw) {
     OptionalBool(in, s);
-    in.Warn(kw.range, fmt::format("'{}' is not supported by snell; ignored", kw.name));
+    WarnUnsupported(in, kw, "ignored");
 }
 
 // ------------------------------------------------------------------------------ shapes

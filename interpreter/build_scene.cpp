@@ -14,14 +14,6 @@ namespace snell::interp {
 
 namespace {
 
-void SkipValues(Stream& s) {
-    while (s.Peek().kind == Token::Kind::Value) s.Take();
-}
-
-void WarnIgnored(Interp& in, const Token& kw, std::string_view effect) {
-    in.Warn(kw.range, fmt::format("'{}' is not supported by snell; {}", kw.name, effect));
-}
-
 // ------------------------------------------------------------------------------ camera
 
 /// camera { [Ident] [perspective] [location <v>] [direction <v>] [right <v>] [up <v>]
@@ -131,14 +123,14 @@ void CamPerspective(Interp& in, Stream&, BlockState& st, const Token& kw) {
 void CamOtherType(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     Cam(st).Setting(in, kw);
     Cam(st).otherType = kw.name;
-    SkipValues(s);  // `cylinder N`
+    SkipArguments(s);  // `cylinder N`
     in.Warn(kw.range, fmt::format("the '{}' camera is not supported by snell; rendered as "
                                   "perspective",
                                   kw.name));
 }
 void CamIgnored(Interp& in, Stream& s, BlockState&, const Token& kw) {
-    SkipValues(s);
-    WarnIgnored(in, kw, "ignored (snell has no focal blur)");
+    SkipArguments(s);
+    WarnUnsupported(in, kw, "ignored (snell has no focal blur)");
 }
 
 glm::dvec3 Safe(const glm::dvec3& v) { return glm::length(v) > 0 ? glm::normalize(v) : v; }
@@ -226,16 +218,14 @@ void LightNoShadow(Interp& in, Stream&, BlockState&, const Token& kw) {
             "no shadows");
 }
 void LightType(Interp& in, Stream& s, BlockState&, const Token& kw) {
-    SkipValues(s);
+    SkipArguments(s);
     in.Warn(kw.range, fmt::format("'{}' lights are not supported by snell; treated as a point "
                                   "light",
                                   kw.name));
 }
 void LightIgnored(Interp& in, Stream& s, BlockState&, const Token& kw) {
-    SkipValues(s);
-    in.Warn(kw.range, fmt::format("'{}' is not supported by snell; the light is treated as a "
-                                  "point light",
-                                  kw.name));
+    SkipArguments(s);
+    WarnUnsupported(in, kw, "the light is treated as a point light");
 }
 
 Value BuildLight(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
@@ -332,14 +322,14 @@ void TextureFilterSetting(Interp& in, Stream& s, BlockState& st, const Token& kw
     in.UseExtension("texture_filter");
 }
 void GlobalIgnored(Interp& in, Stream& s, BlockState&, const Token& kw) {
-    SkipValues(s);
-    WarnIgnored(in, kw, "ignored");
+    SkipArguments(s);
+    WarnUnsupported(in, kw, "ignored");
 }
 // charset ascii|utf8|sys: snell reads UTF-8 always
 void Charset(Interp& in, Stream& s, BlockState&, const Token& kw) {
     const Token& next = s.Peek();
     if (next.IsKeyword("ascii") || next.IsKeyword("utf8") || next.IsKeyword("sys")) s.Take();
-    WarnIgnored(in, kw, "ignored (scene files are read as UTF-8)");
+    WarnUnsupported(in, kw, "ignored (scene files are read as UTF-8)");
 }
 
 Value BuildGlobals(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {

@@ -233,10 +233,12 @@ bool IsLiteral(const grammar::Expr* e, double value) {
     }
 }
 
-std::string SourceText(const Interp& in, support::SourceRange r) {
-    std::string_view text = in.sources.Text(r.file);
-    if (r.end > text.size() || r.begin > r.end) return {};
-    return std::string(text.substr(r.begin, r.end - r.begin));
+void SkipArguments(Stream& s) {
+    while (s.Peek().kind == Token::Kind::Value) s.Take();
+}
+
+void WarnUnsupported(Interp& in, const Token& keyword, std::string_view effect) {
+    in.Warn(keyword.range, fmt::format("'{}' is not supported by snell; {}", keyword.name, effect));
 }
 
 }  // namespace snell::interp

@@ -94,7 +94,9 @@ Value ContinueLight(Interp& in, Stream& s, const grammar::Expr& block, scene::Li
 /// Runs `#default { ... }`: changes the default texture for the objects that follow.
 void RunDefault(Interp& in, const grammar::Item& item);
 
-/// Text of the source range (for quoting a modifier in a warning).
-std::string SourceText(const Interp& in, support::SourceRange r);
+/// Drops the values that follow an ignored keyword (its arguments, whatever they are).
+void SkipArguments(Stream& s);
+/// "'kw' is not supported by snell; <effect>" (a warning, once per place).
+void WarnUnsupported(Interp& in, const Token& keyword, std::string_view effect);
 
 }  // namespace snell::interp

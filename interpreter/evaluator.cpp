@@ -163,11 +163,6 @@ void Interp::StepsExceeded() {
         fmt::format("evaluation exceeded {} steps (raise with --max-steps)", options.budget.steps));
 }
 
-std::string Interp::LineCol(support::SourceRange r) const {
-    support::LineColumn p = sources.Position(r.file, r.begin);
-    return fmt::format("{}:{}", p.line, p.column);
-}
-
 void Interp::UseExtension(std::string_view name) {
     auto& ext = scene.features.extensions;
     if (std::find(ext.begin(), ext.end(), name) == ext.end()) ext.emplace_back(name);

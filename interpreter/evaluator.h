@@ -176,8 +176,6 @@ class Interp {
     std::optional<SymbolId> UserSymbol(const grammar::Expr& e);
     std::vector<std::string_view> IdentifierCandidates() const;
 
-    /// "line:col" of a range start (for messages mentioning another place).
-    std::string LineCol(support::SourceRange r) const;
     /// Records a snell-only construct in scene.features.
     void UseExtension(std::string_view name);
 
