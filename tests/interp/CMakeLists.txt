@@ -13,7 +13,8 @@ add_executable(interp_tests
     diagnostic_test.cpp
     printer_test.cpp
 )
-target_compile_definitions(interp_tests PRIVATE SNELL_STDLIB_DIR="${SNELL_STDLIB_DIR}")
+target_compile_definitions(interp_tests PRIVATE SNELL_STDLIB_DIR="${SNELL_STDLIB_DIR}"
+    SNELL_BENCH_DIR="${PROJECT_SOURCE_DIR}/bench")
 target_link_libraries(interp_tests PRIVATE snell_interpreter snell_grammar snell_scene snell_support
     snell_options GTest::gtest_main)
 gtest_discover_tests(interp_tests)

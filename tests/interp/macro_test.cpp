@@ -128,3 +128,27 @@ TEST(Macro, CallingSomethingThatIsNotAMacro) {
 
 }  // namespace
 }  // namespace snell::interp::testing
+
+namespace snell::interp::testing {
+namespace {
+
+TEST(Macro, TheSphereflakeBenchmarkSceneEvaluates) {
+    // bench/sphereflake.pov at depth 3: 1 + 9 + 81 + 729 spheres in one union, each child
+    // touching its parent.
+    Options o;
+    o.declares = {{"Depth", "3"}};
+    Eval e(OnDisk{std::filesystem::path(SNELL_BENCH_DIR) / "sphereflake.pov"}, o);
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    EXPECT_EQ(e.diags.WarningCount(), 0u) << e.Messages();
+    ASSERT_EQ(e.scene->objects.size(), 2u);  // the floor and the flake
+    const scene::Csg* flake = e.Object(1).AsCsg();
+    ASSERT_TRUE(flake);
+    ASSERT_EQ(flake->children.size(), 820u);
+    const auto& root = std::get<scene::Sphere>(flake->children[0].shape);
+    const auto& child = std::get<scene::Sphere>(flake->children[1].shape);
+    EXPECT_NEAR(glm::length(child.center - root.center), root.radius + child.radius, 1e-12);
+    EXPECT_NEAR(child.radius, root.radius / 3, 1e-15);
+}
+
+}  // namespace
+}  // namespace snell::interp::testing
