@@ -5,6 +5,7 @@ add_library(snell_render STATIC
     bvh.cpp
     camera.cpp
     csg.cpp
+    differentials.cpp
     integrator.cpp
     material.cpp
     polynomial.cpp

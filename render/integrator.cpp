@@ -1,5 +1,6 @@
 #include "render/integrator.h"
 
+#include "render/differentials.h"
 #include "render/shading.h"
 
 namespace snell::render {
@@ -18,6 +19,13 @@ bool IsBlack(const dvec3& c) {
 
 bool NonZero(const dvec3& c) { return c.x != 0 || c.y != 0 || c.z != 0; }
 
+/// The distance filter's path length and spread carry over to a ray spawned at si.
+void SpawnedFrom(const RayDifferential& parent, const SurfaceInteraction& si,
+                 RayDifferential* child) {
+    child->spread = parent.spread;
+    if (parent.spread > 0) child->distance = parent.distance + si.t;
+}
+
 dvec3 SafeNormalize(const dvec3& v, const dvec3& fallback) {
     double len = glm::length(v);
     return len > 0 && std::isfinite(len) ? v / len : fallback;
@@ -26,10 +34,11 @@ dvec3 SafeNormalize(const dvec3& v, const dvec3& fallback) {
 }  // namespace
 
 PigmentColour WhittedIntegrator::PigmentAt(const Material& mat, const SurfaceInteraction& si,
-                                           RayStats& stats) const {
+                                           double distanceWidth, RayStats& stats) const {
     TextureStats ts;
     if (!mat.HasPattern()) return mat.Evaluate(nullptr, scene.textureFilter, si, 0.0, ts);
-    PigmentColour c = mat.Evaluate(scene.textures.get(), scene.textureFilter, si, 0.0, ts);
+    PigmentColour c =
+        mat.Evaluate(scene.textures.get(), scene.textureFilter, si, distanceWidth, ts);
     stats.textureLookups += ts.lookups;
     stats.filteredLookups += ts.filteredLookups;
     stats.footprintSum += ts.footprintSum;
@@ -53,11 +62,15 @@ dvec3 WhittedIntegrator::Li(const RayDifferential& ray, double weight, int level
     int newLevel = continued ? level : level + 1;
     stats.maxDepth = std::max(stats.maxDepth, newLevel);
     if (!found) return scene.background;
-    SurfaceInteraction si = hit.shape->Interact(ray, hit, false);
+    SurfaceInteraction si = hit.shape->Interact(ray, hit, ray.hasDifferentials);
     // The teaching mode reproduces a naive tracer: its hit point is o + t d, not the point
     // re-projected onto the surface, and that rounding is what makes acne.
     if (!scene.offset.robust) si.p = ray(hit.t);
     si.pTexture = scene.materials[hit.shape->material].PigmentPoint(si.p);
+    if (ray.hasDifferentials) {
+        ++stats.differentialRays;
+        TransferDifferentials(ray, &si);
+    }
     return Shade(ray, si, weight, newLevel, interiors, stats);
 }
 
@@ -79,7 +92,9 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
                                RayStats& stats) const {
     const Material& mat = scene.materials[si.shape->material];
     const scene::Finish& fin = mat.Finish();
-    PigmentColour pig = PigmentAt(mat, si, stats);
+    // Distance filter: the footprint grows with the path length from the camera only.
+    double width = ray.spread > 0 ? (ray.distance + si.t) * ray.spread : 0.0;
+    PigmentColour pig = PigmentAt(mat, si, width, stats);
     // POV-Ray shades with the normal turned towards the viewer.
     dvec3 n = glm::dot(si.n, ray.d) > 0 ? -si.n : si.n;
     double cosI = std::clamp(-glm::dot(ray.d, n), 0.0, 1.0);
@@ -177,6 +192,8 @@ dvec3 WhittedIntegrator::Reflect(const RayDifferential& ray, const SurfaceIntera
                                  const InteriorStack& interiors, RayStats& stats) const {
     dvec3 dir = SafeNormalize(ray.d - 2.0 * glm::dot(ray.d, n) * n, n);
     RayDifferential r(scene.offset.Origin(si, dir), dir);
+    SpawnedFrom(ray, si, &r);
+    if (ray.hasDifferentials) ReflectDifferentials(ray, si, n, &r);
     ++stats.reflectedRays;
     return Li(r, weight, level, false, interiors, stats);
 }
@@ -208,6 +225,8 @@ dvec3 WhittedIntegrator::Refract(const RayDifferential& ray, const SurfaceIntera
     if (std::abs(eta - 1.0) < kPovEpsilon) {
         // Same medium on both sides: straight through, without using a trace level.
         RayDifferential r(scene.offset.Origin(si, ray.d), ray.d);
+        SpawnedFrom(ray, si, &r);
+        if (ray.hasDifferentials) ContinueDifferentials(ray, si, &r);
         ++stats.transmittedRays;
         return Li(r, weight, level, true, next, stats);
     }
@@ -222,6 +241,8 @@ dvec3 WhittedIntegrator::Refract(const RayDifferential& ray, const SurfaceIntera
     double t = eta * cosI - std::sqrt(k);
     dvec3 dir = SafeNormalize(eta * ray.d + t * n, ray.d);
     RayDifferential r(scene.offset.Origin(si, dir), dir);
+    SpawnedFrom(ray, si, &r);
+    if (ray.hasDifferentials) RefractDifferentials(ray, si, n, eta, &r);
     ++stats.refractedRays;
     return Li(r, weight, level, false, next, stats);
 }
@@ -247,7 +268,7 @@ dvec3 WhittedIntegrator::LightThrough(const SurfaceInteraction& si, const dvec3&
         SurfaceInteraction occ = hit.shape->Interact(shadow, hit, false);
         if (!scene.offset.robust) occ.p = shadow(hit.t);
         occ.pTexture = mat.PigmentPoint(occ.p);
-        filter *= PigmentAt(mat, occ, stats).Transmitted();
+        filter *= PigmentAt(mat, occ, 0.0, stats).Transmitted();
         if (IsBlack(filter)) return dvec3(0.0);
         dvec3 o = scene.offset.Origin(occ, l);
         double remaining = glm::length(lightPos - o);

@@ -27,7 +27,7 @@ class WhittedIntegrator {
   private:
     /// The material's pigment at si, counting pattern lookups in `stats`.
     PigmentColour PigmentAt(const Material& mat, const SurfaceInteraction& si,
-                            RayStats& stats) const;
+                            double distanceWidth, RayStats& stats) const;
     dvec3 Shade(const RayDifferential& ray, const SurfaceInteraction& si, double weight, int level,
                 const InteriorStack& interiors, RayStats& stats) const;
     dvec3 Reflect(const RayDifferential& ray, const SurfaceInteraction& si, const dvec3& n,

@@ -28,6 +28,10 @@ struct RayDifferential : Ray {
     bool hasDifferentials = false;
     dvec3 rxOrigin{0.0}, ryOrigin{0.0};
     dvec3 rxDirection{0.0}, ryDirection{0.0};
+    /// TextureFilter::Distance only (else zero): the path length from the camera to this
+    /// ray's origin, and the camera's spread angle per sample (radians).
+    double distance = 0.0;
+    double spread = 0.0;
 
     RayDifferential() = default;
     explicit RayDifferential(const Ray& ray) : Ray(ray) {}

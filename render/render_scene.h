@@ -87,6 +87,12 @@ struct RenderScene {
     bool transparency = false;
     bool interiorStack = false;  ///< refraction: rays track the interiors they are in
     bool differentials = false;
+    /// Some lookup uses TextureFilter::Distance: rays carry their path length and spread.
+    bool distanceWidths = false;
+    /// Camera spread angle per unit of image u (radians), for the distance filter.
+    double pixelAngle = 0.0;
+    /// Floor of the sample spacing (u, v) used for differentials: 1/8 pixel.
+    dvec3 minSampleSpacing{0.0};
     /// Pattern lookups (checker, image_map); null when the scene has no non-solid pigment.
     std::unique_ptr<TextureEvaluator> textures;
     /// The texture filter in force (EffectiveTextureFilter of the options and the scene).

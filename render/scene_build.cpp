@@ -423,8 +423,17 @@ bool Builder::Run() {
         out.textures = TextureEvaluator::Create(in, diags);
         if (!out.textures) return false;
     }
-    // Camera rays carry no differentials yet, so no ray pays for them.
+    // Only rays that can meet a filtered pattern pay for differentials (or path lengths).
     out.differentials = false;
+    for (const Material& m : out.materials) {
+        if (!m.HasPattern()) continue;
+        if (NeedsDifferentials(m.Pigment(), out.textureFilter)) out.differentials = true;
+        if (NeedsDistanceWidth(m.Pigment(), out.textureFilter)) out.distanceWidths = true;
+    }
+    double dirLength = glm::length(out.camera.direction);
+    out.pixelAngle = dirLength > 0 ? glm::length(out.camera.right) / dirLength : 0.0;
+    out.minSampleSpacing = dvec3(0.125 / std::max(1, options.width),
+                                 0.125 / std::max(1, options.height), 0.0);
     if (!out.interiorStack) out.interiorIor.assign(1, 1.0);
 
     f.shadowRays = out.shadows;

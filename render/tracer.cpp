@@ -4,6 +4,7 @@
 #include "render/integrator.h"
 #include "render/render_scene.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace snell::render {
@@ -20,6 +21,7 @@ void RayStats::Merge(const RayStats& o) {
     traceLevelCutoffs += o.traceLevelCutoffs;
     bailouts += o.bailouts;
     nanSamples += o.nanSamples;
+    differentialRays += o.differentialRays;
     textureLookups += o.textureLookups;
     filteredLookups += o.filteredLookups;
     footprintSum += o.footprintSum;
@@ -56,7 +58,12 @@ class WhittedTracer final : public Tracer {
     glm::dvec3 TraceCamera(double u, double v, double du, double dv,
                            RayStats& stats) const override {
         RayDifferential ray;
+        // Footprints shrink with the sample spacing down to a floor (pbrt's 1/8 pixel): tiny
+        // footprints of dense supersampling only alias the texture again.
+        du = std::max(du, scene->minSampleSpacing.x);
+        dv = std::max(dv, scene->minSampleSpacing.y);
         if (!camera.GenerateRay(u, v, du, dv, scene->differentials, &ray)) return glm::dvec3(0.0);
+        if (scene->distanceWidths) ray.spread = du * scene->pixelAngle;
         ++stats.cameraRays;
         glm::dvec3 l = integrator.Li(ray, 1.0, 0, false, scene->cameraInteriors, stats);
         if (!IsFinite(l)) {

@@ -27,6 +27,7 @@ struct RayStats {
     std::uint64_t traceLevelCutoffs = 0;  ///< rays that hit max_trace_level (returned black)
     std::uint64_t bailouts = 0;           ///< rays dropped by adc_bailout
     std::uint64_t nanSamples = 0;         ///< non-finite radiance replaced by black (must be 0)
+    std::uint64_t differentialRays = 0;   ///< rays that carried differentials to a hit
     std::uint64_t textureLookups = 0;
     std::uint64_t filteredLookups = 0;
     double footprintSum = 0.0;  ///< sum of filter widths of filtered lookups (mean = / count)

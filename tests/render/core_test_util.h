@@ -59,16 +59,24 @@ scene::Object MakeObject(const ShapeT& shape, std::shared_ptr<const scene::Textu
 }
 
 /// Builds the core's own scene representation (for tests that query shapes directly).
+/// The core tests' options: point-sampled patterns (POV-Ray's behaviour, which these tests
+/// were written against); filtering has tests of its own (core_differentials_test).
+inline TraceOptions PointSampled() {
+    TraceOptions options;
+    options.textureFilter = scene::TextureFilter::None;
+    return options;
+}
+
 inline std::unique_ptr<RenderScene> BuildCore(const scene::Scene& s) {
     support::SourceManager sources;
     support::Diagnostics diags(sources, nullptr);
-    return BuildRenderScene(s, TraceOptions{}, diags);
+    return BuildRenderScene(s, PointSampled(), diags);
 }
 
 inline std::unique_ptr<Tracer> BuildTracer(const scene::Scene& s) {
     support::SourceManager sources;
     support::Diagnostics diags(sources, nullptr);
-    return Tracer::Build(s, TraceOptions{}, diags);
+    return Tracer::Build(s, PointSampled(), diags);
 }
 
 /// A random rotation (uniform axis and angle), a mildly non-uniform scale and a translation,
