@@ -137,7 +137,9 @@ glm::dvec3 Safe(const glm::dvec3& v) { return glm::length(v) > 0 ? glm::normaliz
 
 Value BuildCamera(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
     CameraState st(ctx::Camera, block);
-    ReadBody(in, s, st);
+    // A camera with a bad setting is left out: its consistency checks would only repeat the
+    // error (a misspelt `location` makes location and look_at equal).
+    if (!ReadBody(in, s, st)) throw EvalError{};
     scene::Camera& c = st.camera;
     if (!st.fromDeclared) {
         if (st.right) c.right = *st.right;

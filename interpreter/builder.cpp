@@ -96,9 +96,10 @@ bool IsBlockValue(const Value& v) {
 }
 }  // namespace
 
-void ReadBody(Interp& in, Stream& s, BlockState& state) {
+bool ReadBody(Interp& in, Stream& s, BlockState& state) {
     s.consumer = &state;
     bool skipArguments = false;
+    std::size_t errorsBefore = in.diags.ErrorCount();
     for (;;) {
         Token t = s.Take();
         if (t.kind == Token::Kind::End) break;
@@ -125,6 +126,7 @@ void ReadBody(Interp& in, Stream& s, BlockState& state) {
         }
     }
     s.consumer = nullptr;
+    return in.diags.ErrorCount() == errorsBefore;
 }
 
 Value Convert(Interp& in, const Value& v, ArgType type, support::SourceRange range,

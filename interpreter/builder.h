@@ -45,8 +45,9 @@ class BlockState {
 };
 
 /// Reads the rest of a body: keywords go to the registry rows of `state.where`, values to
-/// `state.TakeValue`. An error in one modifier skips that modifier only.
-void ReadBody(Interp& in, Stream& s, BlockState& state);
+/// `state.TakeValue`. An error in one modifier skips that modifier only. Returns false when
+/// the body had errors (so builders can skip checks that would only repeat them).
+bool ReadBody(Interp& in, Stream& s, BlockState& state);
 
 /// Reports a keyword or word that has no row in this context: unknown (with "did you mean"),
 /// or valid elsewhere (with where it belongs).
