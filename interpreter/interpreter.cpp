@@ -27,7 +27,7 @@ namespace {
 // trip first (measured: the default macro depth needs well under half of it).
 constexpr std::size_t kStackBytes = std::size_t{60} << 20;
 #else
-constexpr std::size_t kStackBytes = std::size_t{512} << 20;
+constexpr std::size_t kStackBytes = std::size_t{256} << 20;
 #endif
 constexpr std::size_t kStackReserve = std::size_t{4} << 20;  // kept free below the guard
 
