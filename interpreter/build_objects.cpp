@@ -127,6 +127,7 @@ class ObjectState : public BlockState {
                 tex = std::make_shared<scene::Texture>(
                     in.defaultTexture ? *in.defaultTexture : *scene::DefaultTexture());
                 tex->range = at;
+                editedAt = at;
                 v.object.objectFromTexture = v.object.parentFromObject.Inverted();
             }
         }
@@ -134,16 +135,21 @@ class ObjectState : public BlockState {
     }
 
     void AttachTexture(Interp& in, const TextureValue& tv, support::SourceRange at) {
-        if (textureAt.IsValid()) {
+        // POV-Ray would layer the new texture over the one this object already has.
+        if (textureAt.IsValid() || editedAt.IsValid()) {
+            bool second = textureAt.IsValid();
             support::Diagnostic d{support::Severity::Warning,
                                   at,
-                                  "a second texture replaces the first: layered textures are not "
-                                  "supported",
+                                  second ? "a second texture replaces the first: layered textures "
+                                           "are not supported"
+                                         : "this texture replaces the pigment or finish given "
+                                           "before (POV-Ray would layer it on top; snell does not)",
                                   {}};
-            d.Note(textureAt, "the first texture");
+            d.Note(second ? textureAt : editedAt, second ? "the first texture" : "given here");
             in.Warn(std::move(d));
         }
         textureAt = at;
+        editedAt = {};
         tex = std::make_shared<scene::Texture>(tv.texture);
         v.object.objectFromTexture = v.object.parentFromObject.Inverted();
         if (tv.finishIor) {
@@ -195,6 +201,7 @@ class ObjectState : public BlockState {
     std::optional<double> finishIor;
     support::SourceRange finishIorAt;
     support::SourceRange textureAt, pigmentAt;
+    support::SourceRange editedAt;  ///< where a pigment/finish made this object's texture
     ChildBuffer children;
 };
 

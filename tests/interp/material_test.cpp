@@ -249,6 +249,14 @@ TEST(Material, SecondTextureWarnsThatLayersAreNotSupported) {
     EXPECT_EQ(e.Object(0).texture->pigment.colour.rgb, glm::dvec3(0));
 }
 
+TEST(Material, TextureAfterADirectPigmentWarns) {
+    Eval e("sphere { 0, 1 pigment { rgb 1 } texture { pigment { rgb 0 } } }\n");
+    EXPECT_TRUE(e.Ok());
+    EXPECT_EQ(e.Headlines(),
+              "test.pov:1:33: warning: this texture replaces the pigment or finish given before "
+              "(POV-Ray would layer it on top; snell does not)\n");
+}
+
 TEST(Material, NormalIsParsedAndReportedOnce) {
     Eval e(
         "sphere { 0, 1 normal { bumps 0.5 scale 0.1 } }\n"
