@@ -186,4 +186,16 @@ void SpanRegularize(const Ray& ray, SpanList* spans) {
     s.truncate(m);
 }
 
+bool NearestSurface(const Boundary& in, const Boundary& out, double tMax, double* t,
+                    std::uint32_t* part) {
+    for (const Boundary* b : {&in, &out}) {
+        if (b->surface && b->t > 0 && b->t < tMax) {
+            *t = b->t;
+            *part = b->part;
+            return true;
+        }
+    }
+    return false;
+}
+
 }  // namespace snell::render

@@ -96,6 +96,10 @@ class Shape : public Primitive {
 };
 
 /// Span algebra for CSG, on sorted disjoint lists over the whole line.
+/// The nearer of a solid's two boundaries that is a visible surface with 0 < t < tMax: the
+/// closest hit of a convex solid (cylinder, cone) from its entry and exit. False if none.
+bool NearestSurface(const Boundary& in, const Boundary& out, double tMax, double* t,
+                    std::uint32_t* part);
 void SpanUnion(const SpanList& a, const SpanList& b, SpanList* out);
 void SpanIntersection(const SpanList& a, const SpanList& b, SpanList* out);
 /// The complement; normals of all boundaries flip (the outside becomes the solid).

@@ -64,15 +64,7 @@ Bounds3 Cylinder::ObjectBounds() const {
 
 bool Cylinder::ObjectIntersect(const Ray& r, double tMax, double* t, std::uint32_t* part) const {
     Boundary in, out;
-    if (!Solid(r, &in, &out)) return false;
-    for (const Boundary* b : {&in, &out}) {
-        if (b->surface && b->t > 0 && b->t < tMax) {
-            *t = b->t;
-            *part = b->part;
-            return true;
-        }
-    }
-    return false;
+    return Solid(r, &in, &out) && NearestSurface(in, out, tMax, t, part);
 }
 
 void Cylinder::ObjectSpans(const Ray& r, SpanList* out) const {
