@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <sys/resource.h>
 #include <vector>
@@ -10,11 +11,19 @@ namespace snell::app {
 
 namespace {
 
-std::string Printf(const char* format, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, format, v);
+/// printf into a string, with the compiler checking the arguments against the format. Rows are
+/// short: longer output (a huge file name) is cut at the buffer's end.
+[[gnu::format(printf, 1, 2)]] std::string Printf(const char* format, ...) {
+    char buf[512];
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(buf, sizeof buf, format, args);
+    va_end(args);
     return buf;
 }
+
+/// The argument type of %llu: std::uint64_t is `unsigned long` here, which -Wformat rejects.
+using Ull = unsigned long long;
 
 /// A JSON number; non-finite values (a zero-length trace, say) become 0 so the output parses.
 std::string Number(double v) { return std::isfinite(v) ? Printf("%.9g", v) : "0"; }
@@ -82,20 +91,16 @@ std::string Plural(std::size_t n, const char* word) {
 }
 
 std::string Sampling(const render::RenderSettings& s) {
-    char buf[160];
     switch (s.antiAlias) {
         case render::AntiAlias::Off:
             return "anti-aliasing off";
         case render::AntiAlias::Adaptive:
-            std::snprintf(buf, sizeof buf,
-                          "adaptive anti-aliasing +AM%d (threshold %g, depth %d, jitter %g)",
+            return Printf("adaptive anti-aliasing +AM%d (threshold %g, depth %d, jitter %g)",
                           s.aaMethod, s.aaThreshold, s.aaDepth, s.jitter);
-            return buf;
         case render::AntiAlias::Stratified: {
             int k = static_cast<int>(std::lround(std::sqrt(std::max(1, s.samplesPerPixel))));
-            std::snprintf(buf, sizeof buf, "stratified %dx%d = %d samples per pixel (jitter %g)", k,
-                          k, k * k, s.jitter);
-            return buf;
+            return Printf("stratified %dx%d = %d samples per pixel (jitter %g)", k, k, k * k,
+                          s.jitter);
         }
     }
     return "";
@@ -141,60 +146,38 @@ std::string FormatStatsText(const RenderReport& r) {
     double rays = static_cast<double>(TotalRays(s));
     double perSecond = res.traceSeconds > 0 ? rays / res.traceSeconds : 0.0;
     int threads = std::max(1, res.threadsUsed);
-    char buf[512];
     std::string out = "snell render statistics\n";
     out += "  scene       " + r.sceneFile + ": " + Plural(r.objects, "object") + ", " +
            Plural(r.lights, "light") + "\n";
-    std::snprintf(buf, sizeof buf, "  image       %d x %d -> %s, %s, %d thread%s%s\n",
-                  r.settings.width, r.settings.height, r.outputFile.c_str(),
-                  Sampling(r.settings).c_str(), threads, threads == 1 ? "" : "s",
-                  res.interrupted ? " (INTERRUPTED)" : "");
-    out += buf;
-    std::snprintf(buf, sizeof buf,
-                  "  time        parse %.3f s, build %.3f s, trace %.3f s, write %.3f s, "
-                  "total %.3f s\n",
-                  r.parseSeconds, r.buildSeconds, res.traceSeconds, r.writeSeconds, r.totalSeconds);
-    out += buf;
-    std::snprintf(buf, sizeof buf,
-                  "  rays        %llu camera, %llu shadow, %llu reflected, %llu refracted, "
-                  "%llu transmitted (%llu in all)\n",
-                  static_cast<unsigned long long>(s.cameraRays),
-                  static_cast<unsigned long long>(s.shadowRays),
-                  static_cast<unsigned long long>(s.reflectedRays),
-                  static_cast<unsigned long long>(s.refractedRays),
-                  static_cast<unsigned long long>(s.transmittedRays),
-                  static_cast<unsigned long long>(TotalRays(s)));
-    out += buf;
+    out += Printf("  image       %d x %d -> %s, %s, %d thread%s%s\n", r.settings.width,
+                  r.settings.height, r.outputFile.c_str(), Sampling(r.settings).c_str(), threads,
+                  threads == 1 ? "" : "s", res.interrupted ? " (INTERRUPTED)" : "");
+    out += Printf(
+        "  time        parse %.3f s, build %.3f s, trace %.3f s, write %.3f s, total %.3f s\n",
+        r.parseSeconds, r.buildSeconds, res.traceSeconds, r.writeSeconds, r.totalSeconds);
+    out += Printf(
+        "  rays        %llu camera, %llu shadow, %llu reflected, %llu refracted, "
+        "%llu transmitted (%llu in all)\n",
+        Ull(s.cameraRays), Ull(s.shadowRays), Ull(s.reflectedRays), Ull(s.refractedRays),
+        Ull(s.transmittedRays), Ull(TotalRays(s)));
     out += "  speed       " + Millions(perSecond) + "rays/s, " + Millions(perSecond / threads) +
            "rays/s per thread\n";
-    std::snprintf(buf, sizeof buf, "  work        %llu intersection tests, %llu BVH node visits\n",
-                  static_cast<unsigned long long>(s.intersectionTests),
-                  static_cast<unsigned long long>(s.bvhNodeVisits));
-    out += buf;
-    std::snprintf(buf, sizeof buf,
-                  "  ray tree    max depth %d, %llu total internal reflections, %llu trace-level "
-                  "cutoffs, %llu adc bailouts\n",
-                  s.maxDepth, static_cast<unsigned long long>(s.totalInternalReflections),
-                  static_cast<unsigned long long>(s.traceLevelCutoffs),
-                  static_cast<unsigned long long>(s.bailouts));
-    out += buf;
-    std::snprintf(buf, sizeof buf,
-                  "  samples     %llu camera samples, %llu pixels supersampled, %llu NaN/Inf "
-                  "samples\n",
-                  static_cast<unsigned long long>(res.samples),
-                  static_cast<unsigned long long>(res.supersampledPixels),
-                  static_cast<unsigned long long>(s.nanSamples));
-    out += buf;
+    out += Printf("  work        %llu intersection tests, %llu BVH node visits\n",
+                  Ull(s.intersectionTests), Ull(s.bvhNodeVisits));
+    out += Printf(
+        "  ray tree    max depth %d, %llu total internal reflections, %llu trace-level "
+        "cutoffs, %llu adc bailouts\n",
+        s.maxDepth, Ull(s.totalInternalReflections), Ull(s.traceLevelCutoffs), Ull(s.bailouts));
+    out += Printf(
+        "  samples     %llu camera samples, %llu pixels supersampled, %llu NaN/Inf "
+        "samples\n",
+        Ull(res.samples), Ull(res.supersampledPixels), Ull(s.nanSamples));
     if (s.filteredLookups > 0)
-        std::snprintf(buf, sizeof buf,
-                      "  textures    %llu lookups, %llu filtered (mean footprint %.4g)\n",
-                      static_cast<unsigned long long>(s.textureLookups),
-                      static_cast<unsigned long long>(s.filteredLookups),
+        out += Printf("  textures    %llu lookups, %llu filtered (mean footprint %.4g)\n",
+                      Ull(s.textureLookups), Ull(s.filteredLookups),
                       s.footprintSum / static_cast<double>(s.filteredLookups));
     else
-        std::snprintf(buf, sizeof buf, "  textures    %llu lookups, none filtered\n",
-                      static_cast<unsigned long long>(s.textureLookups));
-    out += buf;
+        out += Printf("  textures    %llu lookups, none filtered\n", Ull(s.textureLookups));
     if (r.features) {
         std::vector<std::string> names = r.features->Names();
         std::string list;
@@ -202,9 +185,8 @@ std::string FormatStatsText(const RenderReport& r) {
         out += "  features    " + (list.empty() ? std::string("(none)") : list) + "\n";
         out += "  subsystems  " + SubsystemSummary(*r.features) + "\n";
     }
-    std::snprintf(buf, sizeof buf, "  memory      peak RSS %.1f MB, scene %.1f MB\n",
-                  r.peakRssBytes / 1048576.0, r.sceneBytes / 1048576.0);
-    out += buf;
+    out += Printf("  memory      peak RSS %.1f MB, scene %.1f MB\n", r.peakRssBytes / 1048576.0,
+                  r.sceneBytes / 1048576.0);
     return out;
 }
 
