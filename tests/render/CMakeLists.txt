@@ -2,6 +2,7 @@
 add_executable(render_tests
     core_bvh_test.cpp
     core_csg_test.cpp
+    core_differential_paths_test.cpp
     core_differentials_test.cpp
     core_features_test.cpp
     core_integrator_test.cpp

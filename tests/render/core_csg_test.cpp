@@ -11,14 +11,7 @@ namespace {
 using testing::MakeObject;
 using testing::RandomDirection;
 
-scene::Object Csg(scene::CsgOp op, std::vector<scene::Object> children) {
-    scene::Csg c;
-    c.op = op;
-    c.children = std::move(children);
-    scene::Object o;
-    o.shape = std::move(c);
-    return o;
-}
+const auto& Csg = testing::MakeCsg;
 
 struct Query {
     std::unique_ptr<RenderScene> scene;

@@ -58,6 +58,16 @@ scene::Object MakeObject(const ShapeT& shape, std::shared_ptr<const scene::Textu
     return o;
 }
 
+/// A CSG node of `children` (POV-Ray's union, merge, intersection, difference).
+inline scene::Object MakeCsg(scene::CsgOp op, std::vector<scene::Object> children) {
+    scene::Csg c;
+    c.op = op;
+    c.children = std::move(children);
+    scene::Object o;
+    o.shape = std::move(c);
+    return o;
+}
+
 /// Builds the core's own scene representation (for tests that query shapes directly).
 /// The core tests' options: point-sampled patterns (POV-Ray's behaviour, which these tests
 /// were written against); filtering has tests of its own (core_differentials_test).
