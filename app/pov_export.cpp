@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <span>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
@@ -23,44 +24,81 @@ void AppendNumber(std::string& out, double value) {
     out.append(buf, ec == std::errc() ? end : buf);
 }
 
-void AppendVector(std::string& out, const glm::dvec3& v) {
+/// `<a, b, c...>`: POV-Ray's vector, colour and matrix literals.
+void AppendAngled(std::string& out, std::span<const double> values) {
     out += '<';
-    AppendNumber(out, v.x);
-    out += ", ";
-    AppendNumber(out, v.y);
-    out += ", ";
-    AppendNumber(out, v.z);
-    out += '>';
-}
-
-void AppendMatrix(std::string& out, const glm::dmat4& m) {
-    out += "matrix <";
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 3; ++r) {
-            if (c || r) out += ", ";
-            AppendNumber(out, m[c][r]);
-        }
-    out += '>';
-}
-
-void AppendColour(std::string& out, const scene::Colour& c) {
-    if (c.filter == 0 && c.transmit == 0) {
-        out += "rgb ";
-        AppendVector(out, c.rgb);
-        return;
-    }
-    out += "rgbft <";
-    const double values[] = {c.rgb.x, c.rgb.y, c.rgb.z, c.filter, c.transmit};
-    for (int i = 0; i < 5; ++i) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
         if (i) out += ", ";
         AppendNumber(out, values[i]);
     }
     out += '>';
 }
 
+void AppendVector(std::string& out, const glm::dvec3& v) {
+    const double xyz[] = {v.x, v.y, v.z};
+    AppendAngled(out, xyz);
+}
+
+void AppendMatrix(std::string& out, const glm::dmat4& m) {
+    double rows[12];
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r) rows[c * 3 + r] = m[c][r];
+    out += "matrix ";
+    AppendAngled(out, rows);
+}
+
+/// ` matrix <...>` unless the transform is the identity (which POV-Ray assumes anyway).
+void AppendTransform(std::string& out, const scene::Transform& t) {
+    if (t.IsIdentity()) return;
+    out += ' ';
+    AppendMatrix(out, t.Matrix());
+}
+
 void AppendRgb(std::string& out, const glm::dvec3& c) {
     out += "rgb ";
     AppendVector(out, c);
+}
+
+void AppendColour(std::string& out, const scene::Colour& c) {
+    if (c.filter == 0 && c.transmit == 0) {
+        AppendRgb(out, c.rgb);
+        return;
+    }
+    const double values[] = {c.rgb.x, c.rgb.y, c.rgb.z, c.filter, c.transmit};
+    out += "rgbft ";
+    AppendAngled(out, values);
+}
+
+/// ` key value` when the value differs from `def`, snell's default and POV-Ray's alike, so
+/// that only what the scene set is written.
+void AppendIfSet(std::string& out, const char* key, double value, double def) {
+    if (value == def) return;
+    out += ' ';
+    out += key;
+    out += ' ';
+    AppendNumber(out, value);
+}
+
+void AppendIfSet(std::string& out, const char* key, const glm::dvec3& colour,
+                 const glm::dvec3& def) {
+    if (colour == def) return;
+    out += ' ';
+    out += key;
+    out += ' ';
+    AppendRgb(out, colour);
+}
+
+void AppendParam(std::string& out, double value) { AppendNumber(out, value); }
+void AppendParam(std::string& out, const glm::dvec3& value) { AppendVector(out, value); }
+
+/// `keyword { p1, p2, ...`: a shape's opening and its comma-separated parameters.
+template <typename First, typename... Rest>
+void AppendShapeHead(std::string& out, const char* keyword, const First& first,
+                     const Rest&... rest) {
+    out += keyword;
+    out += " { ";
+    AppendParam(out, first);
+    ((out += ", ", AppendParam(out, rest)), ...);
 }
 
 const char* CsgKeyword(scene::CsgOp op) {
@@ -109,6 +147,14 @@ private:
     }
 
     void Indent(int depth) { out.append(static_cast<std::size_t>(depth) * 2, ' '); }
+
+    /// `matrix <...>` on a line of its own, unless the transform is the identity.
+    void WriteTransformLine(const scene::Transform& t, int depth) {
+        if (t.IsIdentity()) return;
+        Indent(depth);
+        AppendMatrix(out, t.Matrix());
+        out += '\n';
+    }
 
     void WriteGlobals() {
         const scene::GlobalSettings& g = scene.globals;
@@ -165,7 +211,7 @@ private:
 
     // ------------------------------------------------------------------------- textures
 
-    void CountTextures(const std::vector<scene::Object>& objects,
+    void CountTextures(const scene::ObjectList& objects,
                        std::vector<const scene::Texture*>& order) {
         for (const scene::Object& o : objects) {
             if (o.texture) {
@@ -203,10 +249,7 @@ private:
                 break;
             case scene::PigmentKind::ImageMap: WriteImageMap(p.image.get()); break;
         }
-        if (!p.textureFromPigment.IsIdentity()) {
-            out += ' ';
-            AppendMatrix(out, p.textureFromPigment.Matrix());
-        }
+        AppendTransform(out, p.textureFromPigment);
         out += " }";
     }
 
@@ -232,14 +275,8 @@ private:
         out += "\" map_type " + std::to_string(image->mapType) + " interpolate " +
                std::to_string(image->interpolate);
         if (image->once) out += " once";
-        if (image->filterAll != 0) {
-            out += " filter all ";
-            AppendNumber(out, image->filterAll);
-        }
-        if (image->transmitAll != 0) {
-            out += " transmit all ";
-            AppendNumber(out, image->transmitAll);
-        }
+        AppendIfSet(out, "filter all", image->filterAll, 0);
+        AppendIfSet(out, "transmit all", image->transmitAll, 0);
         out += " }";
     }
 
@@ -256,18 +293,9 @@ private:
             AppendRgb(out, r.max);
         }
         if (r.fresnel) out += " fresnel on";
-        if (r.falloff != none.falloff) {
-            out += " falloff ";
-            AppendNumber(out, r.falloff);
-        }
-        if (r.exponent != none.exponent) {
-            out += " exponent ";
-            AppendNumber(out, r.exponent);
-        }
-        if (r.metallic != none.metallic) {
-            out += " metallic ";
-            AppendNumber(out, r.metallic);
-        }
+        AppendIfSet(out, "falloff", r.falloff, none.falloff);
+        AppendIfSet(out, "exponent", r.exponent, none.exponent);
+        AppendIfSet(out, "metallic", r.metallic, none.metallic);
         out += " }";
         if (r.fresnel && mode == scene::FresnelMode::Schlick)
             Warn("fresnel schlick has no POV-Ray equivalent; exported as POV-Ray's exact "
@@ -281,28 +309,15 @@ private:
         const scene::Finish d;
         std::size_t start = out.size();
         out += "finish {";
-        auto number = [&](const char* key, double value, double def) {
-            if (value == def) return;
-            out += ' ';
-            out += key;
-            out += ' ';
-            AppendNumber(out, value);
-        };
-        if (f.ambient != d.ambient) {
-            out += " ambient ";
-            AppendRgb(out, f.ambient);
-        }
-        if (f.emission != d.emission) {
-            out += " emission ";
-            AppendRgb(out, f.emission);
-        }
-        number("diffuse", f.diffuse, d.diffuse);
-        number("brilliance", f.brilliance, d.brilliance);
-        number("phong", f.phong, d.phong);
-        number("phong_size", f.phongSize, d.phongSize);
-        number("specular", f.specular, d.specular);
-        number("roughness", f.roughness, d.roughness);
-        number("metallic", f.metallic, d.metallic);
+        AppendIfSet(out, "ambient", f.ambient, d.ambient);
+        AppendIfSet(out, "emission", f.emission, d.emission);
+        AppendIfSet(out, "diffuse", f.diffuse, d.diffuse);
+        AppendIfSet(out, "brilliance", f.brilliance, d.brilliance);
+        AppendIfSet(out, "phong", f.phong, d.phong);
+        AppendIfSet(out, "phong_size", f.phongSize, d.phongSize);
+        AppendIfSet(out, "specular", f.specular, d.specular);
+        AppendIfSet(out, "roughness", f.roughness, d.roughness);
+        AppendIfSet(out, "metallic", f.metallic, d.metallic);
         WriteReflection(f.reflection, f.fresnelMode);
         if (f.conserveEnergy) out += " conserve_energy";
         if (out.size() == start + 8) {
@@ -327,12 +342,7 @@ private:
             out.resize(before);
         else
             out += '\n';
-        scene::Transform placed = placement * t.objectFromTexture;
-        if (!placed.IsIdentity()) {
-            Indent(depth + 1);
-            AppendMatrix(out, placed.Matrix());
-            out += '\n';
-        }
+        WriteTransformLine(placement * t.objectFromTexture, depth + 1);
         if (t.hasNormal)
             Warn("normal { } blocks are not kept in the scene data (snell does not render "
                  "them yet); not exported");
@@ -349,10 +359,7 @@ private:
             return;
         }
         out += "texture { " + named->second;
-        if (!o.objectFromTexture.IsIdentity()) {
-            out += ' ';
-            AppendMatrix(out, o.objectFromTexture.Matrix());
-        }
+        AppendTransform(out, o.objectFromTexture);
         out += " }\n";
     }
 
@@ -361,10 +368,7 @@ private:
         Indent(depth);
         out += "interior { ior ";
         AppendNumber(out, i.ior);
-        if (i.dispersion != d.dispersion) {
-            out += " dispersion ";
-            AppendNumber(out, i.dispersion);
-        }
+        AppendIfSet(out, "dispersion", i.dispersion, d.dispersion);
         if (i.fadeDistance != d.fadeDistance || i.fadePower != d.fadePower) {
             out += " fade_distance ";
             AppendNumber(out, i.fadeDistance);
@@ -381,10 +385,7 @@ private:
         struct Visitor {
             std::string& out;
             void operator()(const scene::Sphere& s) {
-                out += "sphere { ";
-                AppendVector(out, s.center);
-                out += ", ";
-                AppendNumber(out, s.radius);
+                AppendShapeHead(out, "sphere", s.center, s.radius);
             }
             void operator()(const scene::Plane& p) {
                 // Unit normal, so POV-Ray's reading of the distance cannot differ from ours
@@ -396,54 +397,28 @@ private:
                     n /= len;
                     d /= len;
                 }
-                out += "plane { ";
-                AppendVector(out, n);
-                out += ", ";
-                AppendNumber(out, d);
+                AppendShapeHead(out, "plane", n, d);
             }
             void operator()(const scene::Box& b) {
-                out += "box { ";
-                AppendVector(out, b.corner1);
-                out += ", ";
-                AppendVector(out, b.corner2);
+                AppendShapeHead(out, "box", b.corner1, b.corner2);
             }
             void operator()(const scene::Cylinder& c) {
-                out += "cylinder { ";
-                AppendVector(out, c.base);
-                out += ", ";
-                AppendVector(out, c.cap);
-                out += ", ";
-                AppendNumber(out, c.radius);
+                AppendShapeHead(out, "cylinder", c.base, c.cap, c.radius);
                 if (c.open) out += " open";
             }
             void operator()(const scene::Cone& c) {
-                out += "cone { ";
-                AppendVector(out, c.base);
-                out += ", ";
-                AppendNumber(out, c.baseRadius);
-                out += ", ";
-                AppendVector(out, c.cap);
-                out += ", ";
-                AppendNumber(out, c.capRadius);
+                AppendShapeHead(out, "cone", c.base, c.baseRadius, c.cap, c.capRadius);
                 if (c.open) out += " open";
             }
             void operator()(const scene::Disc& d) {
-                out += "disc { ";
-                AppendVector(out, d.center);
-                out += ", ";
-                AppendVector(out, d.normal);
-                out += ", ";
-                AppendNumber(out, d.radius);
-                if (d.holeRadius != 0) {
-                    out += ", ";
-                    AppendNumber(out, d.holeRadius);
-                }
+                // The hole radius is optional in POV-Ray; 0 (none) is left out.
+                if (d.holeRadius != 0)
+                    AppendShapeHead(out, "disc", d.center, d.normal, d.radius, d.holeRadius);
+                else
+                    AppendShapeHead(out, "disc", d.center, d.normal, d.radius);
             }
             void operator()(const scene::Torus& t) {
-                out += "torus { ";
-                AppendNumber(out, t.major);
-                out += ", ";
-                AppendNumber(out, t.minor);
+                AppendShapeHead(out, "torus", t.major, t.minor);
                 if (t.sturm) out += " sturm";
             }
             void operator()(const scene::Csg& c) { out += CsgKeyword(c.op) + std::string(" {"); }
@@ -464,10 +439,7 @@ private:
         bool simple = !csg && !o.texture && !o.interior;
         if (simple) {
             // One line per plain primitive keeps 600k-sphere scenes compact.
-            if (!o.parentFromObject.IsIdentity()) {
-                out += ' ';
-                AppendMatrix(out, o.parentFromObject.Matrix());
-            }
+            AppendTransform(out, o.parentFromObject);
             WriteFlags(o);
             out += " }\n";
             return;
@@ -479,11 +451,7 @@ private:
         // with the object, which is what objectFromTexture is relative to.
         if (o.texture) WriteTexture(o, depth + 1);
         if (o.interior) WriteInterior(*o.interior, depth + 1);
-        if (!o.parentFromObject.IsIdentity()) {
-            Indent(depth + 1);
-            AppendMatrix(out, o.parentFromObject.Matrix());
-            out += '\n';
-        }
+        WriteTransformLine(o.parentFromObject, depth + 1);
         if (o.inverse || o.noShadow || o.hollow) {
             Indent(depth);
             WriteFlags(o);
