@@ -7,12 +7,22 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <string_view>
 
 namespace snell::interp {
 
 namespace {
 
 namespace fs = std::filesystem;
+
+/// `F` with F > 0 (an exponent, a roughness or an index of refraction of 0 or less means
+/// nothing). `what` ("the roughness") names it in the type error and in the range error.
+double ReadPositive(Interp& in, Stream& s, std::string_view what) {
+    support::SourceRange at;
+    double v = ReadFloat(in, s, fmt::format("{} (a float)", what), &at);
+    if (v <= 0) in.Fail(at, fmt::format("{} must be positive", what));
+    return v;
+}
 
 // ------------------------------------------------------------------------------ pigment
 
@@ -139,6 +149,20 @@ class ImageMapState : public BlockState {
     support::SourceRange pathRange;
 };
 
+/// image_map's format keywords, with the file extensions that imply each when the keyword is
+/// left out ("sys", the system's default format, has none).
+struct ImageFormatInfo {
+    std::string_view name;
+    std::string_view extensions[2];
+    std::string_view doc = "image format";
+};
+constexpr ImageFormatInfo kImageFormats[] = {
+    {"png", {".png"}},           {"jpeg", {".jpg", ".jpeg"}},
+    {"tiff", {".tif", ".tiff"}}, {"exr", {".exr"}},
+    {"ppm", {".ppm"}},           {"tga", {".tga"}},
+    {"gif", {".gif"}},           {"sys", {}, "image format (the system's default)"},
+};
+
 void ImageFormat(Interp& in, Stream&, BlockState& st, const Token& kw) {
     static_cast<ImageMapState&>(st).image.format = std::string(kw.name);
 }
@@ -190,21 +214,10 @@ Value BuildImageMap(Interp& in, Stream& s, const grammar::Expr& block, const Blo
     if (im.format.empty()) {
         std::string ext = fs::path(im.path).extension().string();
         for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        if (ext == ".png")
-            im.format = "png";
-        else if (ext == ".jpg" || ext == ".jpeg")
-            im.format = "jpeg";
-        else if (ext == ".tif" || ext == ".tiff")
-            im.format = "tiff";
-        else if (ext == ".exr")
-            im.format = "exr";
-        else if (ext == ".ppm")
-            im.format = "ppm";
-        else if (ext == ".tga")
-            im.format = "tga";
-        else if (ext == ".gif")
-            im.format = "gif";
-        else
+        for (const ImageFormatInfo& format : kImageFormats)
+            for (std::string_view e : format.extensions)
+                if (!e.empty() && ext == e) im.format = format.name;
+        if (im.format.empty())
             in.Fail(st.pathRange, fmt::format("cannot tell the image format of '{}'; write it "
                                               "before the name (png, jpeg, tiff, exr...)",
                                               im.path));
@@ -277,13 +290,6 @@ void ReflectionFresnel(Interp& in, Stream& s, BlockState& st, const Token& kw) {
 void Falloff(Interp& in, Stream& s, BlockState& st, const Token&) {
     static_cast<ReflectionState&>(st).value.reflection.falloff =
         ReadFloat(in, s, "the reflection falloff (a float)");
-}
-
-void Exponent(Interp& in, Stream& s, BlockState& st, const Token&) {
-    support::SourceRange at;
-    double e = ReadFloat(in, s, "the reflection exponent (a float)", &at);
-    if (e <= 0) in.Fail(at, "the reflection exponent must be positive");
-    static_cast<ReflectionState&>(st).value.reflection.exponent = e;
 }
 
 void ReflectionMetallic(Interp& in, Stream& s, BlockState& st, const Token&) {
@@ -392,10 +398,7 @@ void Specular(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     Fin(st).finish.specular = ReadAmount(in, s, kw, "the specular amount (a float)");
 }
 void Roughness(Interp& in, Stream& s, BlockState& st, const Token& kw) {
-    support::SourceRange at;
-    double r = ReadFloat(in, s, "the roughness (a float)", &at);
-    if (r <= 0) in.Fail(at, "the roughness must be positive");
-    Fin(st).finish.roughness = r;
+    Fin(st).finish.roughness = ReadPositive(in, s, "the roughness");
     static_cast<FinishState&>(st).roughnessAt = kw.range;
 }
 void FinishMetallic(Interp& in, Stream& s, BlockState& st, const Token&) {
@@ -408,20 +411,18 @@ void ReflectionAmount(Interp& in, Stream& s, BlockState& st, const Token&) {
     r.reflection.min = r.reflection.max = c;
     static_cast<FinishState&>(st).SetReflection(r);
 }
+// exponent F in reflection { }; reflection_exponent F, its old form, in finish { }
 void ReflectionExponent(Interp& in, Stream& s, BlockState& st, const Token&) {
-    support::SourceRange at;
-    double e = ReadFloat(in, s, "the reflection exponent (a float)", &at);
-    if (e <= 0) in.Fail(at, "the reflection exponent must be positive");
-    Fin(st).finish.reflection.exponent = e;
+    scene::Reflection& r = st.where == ctx::Finish
+                               ? Fin(st).finish.reflection
+                               : static_cast<ReflectionState&>(st).value.reflection;
+    r.exponent = ReadPositive(in, s, "the reflection exponent");
 }
 void ConserveEnergy(Interp& in, Stream& s, BlockState& st, const Token&) {
     Fin(st).finish.conserveEnergy = OptionalBool(in, s);
 }
 void FinishIor(Interp& in, Stream& s, BlockState& st, const Token&) {
-    support::SourceRange at;
-    double ior = ReadFloat(in, s, "the index of refraction (a float)", &at);
-    if (ior <= 0) in.Fail(at, "the index of refraction must be positive");
-    Fin(st).ior = ior;
+    Fin(st).ior = ReadPositive(in, s, "the index of refraction");
 }
 // fresnel [on|off|schlick|polarized]   (snell extension inside finish)
 void FinishFresnel(Interp& in, Stream& s, BlockState& st, const Token& kw) {
@@ -483,10 +484,7 @@ class InteriorState : public BlockState {
 scene::Interior& Int(BlockState& st) { return static_cast<InteriorState&>(st).interior; }
 
 void InteriorIor(Interp& in, Stream& s, BlockState& st, const Token&) {
-    support::SourceRange at;
-    double ior = ReadFloat(in, s, "the index of refraction (a float)", &at);
-    if (ior <= 0) in.Fail(at, "the index of refraction must be positive");
-    Int(st).ior = ior;
+    Int(st).ior = ReadPositive(in, s, "the index of refraction");
 }
 void Dispersion(Interp& in, Stream& s, BlockState& st, const Token&) {
     Int(st).dispersion = ReadFloat(in, s, "the dispersion (a float)");
@@ -634,14 +632,6 @@ const KeywordInfo kMaterialKeywords[] = {
     {"quick_color", kPig, QuickColour, nullptr, "quick_color colour", "preview colour (ignored)"},
     {"quick_colour", kPig, QuickColour, nullptr, "quick_colour colour", "preview colour (ignored)"},
 
-    {"png", kImg, ImageFormat, nullptr, "png", "image format"},
-    {"jpeg", kImg, ImageFormat, nullptr, "jpeg", "image format"},
-    {"tiff", kImg, ImageFormat, nullptr, "tiff", "image format"},
-    {"exr", kImg, ImageFormat, nullptr, "exr", "image format"},
-    {"ppm", kImg, ImageFormat, nullptr, "ppm", "image format"},
-    {"tga", kImg, ImageFormat, nullptr, "tga", "image format"},
-    {"gif", kImg, ImageFormat, nullptr, "gif", "image format"},
-    {"sys", kImg, ImageFormat, nullptr, "sys", "image format (the system's default)"},
     {"map_type", kImg, MapType, nullptr, "map_type N",
      "0 planar, 1 spherical, 2 cylindrical, 5 torus"},
     {"interpolate", kImg, Interpolate, nullptr, "interpolate N",
@@ -677,7 +667,7 @@ const KeywordInfo kMaterialKeywords[] = {
     {"fresnel", kRef, ReflectionFresnel, nullptr, "fresnel [on|off|schlick|polarized]",
      "angle-dependent reflection from the Fresnel equations"},
     {"falloff", kRef, Falloff, nullptr, "falloff F", "exponent of the min..max blend (1)"},
-    {"exponent", kRef, Exponent, nullptr, "exponent F", "reflection^(1/F) (1)"},
+    {"exponent", kRef, ReflectionExponent, nullptr, "exponent F", "reflection^(1/F) (1)"},
     {"metallic", kRef, ReflectionMetallic, nullptr, "metallic [F]", "tints the reflection"},
 
     {"ior", kInt, InteriorIor, nullptr, "ior F", "index of refraction (1)"},
@@ -697,6 +687,8 @@ const KeywordInfo kMaterialKeywords[] = {
 std::span<const KeywordInfo> MaterialKeywords() {
     static const std::vector<KeywordInfo> rows = [] {
         std::vector<KeywordInfo> r(std::begin(kMaterialKeywords), std::end(kMaterialKeywords));
+        for (const ImageFormatInfo& f : kImageFormats)
+            r.push_back({f.name, ctx::ImageMap, ImageFormat, nullptr, f.name, f.doc});
         for (std::string_view name : kUnsupportedPatterns)
             r.push_back({name, ctx::Pigment | ctx::Texture, UnsupportedPattern, nullptr, name,
                          "a POV-Ray pattern snell does not render (an error)"});
