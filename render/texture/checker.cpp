@@ -1,5 +1,7 @@
 #include "render/texture/checker.h"
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -109,6 +111,35 @@ glm::dvec3 CheckerHalfWidths(const Footprint& footprint, CheckerFilterShape shap
         h[i] = big * std::sqrt(factor * (a * a + b * b + c * c));
     }
     return h;
+}
+
+int CheckerProbeCount(const Footprint& footprint) {
+    if (footprint.cube != 0.0) return 1;
+    double a = glm::length(footprint.dpdx), b = glm::length(footprint.dpdy);
+    double longSide = std::max(a, b), shortSide = std::min(a, b);
+    if (!std::isfinite(longSide)) return 1;
+    // Below half a cell the footprint meets at most one corner, and a strip two cells wide
+    // averages every direction to nearly grey: one box serves both.
+    if (longSide <= 0.5 || shortSide >= 2.0) return 1;
+    double ratio = longSide / std::max(shortSide, longSide / kMaxCheckerProbes);
+    return std::clamp(static_cast<int>(std::ceil(ratio - 1e-9)), 1, kMaxCheckerProbes);
+}
+
+double CheckerFootprintMean(const glm::dvec3& p, const Footprint& footprint,
+                            CheckerFilterShape shape) {
+    int n = shape == CheckerFilterShape::Box ? CheckerProbeCount(footprint) : 1;
+    if (n == 1) return CheckerFiltered(p, CheckerHalfWidths(footprint, shape), shape);
+    bool xLonger = glm::length(footprint.dpdx) >= glm::length(footprint.dpdy);
+    glm::dvec3 longSide = xLonger ? footprint.dpdx : footprint.dpdy;
+    Footprint strip = footprint;
+    (xLonger ? strip.dpdx : strip.dpdy) = longSide / static_cast<double>(n);
+    glm::dvec3 h = CheckerHalfWidths(strip, shape);
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        double offset = (i + 0.5) / n - 0.5;
+        sum += CheckerFiltered(p + offset * longSide, h, shape);
+    }
+    return std::clamp(sum / n, 0.0, 1.0);
 }
 
 }  // namespace snell::render

@@ -49,4 +49,23 @@ double CheckerFiltered(const glm::dvec3& p, const glm::dvec3& halfWidth, Checker
 /// rotated one it is tighter than the bounding box (less over-blur).
 glm::dvec3 CheckerHalfWidths(const Footprint& footprint, CheckerFilterShape shape);
 
+/// At most this many probes split a thin footprint along its long side.
+inline constexpr int kMaxCheckerProbes = 16;
+
+/// Sub-footprints CheckerFootprintMean splits `footprint` into: 1 for a roundish or tiny one,
+/// up to kMaxCheckerProbes for a thin one (its long side over its short side).
+int CheckerProbeCount(const Footprint& footprint);
+
+/// Fraction of the second colour over the footprint parallelogram centred at p. A single
+/// variance-matched box (CheckerFiltered) is exact for axis-aligned footprints, but a thin
+/// footprint lying across the cells at an angle is not separable: along a checker's diagonal
+/// every cell has the same colour, which a box around the diagonal averages to grey. Grazing
+/// views of a checker plane give exactly such footprints (the moire spokes a converged render
+/// keeps towards the horizon). So the parallelogram is cut into CheckerProbeCount strips along
+/// its long side and each strip, nearly square, gets its own closed-form box; their mean is
+/// the result (GPU anisotropic filtering's idea, with analytic probes instead of texels).
+/// The tent shape always uses one probe.
+double CheckerFootprintMean(const glm::dvec3& p, const Footprint& footprint,
+                            CheckerFilterShape shape);
+
 }  // namespace snell::render

@@ -33,9 +33,9 @@ constexpr double kPovEpsilon = 1e-10;
 constexpr std::string_view kCacheVersion = "snell-texture-cache-1";
 /// Images above this many pixels are cached as half floats (8 instead of 16 bytes a texel).
 constexpr long long kHalfAbovePixels = 4LL << 20;
-/// Nearest-texel footprints up to this many texels wide are box-filtered exactly (up to 3x3
-/// texels) instead of through the MIP maps, see Lookup().
-constexpr double kExactBoxTexels = 2.0;
+/// Nearest-texel and bilinear footprints up to this many texels wide are box-filtered exactly
+/// (up to 6x6 texels) instead of through the MIP maps, see Lookup().
+constexpr double kExactBoxTexels = 4.0;
 /// Alpha below this is treated as fully transparent when un-premultiplying.
 constexpr double kMinAlpha = 1e-6;
 /// OpenImageIO's MIP filters, given one pixel's derivatives, average over about 1.25 times the
@@ -201,19 +201,51 @@ bool PovTexelCoordinate(double c, int n, bool once, bool flip, double* out) {
     return true;
 }
 
-/// The texel columns (or rows) a box [centre - half, centre + half] covers in texel units,
-/// with their weights (up to three for boxes at most kExactBoxTexels wide).
-int BoxTexels(double centre, double half, double* first, double weights[3]) {
-    if (!(half > 0.0)) {
-        *first = std::floor(centre);
-        weights[0] = 1.0;
-        return 1;
+/// Most texels per axis the exact box filter below takes (a box of kExactBoxTexels texels
+/// under bilinear reconstruction touches at most kExactBoxTexels + 2 of them).
+constexpr int kMaxBoxTexels = 6;
+
+/// Integral of the unit tent (1 - |x|) on [-1, 1] from -1 to u.
+double TentIntegral(double u) {
+    u = std::clamp(u, -1.0, 1.0);
+    return u <= 0.0 ? 0.5 * (1.0 + u) * (1.0 + u) : 1.0 - 0.5 * (1.0 - u) * (1.0 - u);
+}
+
+/// The texel columns (or rows) whose reconstruction a box [centre - half, centre + half] (in
+/// texel units, texel k centred at k + 0.5) averages, with their weights: the overlap of the
+/// box with texel k for nearest-texel reconstruction, the integral of texel k's tent over the
+/// box for bilinear. This is the box average of the reconstructed image that supersampled
+/// point lookups converge to. Returns the count (at most kMaxBoxTexels) and the first texel.
+int BoxTexels(double centre, double half, bool bilinear, double* first,
+              double weights[kMaxBoxTexels]) {
+    if (!bilinear) {
+        if (!(half > 0.0)) {
+            *first = std::floor(centre);
+            weights[0] = 1.0;
+            return 1;
+        }
+        double lo = centre - half, hi = centre + half;
+        double k0 = std::floor(lo);
+        int count = 0;
+        for (double k = k0; k < hi && count < kMaxBoxTexels; k += 1.0, ++count)
+            weights[count] = (std::min(hi, k + 1.0) - std::max(lo, k)) / (hi - lo);
+        *first = k0;
+        return std::max(count, 1);
+    }
+    double k0 = std::floor(centre - half - 0.5);
+    if (!(half > 1e-9)) {  // a point: the two bilinear weights
+        double f = centre - 0.5 - k0;
+        *first = k0;
+        weights[0] = 1.0 - f;
+        weights[1] = f;
+        return 2;
     }
     double lo = centre - half, hi = centre + half;
-    double k0 = std::floor(lo);
     int count = 0;
-    for (double k = k0; k < hi && count < 3; k += 1.0, ++count)
-        weights[count] = (std::min(hi, k + 1.0) - std::max(lo, k)) / (hi - lo);
+    for (double k = k0; k - 0.5 < hi && count < kMaxBoxTexels; k += 1.0, ++count) {
+        double c = k + 0.5;
+        weights[count] = (TentIntegral(hi - c) - TentIntegral(lo - c)) / (hi - lo);
+    }
     *first = k0;
     return std::max(count, 1);
 }
@@ -490,16 +522,19 @@ ImageSample OiioBackend::Lookup(int id, const ImageLookup& q) const {
         if (!clear && 2.0 * hs >= 1.0 && 2.0 * ht >= 1.0) {
             // The footprint covers the whole texture: its mean, exactly.
             premul = glm::dvec4(image.meanRgb, image.meanAlpha);
-        } else if (q.interpolation == ImageInterpolation::Nearest &&
+        } else if (q.interpolation != ImageInterpolation::Bicubic &&
                    2.0 * hs * w <= kExactBoxTexels && 2.0 * ht * h <= kExactBoxTexels) {
-            // Magnified or nearly so, with POV-Ray's nearest-texel look: the exact box
-            // average of the blocky texels (what supersampling converges to), up to 3x3
-            // texels. MIP levels would blur edges that supersampling keeps sharp.
+            // Magnified or nearly so: the exact box average of the nearest-texel or bilinear
+            // reconstruction (what supersampling converges to), up to 6x6 texels. A MIP
+            // lookup would blur nearest-texel edges that supersampling keeps sharp, and near
+            // 1:1 it is a single bilinear probe, sharper than the pixel's box: one-texel lines
+            // came out twice as dark as the converged render (magnifier card, 320x240).
             opt.mipmode = OIIO::TextureOpt::MipModeNoMIP;
             opt.interpmode = OIIO::TextureOpt::InterpClosest;
-            double i0, j0, wi[3], wj[3];
-            int ni = BoxTexels(s * w, hs * w, &i0, wi);
-            int nj = BoxTexels(t * h, ht * h, &j0, wj);
+            bool bilinear = q.interpolation != ImageInterpolation::Nearest;
+            double i0, j0, wi[kMaxBoxTexels], wj[kMaxBoxTexels];
+            int ni = BoxTexels(s * w, hs * w, bilinear, &i0, wi);
+            int nj = BoxTexels(t * h, ht * h, bilinear, &j0, wj);
             for (int j = 0; j < nj; ++j)
                 for (int i = 0; i < ni; ++i)
                     premul += wi[i] * wj[j] *

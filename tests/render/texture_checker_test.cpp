@@ -237,5 +237,90 @@ TEST(CheckerHalfWidths, MatchTheFootprintsVariance) {
     EXPECT_NEAR(hh.x, 0.5 * std::sqrt(2.0) * kMaxDerivative, 1.0);
 }
 
+/// Midpoint rule over the footprint parallelogram p + a*dpdx + b*dpdy, |a|,|b| <= 1/2.
+double BruteFootprintMean(const glm::dvec3& p, const Footprint& fp, int n) {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            double a = (i + 0.5) / n - 0.5, b = (j + 0.5) / n - 0.5;
+            sum += CheckerPoint(p + a * fp.dpdx + b * fp.dpdy);
+        }
+    return sum / (static_cast<double>(n) * n);
+}
+
+TEST(CheckerFootprintMean, AxisAlignedAndRoundFootprintsUseTheExactBox) {
+    Footprint fp;
+    fp.dpdx = {0.8, 0, 0};
+    fp.dpdy = {0, 0, 0.6};
+    EXPECT_EQ(CheckerProbeCount(fp), 2);  // 0.8 / 0.6 rounds up
+    fp.dpdx = {0.5, 0, 0};
+    fp.dpdy = {0, 0, 0.5};
+    EXPECT_EQ(CheckerProbeCount(fp), 1);
+    glm::dvec3 p(0.3, 1e-3, 0.7);
+    EXPECT_EQ(CheckerFootprintMean(p, fp, CheckerFilterShape::Box),
+              CheckerFiltered(p, CheckerHalfWidths(fp, CheckerFilterShape::Box),
+                              CheckerFilterShape::Box));
+    // Tiny or very wide footprints and the distance cube need no probes either.
+    fp.dpdx = {0.1, 0, 0};
+    fp.dpdy = {0, 0, 0.001};
+    EXPECT_EQ(CheckerProbeCount(fp), 1);
+    fp.dpdx = {40, 0, 0};
+    fp.dpdy = {0, 0, 3};
+    EXPECT_EQ(CheckerProbeCount(fp), 1);
+    Footprint cube;
+    cube.cube = 5.0;
+    EXPECT_EQ(CheckerProbeCount(cube), 1);
+    // A segment (no short side) gets the most probes; the count never exceeds the cap.
+    fp.dpdx = {3, 0, 3};
+    fp.dpdy = {0, 0, 0};
+    EXPECT_EQ(CheckerProbeCount(fp), kMaxCheckerProbes);
+}
+
+TEST(CheckerFootprintMean, ThinFootprintAlongTheDiagonalKeepsItsColour) {
+    // Along a checker's diagonal every cell has the same colour: a thin footprint lying on it
+    // sees that colour, which one separable box around the footprint averages to grey.
+    Footprint fp;
+    fp.dpdx = {4.0, 0, 4.0};
+    fp.dpdy = {0.05, 0, -0.05};
+    glm::dvec3 p(0.5, 0.5, 0.5);  // on the diagonal through the cell centres
+    double brute = BruteFootprintMean(p, fp, 400);
+    double probes = CheckerFootprintMean(p, fp, CheckerFilterShape::Box);
+    double box = CheckerFiltered(p, CheckerHalfWidths(fp, CheckerFilterShape::Box),
+                                 CheckerFilterShape::Box);
+    EXPECT_LT(brute, 0.1);  // nearly all of the first colour
+    EXPECT_NEAR(probes, brute, 0.06);
+    EXPECT_NEAR(box, 0.5, 0.05);  // what the single box makes of it
+}
+
+TEST(CheckerFootprintMean, ThinRotatedFootprintsAreFarCloserToTheIntegralThanOneBox) {
+    // Random thin parallelograms at random angles, as grazing views of a checker plane give.
+    // The probes are an approximation: the test bounds their RMS error and requires a clear
+    // gain over the single variance-matched box.
+    std::mt19937_64 rng(1999);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    double probeSq = 0.0, boxSq = 0.0, worst = 0.0;
+    const int trials = 100;
+    for (int t = 0; t < trials; ++t) {
+        double angle = 2.0 * 3.141592653589793 * unit(rng);
+        double longSide = 1.0 + 5.0 * unit(rng), shortSide = longSide * (0.02 + 0.2 * unit(rng));
+        glm::dvec3 along(std::cos(angle), 0, std::sin(angle)), across(-along.z, 0, along.x);
+        Footprint fp;
+        fp.dpdx = longSide * along;
+        fp.dpdy = shortSide * across;
+        glm::dvec3 p(20.0 * unit(rng), 0.25, 20.0 * unit(rng));
+        double brute = BruteFootprintMean(p, fp, 250);
+        double probes = CheckerFootprintMean(p, fp, CheckerFilterShape::Box);
+        double box = CheckerFiltered(p, CheckerHalfWidths(fp, CheckerFilterShape::Box),
+                                     CheckerFilterShape::Box);
+        probeSq += (probes - brute) * (probes - brute);
+        boxSq += (box - brute) * (box - brute);
+        worst = std::max(worst, std::abs(probes - brute));
+    }
+    double probeRms = std::sqrt(probeSq / trials), boxRms = std::sqrt(boxSq / trials);
+    EXPECT_LT(probeRms, 0.015) << "box RMS " << boxRms;  // measured 0.007 against 0.11
+    EXPECT_LT(probeRms, boxRms / 5.0) << "box RMS " << boxRms;
+    EXPECT_LT(worst, 0.08);
+}
+
 }  // namespace
 }  // namespace snell::render
