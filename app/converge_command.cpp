@@ -128,10 +128,10 @@ struct Setting {
     }
     /// The plot curve this setting belongs to.
     std::string Family() const {
-        if (IsPovray(method)) return "POV-Ray +AM2 +R3 (own reference)";
+        if (IsPovray(method)) return "POV-Ray +AM1 +R3 (own reference)";
         if (filter == scene::TextureFilter::None)
             return method == Method::Stratified ? "stratified, point-sampled textures"
-                                                : "adaptive +AM2 +R3, point-sampled";
+                                                : "adaptive +AM1 +R3, point-sampled";
         return std::string(FilterName(filter)) + " texture filter";
     }
 };
@@ -197,7 +197,7 @@ std::optional<Rendered> RenderSnell(const scene::Scene& scene, const Setting& se
     } else if (setting.method == Method::Adaptive) {
         rs.antiAlias = render::AntiAlias::Adaptive;
         rs.aaThreshold = setting.value;
-        rs.aaMethod = 2;
+        rs.aaMethod = 1;  // POV-Ray's default; +AM2's shared corners widen a filtered footprint
         rs.aaDepth = 3;
     }
     render::TraceOptions to;
@@ -325,10 +325,10 @@ class PovrayRunner {
     const ConvergeOptions& o;
 };
 
-/// POV-Ray's switches for a setting (jitter on, as snell's adaptive settings).
+/// POV-Ray's switches for a setting (jitter on, as snell's point-sampled adaptive settings).
 std::vector<std::string> PovrayQuality(const Setting& s) {
     if (s.method == Method::PovraySingle) return {"-A"};
-    return {"+A" + s.ValueText(), "+AM2", "+R3", "+J1"};
+    return {"+A" + s.ValueText(), "+AM1", "+R3", "+J1"};
 }
 
 std::string General(double v) {
@@ -596,7 +596,7 @@ void RegisterConvergeCommand(CLI::App& app, CommandState& state) {
         "converge",
         "Error against run time: render a converged reference (stratified supersampling, "
         "point-sampled textures), then each quality setting (stratified 1/4/16/64 spp, "
-        "adaptive +A0.3/0.1/0.03 +AM2 +R3, texture filters none/distance/differentials at "
+        "adaptive +A0.3/0.1/0.03 +AM1 +R3, texture filters none/distance/differentials at "
         "1 spp and with AA), and write DIR/converge.csv, DIR/converge.svg (RMSE against time, "
         "log-log, Pareto front) and the images.");
     converge->set_help_flag("--help", "Print this help message and exit");  // -h is the height

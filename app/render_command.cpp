@@ -47,7 +47,7 @@ struct RenderOptions {
     std::string aa = "off";
     int aaMethod = 1;
     int aaDepth = 3;
-    double jitter = 1.0;
+    double jitter = -1.0;  ///< automatic: see render::RenderSettings::jitter
     int threads = 0;
     std::string stats;  ///< "", "text" or "json"
     std::string statsFile;
@@ -307,7 +307,7 @@ int Run(const RenderOptions& o, const CLI::App& command) {
         report.outputFile = outputPath;
         report.objects = scene->CountObjects();
         report.lights = scene->lights.size();
-        report.settings = settings;
+        report.settings = render::ResolveSettings(*tracer, settings);
         report.parseSeconds = parseSeconds;
         report.buildSeconds = tracer->BuildSeconds();
         report.writeSeconds = writeSeconds;
@@ -377,9 +377,10 @@ void RegisterRenderCommand(CLI::App& app, CommandState& state) {
         ->capture_default_str();
     render
         ->add_option("--jitter", o->jitter,
-                     "Sample jitter amount 0..1 (POV-Ray's +J; 0 = regular grid)")
-        ->check(CLI::Range(0.0, 1.0))
-        ->capture_default_str();
+                     "Sample jitter amount 0..1 (POV-Ray's +J; 0 = regular grid). Default: 1, "
+                     "but 0 when the scene's textures are filtered (a filtered sample already "
+                     "covers its stratum)")
+        ->check(CLI::Range(0.0, 1.0));
     render->add_option("--threads", o->threads, "Worker threads (0 = all cores)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();

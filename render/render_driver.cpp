@@ -309,18 +309,23 @@ class TileRenderer {
     TileResult* result = nullptr;
 };
 
-/// Settings with every value in the range the samplers assume (POV-Ray clips the same way).
-RenderSettings Sanitize(RenderSettings s) {
+}  // namespace
+
+RenderSettings ResolveSettings(const Tracer& tracer, RenderSettings s) {
+    // POV-Ray clips out-of-range values the same way.
     s.width = std::max(1, s.width);
     s.height = std::max(1, s.height);
     s.aaDepth = std::clamp(s.aaDepth, 1, 9);
     s.aaMethod = s.aaMethod == 2 ? 2 : 1;
     s.aaThreshold = std::clamp(s.aaThreshold, 0.0, 1.0);
+    if (s.jitter < 0.0) s.jitter = tracer.Features().filteredTextures ? 0.0 : 1.0;
     s.jitter = std::clamp(s.jitter, 0.0, 1.0);
     s.samplesPerPixel = std::max(1, s.samplesPerPixel);
     s.tileSize = std::clamp(s.tileSize, 1, 4096);
     return s;
 }
+
+namespace {
 
 Rect Window(const RenderSettings& s) {
     auto pick = [](int v, int fallback, int hi) { return v < 0 ? fallback : std::min(v, hi); };
@@ -346,7 +351,7 @@ std::vector<Rect> Tiles(const Rect& window, int size) {
 
 RenderResult RenderImage(const Tracer& tracer, const RenderSettings& requested,
                          const std::atomic<bool>* cancel, const ProgressCallback& progress) {
-    const RenderSettings settings = Sanitize(requested);
+    const RenderSettings settings = ResolveSettings(tracer, requested);
     RenderResult result;
     result.image.width = settings.width;
     result.image.height = settings.height;

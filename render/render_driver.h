@@ -39,7 +39,11 @@ struct RenderSettings {
     double aaThreshold = 0.3;  ///< +A0.3
     int aaMethod = 1;          ///< +AM1 / +AM2
     int aaDepth = 3;           ///< +R3
-    double jitter = 1.0;       ///< +J amount; 0 = off
+    /// +J amount; 0 = off. Negative = automatic (ResolveSettings): 1 as POV-Ray, but 0 when
+    /// the scene's textures are filtered, because a filtered sample already integrates the
+    /// texture over its own stratum and jittering it only adds noise (the strata's footprints
+    /// then overlap and leave gaps).
+    double jitter = -1.0;
     int samplesPerPixel = 1;   ///< for Stratified
     int threads = 0;           ///< 0 = all cores
     /// Partial render window (POV-Ray +SR/+ER/+SC/+EC), 0-based inclusive pixel rows/cols;
@@ -54,6 +58,10 @@ struct RenderSettings {
     /// Keep the number of camera samples taken for each pixel in RenderResult::sampleCounts.
     bool keepSampleCounts = false;
 };
+
+/// `settings` with every value in the range the samplers use and the automatic ones chosen
+/// for this tracer's scene: what RenderImage renders with (and what --stats should print).
+RenderSettings ResolveSettings(const Tracer& tracer, RenderSettings settings);
 
 struct RenderResult {
     Image image;

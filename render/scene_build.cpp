@@ -443,6 +443,7 @@ bool Builder::Run() {
     f.bvh = out.aggregate.HasBvh();
     f.csg = !out.csgNodes.empty();
     f.differentials = out.differentials;
+    f.filteredTextures = out.differentials || out.distanceWidths;
     f.boundedPrimitives = out.aggregate.BoundedCount();
     f.unboundedPrimitives = out.aggregate.UnboundedCount();
     f.bvhNodes = out.aggregate.GetBvh().NodeCount();

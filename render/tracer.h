@@ -59,6 +59,7 @@ struct FeatureReport {
     bool csg = false;
     bool textures = false;         ///< non-solid pigments (checker, image_map)
     bool differentials = false;    ///< rays carry differentials (only for filtered textures)
+    bool filteredTextures = false; ///< some pattern lookup is filtered (distance or differentials)
     std::size_t boundedPrimitives = 0;
     std::size_t unboundedPrimitives = 0;
     std::size_t bvhNodes = 0;
