@@ -13,7 +13,33 @@ const glm::dmat4 kIdentity(1.0);
 }
 
 Transform::Transform(const glm::dmat4& m, const glm::dmat4& inv) {
-    if (m != kIdentity) data = std::make_shared<const Data>(Data{m, inv});
+    if (m != kIdentity) data = new Data{m, inv};
+}
+
+Transform::Transform(const Transform& other) noexcept : data(other.data) {
+    if (data) data->refs.fetch_add(1, std::memory_order_relaxed);
+}
+
+Transform& Transform::operator=(const Transform& other) noexcept {
+    if (other.data) other.data->refs.fetch_add(1, std::memory_order_relaxed);
+    Release();
+    data = other.data;
+    return *this;
+}
+
+Transform& Transform::operator=(Transform&& other) noexcept {
+    if (this != &other) {
+        Release();
+        data = other.data;
+        other.data = nullptr;
+    }
+    return *this;
+}
+
+void Transform::Release() noexcept {
+    // acq_rel: the last owner must see every other owner's reads finished before deleting.
+    if (data && data->refs.fetch_sub(1, std::memory_order_acq_rel) == 1) delete data;
+    data = nullptr;
 }
 
 Transform::Transform(const glm::dmat4& m) : Transform(m, glm::inverse(m)) {}

@@ -1,6 +1,7 @@
 #pragma once
 
-#include <memory>
+#include <atomic>
+#include <cstdint>
 #include <string>
 
 #include <glm/mat4x4.hpp>
@@ -9,12 +10,19 @@
 namespace snell::scene {
 
 /// An affine transform with its inverse, shared and immutable. The identity costs one null
-/// pointer, so the 600k spheres of a sphereflake carry no matrices. Named by what it maps:
-/// `worldFromObject`, so compositions read right to left like the matrices.
+/// pointer, so the 600k spheres of a sphereflake carry no matrices; the matrices are shared
+/// through an intrusive count, so a Transform is one pointer (every scene object holds two).
+/// Named by what it maps: `worldFromObject`, so compositions read right to left like the
+/// matrices.
 class Transform {
 public:
     /// The identity.
     Transform() = default;
+    Transform(const Transform& other) noexcept;
+    Transform(Transform&& other) noexcept : data(other.data) { other.data = nullptr; }
+    Transform& operator=(const Transform& other) noexcept;
+    Transform& operator=(Transform&& other) noexcept;
+    ~Transform() { Release(); }
     /// From a matrix and its inverse (the caller guarantees they match).
     Transform(const glm::dmat4& m, const glm::dmat4& inv);
     /// From an invertible matrix; use Invertible() first for user input.
@@ -51,8 +59,12 @@ private:
     struct Data {
         glm::dmat4 m;
         glm::dmat4 inv;
+        /// Transforms sharing these matrices (atomic: render threads may copy them).
+        mutable std::atomic<std::uint32_t> refs{1};
     };
-    std::shared_ptr<const Data> data;
+    void Release() noexcept;
+
+    const Data* data = nullptr;
 };
 
 }  // namespace snell::scene
