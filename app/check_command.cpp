@@ -36,7 +36,7 @@ const char* ShapeName(scene::ShapeKind kind, const scene::Object& o) {
     return "object";
 }
 
-void CountShapes(const std::vector<scene::Object>& objects, std::map<std::string, size_t>& n) {
+void CountShapes(const scene::ObjectList& objects, std::map<std::string, size_t>& n) {
     for (const scene::Object& o : objects) {
         ++n[ShapeName(o.Kind(), o)];
         if (const scene::Csg* csg = o.AsCsg()) CountShapes(csg->children, n);

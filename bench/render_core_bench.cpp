@@ -61,7 +61,7 @@ scene::Object Object(const S& shape, std::shared_ptr<const scene::Texture> t = {
 }
 
 /// The macro Flake of bench/sphereflake.pov.
-void Flake(dvec3 centre, dvec3 dir, double radius, int level, std::vector<scene::Object>* out) {
+void Flake(dvec3 centre, dvec3 dir, double radius, int level, scene::ObjectList* out) {
     out->push_back(Object(scene::Sphere{centre, radius}));
     if (level == 0) return;
     dvec3 helper = std::abs(dir.y) < 0.9 ? dvec3(0, 1, 0) : dvec3(1, 0, 0);

@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <new>
-#include <sys/mman.h>
 
 namespace snell::interp {
 
@@ -20,65 +18,6 @@ std::uint64_t TreeSize(const scene::Object& o) {
         for (const scene::Object& child : c->children) n += TreeSize(child);
     return n;
 }
-
-/// Allocates straight from the kernel, so freed storage leaves the process at once (malloc
-/// may keep freed blocks of a few megabytes resident).
-template <class T>
-struct PageAllocator {
-    using value_type = T;
-    PageAllocator() = default;
-    template <class U>
-    PageAllocator(const PageAllocator<U>&) {}
-    T* allocate(std::size_t n) {
-        void* p = mmap(nullptr, n * sizeof(T), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
-                       -1, 0);
-        if (p == MAP_FAILED) throw std::bad_alloc();
-        return static_cast<T*>(p);
-    }
-    void deallocate(T* p, std::size_t n) { munmap(p, n * sizeof(T)); }
-    bool operator==(const PageAllocator&) const { return true; }
-};
-
-/// Collects the children of a CSG. A vector that doubles needs its old and new storage at
-/// once when it grows, 1.75 times the final size for a 600k-sphere union; here a large CSG
-/// fills fixed chunks instead, moved once into an exactly sized vector at the end, each chunk
-/// returned to the system as soon as it is emptied: about 1x the final size at the peak.
-class ChildBuffer {
-  public:
-    void Push(scene::Object&& o) {
-        if (chunks.empty() && first.size() < kFirst) {
-            first.push_back(std::move(o));
-            return;
-        }
-        if (chunks.empty() || chunks.back().size() == kChunk) {
-            chunks.emplace_back();
-            chunks.back().reserve(kChunk);
-        }
-        chunks.back().push_back(std::move(o));
-    }
-    std::vector<scene::Object> Take() {
-        if (chunks.empty()) return std::move(first);
-        std::size_t total = first.size();
-        for (const Chunk& c : chunks) total += c.size();
-        std::vector<scene::Object> all;
-        all.reserve(total);
-        std::move(first.begin(), first.end(), std::back_inserter(all));
-        std::vector<scene::Object>().swap(first);
-        for (Chunk& c : chunks) {
-            std::move(c.begin(), c.end(), std::back_inserter(all));
-            Chunk().swap(c);
-        }
-        chunks.clear();
-        return all;
-    }
-
-  private:
-    static constexpr std::size_t kFirst = 4096;  // small CSGs: an ordinary vector
-    static constexpr std::size_t kChunk = 8192;  // about 1.3 MB of objects
-    using Chunk = std::vector<scene::Object, PageAllocator<scene::Object>>;
-    std::vector<scene::Object> first;
-    std::vector<Chunk> chunks;
-};
 
 /// The object being built. Texture rules (POV-Ray's):
 ///   - pigment/finish/normal directly in an object edit the object's texture (a copy of the
@@ -180,7 +119,7 @@ class ObjectState : public BlockState {
 
     /// Ends the object: commits the texture and the finish's ior, counts the object.
     Value Complete(Interp& in) {
-        if (csg) std::get<scene::Csg>(v.object.shape).children = children.Take();
+        if (csg) std::get<scene::Csg>(v.object.shape).children = std::move(children);
         if (tex) v.object.texture = std::move(tex);
         if (finishIor) {
             auto interior = std::make_shared<scene::Interior>(
@@ -202,7 +141,8 @@ class ObjectState : public BlockState {
     support::SourceRange finishIorAt;
     support::SourceRange textureAt, pigmentAt;
     support::SourceRange editedAt;  ///< where a pigment/finish made this object's texture
-    ChildBuffer children;
+    /// Chunked: a 600k-sphere union grows without holding old and new storage at once.
+    scene::ObjectList children;
 };
 
 bool ObjectState::TakeValue(Interp& in, Stream& s, Token& t) {
@@ -237,7 +177,7 @@ bool ObjectState::TakeValue(Interp& in, Stream& s, Token& t) {
             }
             ObjectValue child = t.value.TakePayload<ObjectValue>();
             for (scene::Light& l : child.lights) v.lights.push_back(std::move(l));
-            children.Push(std::move(child.object));
+            children.push_back(std::move(child.object));
             return true;
         }
         case ValueKind::Light:

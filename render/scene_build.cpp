@@ -104,7 +104,7 @@ bool TextureTransparent(const scene::Texture& t) {
     return false;
 }
 
-bool AnyTransparent(const std::vector<Object>& objects) {
+bool AnyTransparent(const scene::ObjectList& objects) {
     for (const Object& o : objects) {
         if (o.texture && TextureTransparent(*o.texture)) return true;
         if (const scene::Csg* csg = o.AsCsg())

@@ -11,8 +11,40 @@ std::string Colour::ToString() const {
     return buf;
 }
 
+ObjectList::ObjectList(std::initializer_list<Object> objects) {
+    for (const Object& o : objects) push_back(o);
+}
+
+ObjectList::ObjectList(std::vector<Object>&& objects) {
+    if (objects.size() <= kChunk) {
+        first = std::move(objects);
+        return;
+    }
+    for (Object& o : objects) push_back(std::move(o));
+    objects.clear();
+}
+
+void ObjectList::push_back(const Object& o) { push_back(Object(o)); }
+
+void ObjectList::push_back(Object&& o) {
+    if (rest.empty() && first.size() < kChunk) {
+        first.push_back(std::move(o));
+        return;
+    }
+    if (rest.empty() || rest.back().size() == kChunk) {
+        rest.emplace_back();
+        rest.back().reserve(kChunk);
+    }
+    rest.back().push_back(std::move(o));
+}
+
+void ObjectList::clear() {
+    first.clear();
+    rest.clear();
+}
+
 namespace {
-std::size_t CountTree(const std::vector<Object>& objects) {
+std::size_t CountTree(const ObjectList& objects) {
     std::size_t n = 0;
     for (const Object& o : objects) {
         ++n;

@@ -1,14 +1,20 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <initializer_list>
+#include <iterator>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "scene/transform.h"
+#include "support/page_allocator.h"
 #include "support/source.h"
 
 /// The evaluated scene: plain data, no behaviour beyond small helpers. The interpreter writes
@@ -145,9 +151,90 @@ enum class CsgOp { Union, Merge, Intersection, Difference };
 
 struct Object;
 
+/// A list of objects (the scene's top level, a CSG's children) kept in fixed chunks. It grows
+/// without copying (a doubling vector holds its old and new storage at once: up to twice the
+/// size of a 600k-sphere union), and a stage that takes the scene apart can release it chunk
+/// by chunk while it builds its own objects (Drain). A short list is one ordinary vector.
+class ObjectList {
+  public:
+    /// Objects per chunk (about 0.6 MB); chunks past the first come straight from the kernel.
+    static constexpr std::size_t kChunk = 4096;
+
+    template <bool Const>
+    class Iterator;
+    using iterator = Iterator<false>;
+    using const_iterator = Iterator<true>;
+
+    ObjectList() = default;
+    ObjectList(std::initializer_list<Object> objects);
+    /// Takes the objects of a vector (implicit, so lists built as vectors assign naturally).
+    ObjectList(std::vector<Object>&& objects);
+
+    std::size_t size() const;
+    bool empty() const;
+    Object& operator[](std::size_t i);
+    const Object& operator[](std::size_t i) const;
+    /// Bounds-checked: throws std::out_of_range.
+    const Object& at(std::size_t i) const;
+    Object& front() { return (*this)[0]; }
+    const Object& front() const { return (*this)[0]; }
+    Object& back() { return (*this)[size() - 1]; }
+    const Object& back() const { return (*this)[size() - 1]; }
+    iterator begin();
+    iterator end();
+    const_iterator begin() const;
+    const_iterator end() const;
+
+    void push_back(const Object& o);
+    void push_back(Object&& o);
+    void clear();
+    /// Calls visit(Object&) on every object in order and leaves the list empty; each chunk's
+    /// storage is returned as soon as its objects have been visited.
+    template <class Visit>
+    void Drain(Visit&& visit);
+
+  private:
+    using Chunk = std::vector<Object, support::PageAllocator<Object>>;
+    /// Grows as an ordinary vector up to kChunk objects; later ones go to `rest`.
+    std::vector<Object> first;
+    /// Chunks of kChunk objects, reserved once; all but the last are full.
+    std::vector<Chunk> rest;
+};
+
+/// Random-access by index underneath; forward iteration is all the users need.
+template <bool Const>
+class ObjectList::Iterator {
+  public:
+    using iterator_category = std::forward_iterator_tag;
+    using value_type = Object;
+    using difference_type = std::ptrdiff_t;
+    using pointer = std::conditional_t<Const, const Object*, Object*>;
+    using reference = std::conditional_t<Const, const Object&, Object&>;
+    using List = std::conditional_t<Const, const ObjectList, ObjectList>;
+
+    Iterator() = default;
+    Iterator(List* list, std::size_t index) : list(list), index(index) {}
+    reference operator*() const { return (*list)[index]; }
+    pointer operator->() const { return &(*list)[index]; }
+    Iterator& operator++() {
+        ++index;
+        return *this;
+    }
+    Iterator operator++(int) {
+        Iterator old = *this;
+        ++index;
+        return old;
+    }
+    bool operator==(const Iterator& other) const { return index == other.index; }
+
+  private:
+    List* list = nullptr;
+    std::size_t index = 0;
+};
+
 struct Csg {
     CsgOp op = CsgOp::Union;
-    std::vector<Object> children;
+    ObjectList children;
 };
 
 enum class ShapeKind { Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Csg };
@@ -171,7 +258,38 @@ struct Object {
 
     ShapeKind Kind() const { return static_cast<ShapeKind>(shape.index()); }
     const Csg* AsCsg() const { return std::get_if<Csg>(&shape); }
+    Csg* AsCsg() { return std::get_if<Csg>(&shape); }
 };
+
+inline std::size_t ObjectList::size() const {
+    return rest.empty() ? first.size() : kChunk * rest.size() + rest.back().size();
+}
+inline bool ObjectList::empty() const { return first.empty(); }
+inline Object& ObjectList::operator[](std::size_t i) {
+    return i < kChunk ? first[i] : rest[i / kChunk - 1][i % kChunk];
+}
+inline const Object& ObjectList::operator[](std::size_t i) const {
+    return i < kChunk ? first[i] : rest[i / kChunk - 1][i % kChunk];
+}
+inline const Object& ObjectList::at(std::size_t i) const {
+    if (i >= size()) throw std::out_of_range("ObjectList::at");
+    return (*this)[i];
+}
+inline ObjectList::iterator ObjectList::begin() { return {this, 0}; }
+inline ObjectList::iterator ObjectList::end() { return {this, size()}; }
+inline ObjectList::const_iterator ObjectList::begin() const { return {this, 0}; }
+inline ObjectList::const_iterator ObjectList::end() const { return {this, size()}; }
+
+template <class Visit>
+void ObjectList::Drain(Visit&& visit) {
+    for (Object& o : first) visit(o);
+    std::vector<Object>().swap(first);
+    for (Chunk& c : rest) {
+        for (Object& o : c) visit(o);
+        Chunk().swap(c);
+    }
+    std::vector<Chunk>().swap(rest);
+}
 
 // ---------------------------------------------------------------------------------- the rest
 
@@ -227,7 +345,7 @@ struct Scene {
     std::vector<Light> lights;
     Colour background;  ///< POV-Ray default: black
     GlobalSettings globals;
-    std::vector<Object> objects;
+    ObjectList objects;
     Features features;
     double version = 3.7;  ///< from #version, if any
 
