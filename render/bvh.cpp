@@ -1,7 +1,10 @@
 #include "render/bvh.h"
 
+#include <glm/common.hpp>
+
 #include <algorithm>
 #include <array>
+#include <limits>
 
 namespace snell::render {
 
@@ -15,6 +18,13 @@ constexpr int kMaxDepth = 60;
 constexpr double kTraversalCost = 4.0;
 
 dvec3 SafeReciprocal(const dvec3& d) { return {1.0 / d.x, 1.0 / d.y, 1.0 / d.z}; }
+
+/// A bound in single precision for the SAH's estimates (clamped: finite doubles beyond the
+/// float range would not convert).
+glm::vec3 SingleBound(const dvec3& p) {
+    constexpr double kMax = std::numeric_limits<float>::max();
+    return glm::vec3(glm::clamp(p, dvec3(-kMax), dvec3(kMax)));
+}
 
 }  // namespace
 
@@ -39,30 +49,39 @@ void Bvh::Build(std::vector<const Primitive*> prims) {
     ordered.clear();
     if (prims.empty()) return;
     std::vector<Item> items(prims.size());
-    for (std::size_t i = 0; i < prims.size(); ++i)
-        items[i] = Item{prims[i]->Bounds(), static_cast<std::uint32_t>(i)};
-    nodes.reserve(2 * prims.size() / kMaxLeaf + 1);
-    ordered.reserve(prims.size());
-    BuildRange(items, 0, items.size(), 0, prims);
-    nodes.shrink_to_fit();
+    for (std::size_t i = 0; i < prims.size(); ++i) {
+        Bounds3 b = prims[i]->Bounds();
+        items[i] = Item{SingleBound(b.min), SingleBound(b.max), prims[i]};
+    }
+    std::vector<const Primitive*>().swap(prims);
+    // The worst case (one primitive per leaf): pages of the reservation that stay unused are
+    // never touched, so they cost no memory, and no reallocation copies the nodes at the peak.
+    nodes.reserve(2 * items.size() - 1);
+    ordered.reserve(items.size());
+    BuildRange(items, 0, items.size(), 0);
 }
 
 std::uint32_t Bvh::BuildRange(std::vector<Item>& items, std::size_t begin, std::size_t end,
-                              int depth, const std::vector<const Primitive*>& input) {
+                              int depth) {
     std::uint32_t nodeIndex = static_cast<std::uint32_t>(nodes.size());
     nodes.emplace_back();
     Bounds3 bounds, centroids;
     for (std::size_t i = begin; i < end; ++i) {
-        bounds.Extend(items[i].bounds);
-        centroids.Extend(items[i].bounds.Centroid());
+        Bounds3 b = items[i].Box();
+        bounds.Extend(b);
+        centroids.Extend(b.Centroid());
     }
     std::size_t count = end - begin;
     auto makeLeaf = [&]() {
         Node& node = nodes[nodeIndex];
-        node.bounds = bounds;
+        // Exact bounds from the primitives (the items' are rounded to single precision).
+        node.bounds = Bounds3();
         node.offset = static_cast<std::uint32_t>(ordered.size());
         node.count = static_cast<std::uint16_t>(count);
-        for (std::size_t i = begin; i < end; ++i) ordered.push_back(input[items[i].index]);
+        for (std::size_t i = begin; i < end; ++i) {
+            ordered.push_back(items[i].prim);
+            node.bounds.Extend(items[i].prim->Bounds());
+        }
         return nodeIndex;
     };
     if (count <= 1) return makeLeaf();
@@ -76,7 +95,7 @@ std::uint32_t Bvh::BuildRange(std::vector<Item>& items, std::size_t begin, std::
     } else if (depth >= kMaxDepth) {
         std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
                          [axis](const Item& a, const Item& b) {
-                             return a.bounds.Centroid()[axis] < b.bounds.Centroid()[axis];
+                             return a.Box().Centroid()[axis] < b.Box().Centroid()[axis];
                          });
     } else {
         struct Bucket {
@@ -86,13 +105,13 @@ std::uint32_t Bvh::BuildRange(std::vector<Item>& items, std::size_t begin, std::
         std::array<Bucket, kBuckets> buckets;
         double scale = kBuckets / (cmax - cmin);
         auto bucketOf = [&](const Item& it) {
-            int b = static_cast<int>((it.bounds.Centroid()[axis] - cmin) * scale);
+            int b = static_cast<int>((it.Box().Centroid()[axis] - cmin) * scale);
             return std::clamp(b, 0, kBuckets - 1);
         };
         for (std::size_t i = begin; i < end; ++i) {
             Bucket& b = buckets[bucketOf(items[i])];
             ++b.count;
-            b.bounds.Extend(items[i].bounds);
+            b.bounds.Extend(items[i].Box());
         }
         // Sweep from both sides to get the SAH cost of each of the kBuckets-1 splits.
         std::array<double, kBuckets - 1> costs{};
@@ -126,13 +145,13 @@ std::uint32_t Bvh::BuildRange(std::vector<Item>& items, std::size_t begin, std::
         mid = begin + count / 2;
         std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
                          [axis](const Item& a, const Item& b) {
-                             return a.bounds.Centroid()[axis] < b.bounds.Centroid()[axis];
+                             return a.Box().Centroid()[axis] < b.Box().Centroid()[axis];
                          });
     }
-    BuildRange(items, begin, mid, depth + 1, input);
-    std::uint32_t second = BuildRange(items, mid, end, depth + 1, input);
+    BuildRange(items, begin, mid, depth + 1);
+    std::uint32_t second = BuildRange(items, mid, end, depth + 1);
     Node& node = nodes[nodeIndex];
-    node.bounds = bounds;
+    node.bounds = Union(nodes[nodeIndex + 1].bounds, nodes[second].bounds);
     node.offset = second;
     node.count = 0;
     node.axis = static_cast<std::uint8_t>(axis);
@@ -140,7 +159,8 @@ std::uint32_t Bvh::BuildRange(std::vector<Item>& items, std::size_t begin, std::
 }
 
 std::size_t Bvh::MemoryBytes() const {
-    return nodes.capacity() * sizeof(Node) + ordered.capacity() * sizeof(const Primitive*);
+    // size, not capacity: the unused part of the nodes' reservation is never touched.
+    return nodes.size() * sizeof(Node) + ordered.capacity() * sizeof(const Primitive*);
 }
 
 ClosestHitSearch::ClosestHitSearch(const Ray& ray, Hit* best, bool shadowQuery)
@@ -252,25 +272,32 @@ bool Bvh::IntersectP(const Ray& ray, RayStats& stats) const {
 
 // ------------------------------------------------------------------------------- aggregate
 
-void Aggregate::Build(const std::vector<const Primitive*>& prims, std::size_t bvhThreshold) {
-    all = prims;
-    std::vector<const Primitive*> finite;
+void Aggregate::Build(std::vector<const Primitive*> prims, std::size_t bvhThreshold) {
     unbounded.clear();
     bounded.clear();
+    // Bounded primitives stay in prims, in order; unbounded ones move to their short list.
+    std::size_t kept = 0;
     for (const Primitive* p : prims) {
         Bounds3 b = p->Bounds();
         if (b.IsEmpty()) continue;  // an empty CSG intersection: nothing to hit
         if (b.IsFinite())
-            finite.push_back(p);
+            prims[kept++] = p;
         else
             unbounded.push_back(p);
     }
-    boundedCount = finite.size();
-    useBvh = finite.size() > bvhThreshold;
-    if (useBvh)
-        bvh.Build(std::move(finite));
-    else
-        bounded = std::move(finite);
+    prims.resize(kept);
+    boundedCount = kept;
+    useBvh = kept > bvhThreshold;
+    if (useBvh) {
+        bvh.Build(std::move(prims));
+    } else {
+        prims.shrink_to_fit();
+        bounded = std::move(prims);
+    }
+}
+
+std::size_t Aggregate::MemoryBytes() const {
+    return bvh.MemoryBytes() + (bounded.capacity() + unbounded.capacity()) * sizeof(void*);
 }
 
 bool Aggregate::Intersect(const Ray& ray, Hit* hit, bool shadowQuery, RayStats& stats) const {

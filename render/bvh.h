@@ -43,6 +43,9 @@ class ClosestHitSearch {
 class Bvh {
   public:
     /// Builds over `prims` (all with finite bounds). Leaves hold at most 4 primitives.
+    /// Node bounds are exact; the SAH decisions use single-precision copies of the primitive
+    /// bounds, so the build's scratch memory is 32 bytes per primitive (a 600k-sphere scene
+    /// peaks while building).
     void Build(std::vector<const Primitive*> prims);
     void Intersect(const Ray& ray, ClosestHitSearch& search, RayStats& stats) const;
     bool IntersectP(const Ray& ray, RayStats& stats) const;
@@ -59,11 +62,12 @@ class Bvh {
         std::uint8_t axis = 0;     ///< split axis of an interior node
     };
     struct Item {
-        Bounds3 bounds;
-        std::uint32_t index;
+        glm::vec3 lo, hi;
+        const Primitive* prim;
+        Bounds3 Box() const { return Bounds3(dvec3(lo), dvec3(hi)); }
     };
     std::uint32_t BuildRange(std::vector<Item>& items, std::size_t begin, std::size_t end,
-                             int depth, const std::vector<const Primitive*>& input);
+                             int depth);
 
     std::vector<Node> nodes;
     std::vector<const Primitive*> ordered;
@@ -74,8 +78,8 @@ class Bvh {
 class Aggregate {
   public:
     /// Sorts `prims` into bounded and unbounded; builds a BVH if more than `bvhThreshold`
-    /// are bounded.
-    void Build(const std::vector<const Primitive*>& prims, std::size_t bvhThreshold = 2);
+    /// are bounded. Taken by value: callers move their list in, so it is not held twice.
+    void Build(std::vector<const Primitive*> prims, std::size_t bvhThreshold = 2);
     bool Intersect(const Ray& ray, Hit* hit, bool shadowQuery, RayStats& stats) const;
     bool IntersectP(const Ray& ray, RayStats& stats) const;
 
@@ -83,8 +87,7 @@ class Aggregate {
     const Bvh& GetBvh() const { return bvh; }
     std::size_t BoundedCount() const { return boundedCount; }
     std::size_t UnboundedCount() const { return unbounded.size(); }
-    /// All top-level primitives (for Inside() tests of the camera's interior stack).
-    const std::vector<const Primitive*>& All() const { return all; }
+    std::size_t MemoryBytes() const;
 
   private:
     Bvh bvh;
@@ -92,7 +95,6 @@ class Aggregate {
     std::size_t boundedCount = 0;
     std::vector<const Primitive*> bounded;  ///< only when no BVH was built
     std::vector<const Primitive*> unbounded;
-    std::vector<const Primitive*> all;
 };
 
 /// Slab test of a box against a ray segment (0, tMax) with precomputed reciprocal directions;

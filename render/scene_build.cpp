@@ -42,7 +42,7 @@ std::size_t RenderScene::MemoryBytes() const {
     for (const CsgNode& c : csgNodes)
         bytes += sizeof(CsgNode) + c.ChildCount() * (sizeof(void*) + sizeof(Bounds3) + 1);
     bytes += materials.capacity() * sizeof(Material) + interiorIor.capacity() * sizeof(double);
-    bytes += aggregate.GetBvh().MemoryBytes() + aggregate.All().capacity() * sizeof(void*);
+    bytes += aggregate.MemoryBytes();
     return bytes;
 }
 
@@ -101,6 +101,13 @@ bool TextureTransparent(const scene::Texture& t) {
         case scene::PigmentKind::ImageMap:
             return true;
     }
+    return false;
+}
+
+/// Rays track their interiors only if some material refracts.
+bool NeedsRefraction(const std::vector<Material>& materials) {
+    for (const Material& m : materials)
+        if (!m.opaque && m.ior != 1.0) return true;
     return false;
 }
 
@@ -404,7 +411,17 @@ bool Builder::Run() {
         Visit(o, Transform(), ctx, false, &prims, &ids);
     }
     if (diags.ErrorCount() > 0 && prims.empty()) return false;
-    out.aggregate.Build(prims);
+    out.interiorStack = NeedsRefraction(out.materials);
+    if (out.interiorStack) {
+        // A camera inside a glass object starts with its interior (POV-Ray tests Inside()).
+        for (std::size_t i = 0; i < prims.size(); ++i) {
+            if (ids[i] >= out.interiorIor.size()) continue;
+            if (prims[i]->Inside(out.camera.location))
+                out.cameraInteriors.Push(InteriorEntry{ids[i], out.interiorIor[ids[i]]});
+        }
+    }
+    std::vector<std::uint32_t>().swap(ids);
+    out.aggregate.Build(std::move(prims));
 
     FeatureReport& f = out.features;
     bool castsShadows = false;
@@ -412,7 +429,6 @@ bool Builder::Run() {
     out.shadows = castsShadows && anyShadowCaster;
     for (const Material& m : out.materials) {
         if (!m.opaque) out.transparency = true;
-        if (!m.opaque && m.ior != 1.0) out.interiorStack = true;
         if (m.reflective) f.reflection = true;
         if (m.HasPattern()) f.textures = true;
     }
@@ -448,14 +464,6 @@ bool Builder::Run() {
     f.unboundedPrimitives = out.aggregate.UnboundedCount();
     f.bvhNodes = out.aggregate.GetBvh().NodeCount();
 
-    if (out.interiorStack) {
-        // A camera inside a glass object starts with its interior (POV-Ray tests Inside()).
-        for (std::size_t i = 0; i < prims.size(); ++i) {
-            if (ids[i] >= out.interiorIor.size()) continue;
-            if (prims[i]->Inside(out.camera.location))
-                out.cameraInteriors.Push(InteriorEntry{ids[i], out.interiorIor[ids[i]]});
-        }
-    }
     return true;
 }
 
