@@ -425,6 +425,17 @@ void PrintSummary(const std::vector<Measurement>& rows) {
         s16->metrics.rmse, s16->seconds, diff->metrics.rmse, diff->seconds,
         s16->seconds > 0 ? diff->seconds / s16->seconds : 0.0,
         diff->metrics.rmse <= s16->metrics.rmse ? "at most 16 spp's" : "above 16 spp's");
+    // The cheapest of snell's settings that is at least as good, whatever its method.
+    const Measurement* fastest = nullptr;
+    for (const Measurement& m : rows)
+        if (!IsPovray(m.setting.method) && m.metrics.rmse <= s16->metrics.rmse &&
+            (!fastest || m.seconds < fastest->seconds))
+            fastest = &m;
+    if (fastest && s16->seconds > 0)
+        std::printf("fastest setting with RMSE at most 16 spp's: %s, RMSE %.5f in %.3f s (%.2fx "
+                    "the time)\n",
+                    fastest->setting.Name().c_str(), fastest->metrics.rmse, fastest->seconds,
+                    fastest->seconds / s16->seconds);
 }
 
 bool WriteImages(const std::string& dir, const std::string& stem, const render::Image& image,

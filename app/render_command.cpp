@@ -1,6 +1,7 @@
 // `snell render`: load a scene, build the tracer, render with the driver, write the image,
 // report statistics. POV-Ray style command lines arrive here translated by pov_args.cpp.
 
+#include "app/aov_output.h"
 #include "app/commands.h"
 #include "app/render_stats.h"
 #include "app/scene_input.h"
@@ -56,6 +57,7 @@ struct RenderOptions {
     int bits = 8;
     std::string startRow, endRow, startCol, endCol;
     bool noProgress = false;
+    std::vector<std::string> aovs;  ///< --aov NAME[=FILE], see aov_output.h
 };
 
 // Ctrl-C: the first SIGINT asks the driver to stop after the tiles in flight (the partial image
@@ -243,6 +245,7 @@ int Run(const RenderOptions& o, const CLI::App& command) {
         format = render::FormatOfPath(o.output);
     if (format == render::ImageFormat::FromExtension) format = render::ImageFormat::Png;
     std::string outputPath = OutputPath(o, format);
+    std::vector<AovOutput> aovOutputs = ParseAovOutputs(o.aovs, outputPath, &settings.aovs);
 
     support::SourceManager sources;
     support::Diagnostics diags(sources, &std::cerr);
@@ -258,6 +261,7 @@ int Run(const RenderOptions& o, const CLI::App& command) {
     traceOptions.height = settings.height;
     traceOptions.samplesPerPixel =
         settings.antiAlias == render::AntiAlias::Stratified ? settings.samplesPerPixel : 1;
+    traceOptions.aovs = settings.aovs;
     std::unique_ptr<render::Tracer> tracer = render::Tracer::Build(*scene, traceOptions, diags);
     if (!tracer || diags.ErrorCount() > 0) return kSceneError;
 
@@ -293,6 +297,11 @@ int Run(const RenderOptions& o, const CLI::App& command) {
         writeOptions.format = format;
         writeOptions.bits = o.bits;
         written = render::WriteImage(outputPath, result.image, writeOptions, &error);
+        std::vector<std::string> aovNotes;
+        if (written && !aovOutputs.empty()) {
+            written = WriteAovOutputs(aovOutputs, result.aovs, &error, &aovNotes);
+            for (const std::string& note : aovNotes) std::cerr << "snell: " << note << "\n";
+        }
         writeSeconds = SecondsSince(writeStart);
     }
     if (!written) std::cerr << "snell: error: " << error << "\n";
@@ -407,6 +416,12 @@ void RegisterRenderCommand(CLI::App& app, CommandState& state) {
     render->add_option("--end-row", o->endRow, "Partial render, last row (+ER)");
     render->add_option("--start-col", o->startCol, "Partial render, first column (+SC)");
     render->add_option("--end-col", o->endCol, "Partial render, last column (+EC)");
+    render
+        ->add_option("--aov", o->aovs,
+                     "Also write an AOV image: footprint[=FILE] (the texture-space footprint "
+                     "width per pixel, as FILE.exr floats and a FILE.png false-colour log "
+                     "scale; default <output stem>.footprint.exr/.png). Repeatable")
+        ->allow_extra_args(false);
     render->add_flag("--no-progress", o->noProgress,
                      "No progress line (it is shown only when stderr is a terminal)");
     // POV-Ray lets a later switch override an earlier one (an .ini file, then the command

@@ -134,7 +134,8 @@ std::string SubsystemSummary(const render::FeatureReport& f) {
     else
         out += "bvh: no (" + Plural(objects, "object") + ")";
     out += std::string("; csg: ") + yes(f.csg) + "; textures: " + yes(f.textures) +
-           "; differentials: " + yes(f.differentials);
+           "; differentials: " + yes(f.differentials) +
+           (f.differentialsForAov ? " (only for the footprint AOV)" : "");
     if (f.unboundedPrimitives)
         out += "; unbounded list: " + Plural(f.unboundedPrimitives, "object");
     return out;

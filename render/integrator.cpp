@@ -1,5 +1,6 @@
 #include "render/integrator.h"
 
+#include "render/aov.h"
 #include "render/differentials.h"
 #include "render/shading.h"
 
@@ -71,6 +72,7 @@ dvec3 WhittedIntegrator::Li(const RayDifferential& ray, double weight, int level
         ++stats.differentialRays;
         TransferDifferentials(ray, &si);
     }
+    if (stats.aovs) RecordHitFootprint(si, stats.aovs);
     return Shade(ray, si, weight, newLevel, interiors, stats);
 }
 
@@ -95,6 +97,8 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
     // Distance filter: the footprint grows with the path length from the camera only.
     double width = ray.spread > 0 ? (ray.distance + si.t) * ray.spread : 0.0;
     PigmentColour pig = PigmentAt(mat, si, width, stats);
+    if (stats.aovs && mat.HasPattern())
+        RecordLookupFootprint(mat, scene.textureFilter, si, width, stats.aovs);
     // POV-Ray shades with the normal turned towards the viewer.
     dvec3 n = glm::dot(si.n, ray.d) > 0 ? -si.n : si.n;
     double cosI = std::clamp(-glm::dot(ray.d, n), 0.0, 1.0);

@@ -37,9 +37,11 @@ constexpr std::uint64_t kStreamM2 = 0xa2;
 /// point u = (x + 0.5) / width, v = (y + 0.5) / height.
 class TileRenderer {
   public:
-    TileRenderer(const Tracer& tracer, const RenderSettings& settings, RenderResult& result)
+    TileRenderer(const Tracer& tracer, const RenderSettings& settings, RenderResult& result,
+                 AovAccumulator& aovs)
         : tracer(tracer),
           s(settings),
+          aovs(aovs),
           image(result.image),
           counts(settings.keepSampleCounts ? &result.sampleCounts : nullptr),
           gamma(settings.displayGamma),
@@ -69,9 +71,10 @@ class TileRenderer {
   private:
     /// One camera sample at POV-Ray pixel position (x, y); `spacing` is the distance to the
     /// neighbouring sample in pixels (for ray differentials).
-    glm::vec3 Sample(double x, double y, double spacing) {
+    glm::vec3 Sample(double x, double y, double spacing, SampleAovs* aov = nullptr) {
         glm::dvec3 c = tracer.TraceCamera((x + 0.5) * invWidth, (y + 0.5) * invHeight,
-                                          spacing * invWidth, spacing * invHeight, result->stats);
+                                          spacing * invWidth, spacing * invHeight, result->stats,
+                                          aov);
         ++result->samples;
         if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) {
             // The core promises finite radiance; if it ever fails, one black sample is better
@@ -82,6 +85,15 @@ class TileRenderer {
         return glm::vec3(c);
     }
 
+    /// A sample whose AOVs count towards pixel (px, py).
+    glm::vec3 PixelSample(double x, double y, double spacing, int px, int py) {
+        if (!aovs.Active()) return Sample(x, y, spacing);
+        SampleAovs aov;
+        glm::vec3 c = Sample(x, y, spacing, &aov);
+        aovs.Add(px, py, aov);
+        return c;
+    }
+
     void Count(int x, int y, std::uint32_t n) {
         if (counts) (*counts)[static_cast<std::size_t>(y) * s.width + x] += n;
     }
@@ -89,7 +101,7 @@ class TileRenderer {
     void RenderOff(const Rect& t) {
         for (int y = t.y0; y <= t.y1; ++y)
             for (int x = t.x0; x <= t.x1; ++x) {
-                image.At(x, y) = Sample(x, y, 1.0);
+                image.At(x, y) = PixelSample(x, y, 1.0, x, y);
                 Count(x, y, 1);
             }
     }
@@ -103,7 +115,7 @@ class TileRenderer {
                 for (int j = 0; j < k; ++j)
                     for (int i = 0; i < k; ++i) {
                         glm::dvec2 o = StratifiedOffset(x, y, i, j, k, s.jitter);
-                        sum += glm::dvec3(Sample(x + o.x, y + o.y, spacing));
+                        sum += glm::dvec3(PixelSample(x + o.x, y + o.y, spacing, x, y));
                     }
                 image.At(x, y) = glm::vec3(sum / static_cast<double>(k * k));
                 Count(x, y, static_cast<std::uint32_t>(k * k));
@@ -149,7 +161,7 @@ class TileRenderer {
             done[at(t.x0 - 1, y)] = 1;
             for (int x = t.x0; x <= t.x1; ++x) {
                 std::size_t cur = at(x, y), left = at(x - 1, y), top = at(x, y - 1);
-                set(cur, Sample(x, y, 1.0));
+                set(cur, PixelSample(x, y, 1.0, x, y));
                 Count(x, y, 1);
                 bool leftDiff = ColourDistance(encoded[left], encoded[cur]) >= threshold;
                 bool topDiff = ColourDistance(encoded[top], encoded[cur]) >= threshold;
@@ -192,10 +204,12 @@ class TileRenderer {
         int w = t.Width() + 1;
         std::vector<glm::vec3> corner(static_cast<std::size_t>(w) * (t.Height() + 1));
         std::vector<glm::vec3> cornerEncoded(corner.size());
+        std::vector<SampleAovs> cornerAovs(aovs.Active() ? corner.size() : 0);
         for (int y = t.y0; y <= t.y1 + 1; ++y)
             for (int x = t.x0; x <= t.x1 + 1; ++x) {
                 std::size_t i = static_cast<std::size_t>(y - t.y0) * w + (x - t.x0);
-                corner[i] = Sample(x - 0.5, y - 0.5, 1.0);
+                SampleAovs* aov = aovs.Active() ? &cornerAovs[i] : nullptr;
+                corner[i] = Sample(x - 0.5, y - 0.5, 1.0, aov);
                 cornerEncoded[i] = gamma.Encode(corner[i]);
             }
 
@@ -206,6 +220,7 @@ class TileRenderer {
                 auto c = [&](int bx, int by, int dx, int dy) {
                     std::size_t i = static_cast<std::size_t>(y - t.y0 + dy) * w + (x - t.x0 + dx);
                     buf.Set(bx, by, corner[i], cornerEncoded[i]);
+                    if (aovs.Active()) aovs.Add(x, y, cornerAovs[i]);
                 };
                 buf.Begin(x, y, sub);
                 c(0, 0, 0, 0);
@@ -301,6 +316,7 @@ class TileRenderer {
 
     const Tracer& tracer;
     const RenderSettings& s;
+    AovAccumulator& aovs;
     Image& image;
     std::vector<std::uint32_t>* counts;
     AaGamma gamma;
@@ -378,8 +394,9 @@ RenderResult RenderImage(const Tracer& tracer, const RenderSettings& requested,
     std::exception_ptr error;
     std::mutex errorMutex;
 
+    AovAccumulator aovs(settings.aovs, settings.width, settings.height);
     auto worker = [&] {
-        TileRenderer renderer(tracer, settings, result);
+        TileRenderer renderer(tracer, settings, result, aovs);
         try {
             for (;;) {
                 if (failed.load(std::memory_order_relaxed)) return;
@@ -419,6 +436,7 @@ RenderResult RenderImage(const Tracer& tracer, const RenderSettings& requested,
         result.supersampledPixels += tileResults[i].supersampled;
     }
     result.interrupted = result.tilesDone < result.tilesTotal;
+    if (aovs.Active()) result.aovs = aovs.Resolve();
     return result;
 }
 

@@ -57,6 +57,10 @@ struct RenderSettings {
     int tileSize = 32;
     /// Keep the number of camera samples taken for each pixel in RenderResult::sampleCounts.
     bool keepSampleCounts = false;
+    /// AOV images to compute (the tracer must have been built with the same TraceOptions::aovs).
+    /// A pixel's AOVs average its base samples: its one sample (no AA), its --spp samples, the
+    /// centre sample of +AM1, the four corner samples of +AM2 (adaptive refinements excluded).
+    AovSet aovs;
 };
 
 /// `settings` with every value in the range the samplers use and the automatic ones chosen
@@ -75,6 +79,8 @@ struct RenderResult {
     std::size_t tilesTotal = 0;
     /// Samples per pixel (row-major), filled when RenderSettings::keepSampleCounts is set.
     std::vector<std::uint32_t> sampleCounts;
+    /// The AOV images asked for by RenderSettings::aovs (finished tiles only when interrupted).
+    AovImages aovs;
 };
 
 /// Called from the rendering threads with the fraction done (0..1); must be thread-safe.

@@ -41,7 +41,8 @@ std::vector<std::string> FeatureReport::Names() const {
     add(bvh, "bvh");
     add(csg, "csg");
     add(textures, "textures");
-    add(differentials, "differentials");
+    add(differentials && !differentialsForAov, "differentials");
+    add(differentialsForAov, "differentials-for-aov");
     return names;
 }
 
@@ -49,23 +50,39 @@ namespace {
 
 class WhittedTracer final : public Tracer {
   public:
-    WhittedTracer(std::unique_ptr<RenderScene> scene, double seconds)
+    WhittedTracer(std::unique_ptr<RenderScene> scene, double seconds, const AovSet& aovs)
         : scene(std::move(scene)),
           integrator(*this->scene),
           camera(this->scene->camera),
-          buildSeconds(seconds) {}
+          buildSeconds(seconds),
+          aovDifferentials(aovs.footprint) {
+        // The footprint AOV needs differentials on every camera ray it is asked for, whatever
+        // the filter; with `none` the lookups stay point samples and the AOV is all they are
+        // for. Only samples that ask for AOVs carry them, so the picture is unchanged.
+        FeatureReport& f = this->scene->features;
+        if (aovDifferentials && !f.differentials) f.differentials = f.differentialsForAov = true;
+    }
 
     glm::dvec3 TraceCamera(double u, double v, double du, double dv,
                            RayStats& stats) const override {
+        return TraceCamera(u, v, du, dv, stats, nullptr);
+    }
+
+    glm::dvec3 TraceCamera(double u, double v, double du, double dv, RayStats& stats,
+                           SampleAovs* aovs) const override {
+        if (aovs) *aovs = SampleAovs{};
         RayDifferential ray;
         // Footprints shrink with the sample spacing down to a floor (pbrt's 1/8 pixel): tiny
         // footprints of dense supersampling only alias the texture again.
         du = std::max(du, scene->minSampleSpacing.x);
         dv = std::max(dv, scene->minSampleSpacing.y);
-        if (!camera.GenerateRay(u, v, du, dv, scene->differentials, &ray)) return glm::dvec3(0.0);
+        bool differentials = scene->differentials || (aovs && aovDifferentials);
+        if (!camera.GenerateRay(u, v, du, dv, differentials, &ray)) return glm::dvec3(0.0);
         if (scene->distanceWidths) ray.spread = du * scene->pixelAngle;
         ++stats.cameraRays;
+        stats.aovs = aovs;
         glm::dvec3 l = integrator.Li(ray, 1.0, 0, false, scene->cameraInteriors, stats);
+        stats.aovs = nullptr;
         if (!IsFinite(l)) {
             ++stats.nanSamples;
             return glm::dvec3(0.0);
@@ -81,6 +98,7 @@ class WhittedTracer final : public Tracer {
     WhittedIntegrator integrator;
     PerspectiveCamera camera;
     double buildSeconds;
+    bool aovDifferentials;
 };
 
 }  // namespace
@@ -92,7 +110,7 @@ std::unique_ptr<Tracer> Tracer::Build(const scene::Scene& scene, const TraceOpti
     if (!built) return nullptr;
     double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return std::make_unique<WhittedTracer>(std::move(built), seconds);
+    return std::make_unique<WhittedTracer>(std::move(built), seconds, options.aovs);
 }
 
 }  // namespace snell::render

@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "render/aov.h"
 #include "scene/scene.h"
 #include "support/diagnostics.h"
 
@@ -32,6 +33,9 @@ struct RayStats {
     std::uint64_t filteredLookups = 0;
     double footprintSum = 0.0;  ///< sum of filter widths of filtered lookups (mean = / count)
     int maxDepth = 0;           ///< deepest ray-tree level reached
+    /// Where the integrator records the current camera sample's AOVs (set by TraceCamera for
+    /// the duration of one sample; null when none are asked for). Not a counter: not merged.
+    SampleAovs* aovs = nullptr;
 
     void Merge(const RayStats& other);
 };
@@ -45,6 +49,8 @@ struct TraceOptions {
     int height = 480;
     /// Samples per pixel the driver will take (differentials are scaled by 1/sqrt(spp)).
     int samplesPerPixel = 1;
+    /// AOVs the render will ask TraceCamera for (the footprint turns differentials on).
+    AovSet aovs;
 };
 
 /// Which subsystems the built scene needs and uses: "leave out what a scene does not need".
@@ -59,6 +65,7 @@ struct FeatureReport {
     bool csg = false;
     bool textures = false;         ///< non-solid pigments (checker, image_map)
     bool differentials = false;    ///< rays carry differentials (only for filtered textures)
+    bool differentialsForAov = false;  ///< ... only because the footprint AOV needs them
     bool filteredTextures = false; ///< some pattern lookup is filtered (distance or differentials)
     std::size_t boundedPrimitives = 0;
     std::size_t unboundedPrimitives = 0;
@@ -82,6 +89,13 @@ public:
     /// divided by the sampling rate), used for ray differentials. Never returns NaN or Inf.
     virtual glm::dvec3 TraceCamera(double u, double v, double du, double dv,
                                    RayStats& stats) const = 0;
+    /// The same, also filling the sample's AOVs (those of TraceOptions::aovs) into `*aovs`
+    /// when it is not null. The default reports none (tracers without AOV support).
+    virtual glm::dvec3 TraceCamera(double u, double v, double du, double dv, RayStats& stats,
+                                   SampleAovs* aovs) const {
+        if (aovs) *aovs = SampleAovs{};
+        return TraceCamera(u, v, du, dv, stats);
+    }
 
     virtual const FeatureReport& Features() const = 0;
     /// Seconds spent in Build().

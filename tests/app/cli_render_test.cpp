@@ -292,5 +292,51 @@ TEST_F(Cli, CtrlCWritesThePartialImageAndExits130) {
     EXPECT_EQ(image.At(1995, 1495), glm::vec3(0.0f));
 }
 
+TEST_F(Cli, FootprintAovIsWrittenBesideTheImageWhichItLeavesAlone) {
+    Outcome plain = Run({"render", Data("tiny.pov"), "-w", "32", "-h", "24", "--texture-filter",
+                         "none", "-o", At("plain.png")});
+    ASSERT_EQ(plain.exitCode, 0) << plain.err;
+    Outcome r = Run({"render", Data("tiny.pov"), "-w", "32", "-h", "24", "--texture-filter",
+                     "none", "--aov", "footprint", "-o", At("tiny.png"), "--stats=json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(Slurp(At("plain.png")), Slurp(At("tiny.png"))) << "the AOV changed the picture";
+    ASSERT_TRUE(fs::exists(At("tiny.footprint.exr")));
+    ASSERT_TRUE(fs::exists(At("tiny.footprint.png")));
+    EXPECT_NE(r.err.find("tiny.footprint.exr"), std::string::npos) << r.err;
+    // The float image: the floor's footprint grows towards the horizon (rows go up the image),
+    // and the background has none.
+    render::Image fp = Load(At("tiny.footprint.exr"));
+    ASSERT_EQ(fp.width, 32);
+    EXPECT_GT(fp.At(2, 23).x, 0.0f);
+    EXPECT_GT(fp.At(2, 14).x, fp.At(2, 23).x);
+    EXPECT_EQ(fp.At(2, 0).x, 0.0f);
+    EXPECT_EQ(Load(At("tiny.footprint.png")).width, 32);
+    // Point sampling needs no differentials: here they are there for the AOV, and --stats says so.
+    Json j;
+    std::string error;
+    ASSERT_TRUE(JsonReader::Parse(r.out, j, error)) << error;
+    EXPECT_NE(r.out.find("\"differentials-for-aov\""), std::string::npos) << r.out;
+    EXPECT_EQ(j["textures"]["filtered"].number, 0);
+}
+
+TEST_F(Cli, FootprintAovFileNamesAndErrors) {
+    fs::create_directories(dir / "sub");
+    Outcome r = Run({"render", Data("tiny.pov"), "-w", "16", "-h", "12", "--aov",
+                     "footprint=" + At("sub/fp.exr"), "-o", At("x.png")});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(At("sub/fp.exr")));
+    EXPECT_TRUE(fs::exists(At("sub/fp.png")));
+    EXPECT_FALSE(fs::exists(At("x.footprint.exr")));
+    Outcome bad = Run({"render", Data("tiny.pov"), "-w", "16", "-h", "12", "--aov", "depthh",
+                       "-o", At("y.png")});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("unknown AOV 'depthh' (known: footprint)"), std::string::npos)
+        << bad.err;
+    Outcome twice = Run({"render", Data("tiny.pov"), "--aov", "footprint", "--aov",
+                         "footprint=a.exr", "-o", At("z.png")});
+    EXPECT_EQ(twice.exitCode, 2);
+    EXPECT_FALSE(fs::exists(At("y.png")));
+}
+
 }  // namespace
 }  // namespace snell::app

@@ -11,6 +11,7 @@ add_executable(render_tests
     core_torus_test.cpp
     # render driver
     driver_aa_test.cpp
+    driver_aov_test.cpp
     driver_cancel_test.cpp
     driver_determinism_test.cpp
     driver_image_io_test.cpp
