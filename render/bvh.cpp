@@ -296,6 +296,12 @@ void Aggregate::Build(std::vector<const Primitive*> prims, std::size_t bvhThresh
     }
 }
 
+std::vector<const Primitive*> Aggregate::All() const {
+    std::vector<const Primitive*> all = useBvh ? bvh.Primitives() : bounded;
+    all.insert(all.end(), unbounded.begin(), unbounded.end());
+    return all;
+}
+
 std::size_t Aggregate::MemoryBytes() const {
     return bvh.MemoryBytes() + (bounded.capacity() + unbounded.capacity()) * sizeof(void*);
 }

@@ -53,6 +53,8 @@ class Bvh {
     std::size_t NodeCount() const { return nodes.size(); }
     std::size_t MemoryBytes() const;
     Bounds3 RootBounds() const { return nodes.empty() ? Bounds3() : nodes[0].bounds; }
+    /// The primitives in the order of the leaves.
+    const std::vector<const Primitive*>& Primitives() const { return ordered; }
 
   private:
     struct Node {
@@ -87,6 +89,9 @@ class Aggregate {
     const Bvh& GetBvh() const { return bvh; }
     std::size_t BoundedCount() const { return boundedCount; }
     std::size_t UnboundedCount() const { return unbounded.size(); }
+    /// A fresh list of all primitives (BVH order, then the unbounded ones), for tests and
+    /// whole-scene queries; the aggregate itself keeps no second list.
+    std::vector<const Primitive*> All() const;
     std::size_t MemoryBytes() const;
 
   private:
