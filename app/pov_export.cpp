@@ -211,7 +211,7 @@ private:
 
     // ------------------------------------------------------------------------- textures
 
-    void CountTextures(const std::vector<scene::Object>& objects,
+    void CountTextures(const scene::ObjectList& objects,
                        std::vector<const scene::Texture*>& order) {
         for (const scene::Object& o : objects) {
             if (o.texture) {
