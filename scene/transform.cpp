@@ -21,9 +21,11 @@ Transform::Transform(const Transform& other) noexcept : data(other.data) {
 }
 
 Transform& Transform::operator=(const Transform& other) noexcept {
-    if (other.data) other.data->refs.fetch_add(1, std::memory_order_relaxed);
+    // Read before releasing: `other` may be this very transform.
+    const Data* incoming = other.data;
+    if (incoming) incoming->refs.fetch_add(1, std::memory_order_relaxed);
     Release();
-    data = other.data;
+    data = incoming;
     return *this;
 }
 
