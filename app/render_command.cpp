@@ -262,7 +262,12 @@ int Run(const RenderOptions& o, const CLI::App& command) {
     traceOptions.samplesPerPixel =
         settings.antiAlias == render::AntiAlias::Stratified ? settings.samplesPerPixel : 1;
     traceOptions.aovs = settings.aovs;
-    std::unique_ptr<render::Tracer> tracer = render::Tracer::Build(*scene, traceOptions, diags);
+    std::size_t objectCount = scene->CountObjects();
+    std::size_t lightCount = scene->lights.size();
+    // Handed over: the build takes the object tree apart as it makes the render objects.
+    std::unique_ptr<render::Tracer> tracer =
+        render::Tracer::Build(std::move(*scene), traceOptions, diags);
+    scene.reset();
     if (!tracer || diags.ErrorCount() > 0) return kSceneError;
 
     auto span = [](int first, int last, int size) {
@@ -314,8 +319,8 @@ int Run(const RenderOptions& o, const CLI::App& command) {
         RenderReport report;
         report.sceneFile = o.input.file;
         report.outputFile = outputPath;
-        report.objects = scene->CountObjects();
-        report.lights = scene->lights.size();
+        report.objects = objectCount;
+        report.lights = lightCount;
         report.settings = render::ResolveSettings(*tracer, settings);
         report.parseSeconds = parseSeconds;
         report.buildSeconds = tracer->BuildSeconds();

@@ -107,5 +107,9 @@ struct RenderScene {
 std::unique_ptr<RenderScene> BuildRenderScene(const scene::Scene& scene,
                                               const TraceOptions& options,
                                               support::Diagnostics& diags);
+/// The same, taking the scene apart while building (it is left empty), so the scene and the
+/// render objects are not both held in full: about half the peak memory of a big scene.
+std::unique_ptr<RenderScene> BuildRenderScene(scene::Scene&& scene, const TraceOptions& options,
+                                              support::Diagnostics& diags);
 
 }  // namespace snell::render

@@ -104,6 +104,15 @@ bool TextureTransparent(const scene::Texture& t) {
     return false;
 }
 
+bool AnyPattern(const scene::ObjectList& objects) {
+    for (const Object& o : objects) {
+        if (o.texture && o.texture->pigment.kind != scene::PigmentKind::Solid) return true;
+        if (const scene::Csg* csg = o.AsCsg())
+            if (AnyPattern(csg->children)) return true;
+    }
+    return false;
+}
+
 /// Rays track their interiors only if some material refracts.
 bool NeedsRefraction(const std::vector<Material>& materials) {
     for (const Material& m : materials)
@@ -139,9 +148,11 @@ void FrameMatrices(const dvec3& origin, const dvec3& u, const dvec3& v, const dv
 
 class Builder {
   public:
-    Builder(const scene::Scene& scene, const TraceOptions& options, support::Diagnostics& diags,
-            RenderScene& out)
-        : in(scene), options(options), diags(diags), out(out) {}
+    /// With `consume`, the scene's object tree is emptied while the render objects are made
+    /// (the caller gave the scene away), so the two are never held in full at once.
+    Builder(const scene::Scene& scene, bool consume, const TraceOptions& options,
+            support::Diagnostics& diags, RenderScene& out)
+        : in(scene), consume(consume), options(options), diags(diags), out(out) {}
 
     bool Run();
 
@@ -150,6 +161,9 @@ class Builder {
     /// only outside CSG nodes: inside one, a union is a member whose solid matters.
     void Visit(const Object& o, const Transform& worldFromParent, Context ctx, bool inCsg,
                std::vector<const Primitive*>* prims, std::vector<std::uint32_t>* ids);
+    /// Calls visit on each object of the list in order, releasing them if consuming.
+    template <class F>
+    void ForEach(const scene::ObjectList& list, F&& visit);
     Shape* MakeShape(const Object& o, const Transform& worldFromObject);
     const Affine* StoreAffine(const glm::dmat4& m, const glm::dmat4& inv);
     const Affine* LocalFrame(const Transform& worldFromObject, const dvec3& origin,
@@ -158,18 +172,30 @@ class Builder {
     std::uint32_t NewInterior(double ior);
 
     const scene::Scene& in;
+    const bool consume;
     const TraceOptions& options;
     support::Diagnostics& diags;
     RenderScene& out;
     bool needInteriorIds = false;
     std::unordered_map<std::string, std::uint32_t> materialIndex;
-    // One-entry cache: consecutive leaves usually share their texture object.
-    const scene::Texture* lastTexture = nullptr;
-    const scene::Interior* lastInterior = nullptr;
+    // One-entry cache: consecutive leaves usually share their texture object. Owning, so a
+    // consumed object's texture cannot be freed and its address reused by another.
+    std::shared_ptr<const scene::Texture> lastTexture;
+    std::shared_ptr<const scene::Interior> lastInterior;
     std::uint32_t lastMaterial = 0;
     bool lastCacheable = false;
     bool anyShadowCaster = false;
 };
+
+template <class F>
+void Builder::ForEach(const scene::ObjectList& list, F&& visit) {
+    if (!consume) {
+        for (const Object& o : list) visit(o);
+        return;
+    }
+    // The scene was handed over (BuildRenderScene(Scene&&)): the list is not really const.
+    const_cast<scene::ObjectList&>(list).Drain(visit);
+}
 
 std::uint32_t Builder::NewInterior(double ior) {
     if (!needInteriorIds) return 0;
@@ -195,7 +221,8 @@ std::uint32_t Builder::MaterialFor(const Context& ctx) {
     const scene::Texture* tex = ctx.texture.get();
     bool pattern = tex->pigment.kind != scene::PigmentKind::Solid;
     // Solid pigments do not depend on where the texture sits, so their leaves can share.
-    if (lastCacheable && !pattern && tex == lastTexture && ctx.interior.get() == lastInterior)
+    if (lastCacheable && !pattern && tex == lastTexture.get() &&
+        ctx.interior.get() == lastInterior.get())
         return lastMaterial;
     KeyWriter key;
     const scene::Pigment& pig = tex->pigment;
@@ -230,8 +257,8 @@ std::uint32_t Builder::MaterialFor(const Context& ctx) {
         out.materials.push_back(MakeMaterial(ctx.texture, ctx.worldFromTexture, ctx.interior));
         materialIndex.emplace(std::move(k), index);
     }
-    lastTexture = tex;
-    lastInterior = ctx.interior.get();
+    lastTexture = ctx.texture;
+    lastInterior = ctx.interior;
     lastMaterial = index;
     lastCacheable = !pattern;
     return index;
@@ -347,8 +374,9 @@ void Builder::Visit(const Object& o, const Transform& worldFromParent, Context c
     if (const scene::Csg* csg = o.AsCsg()) {
         if (csg->op == scene::CsgOp::Union && !o.inverse && !inCsg) {
             // A union keeps all its members' surfaces: its members simply join the parent.
-            for (const Object& child : csg->children)
+            ForEach(csg->children, [&](const Object& child) {
                 Visit(child, worldFromObject, ctx, false, prims, ids);
+            });
             return;
         }
         CsgKind kind = CsgKind::Merge;
@@ -356,17 +384,18 @@ void Builder::Visit(const Object& o, const Transform& worldFromParent, Context c
         if (csg->op == scene::CsgOp::Difference) kind = CsgKind::Difference;
         std::vector<const Primitive*> kids;
         std::vector<std::uint32_t> kidIds;
-        for (const Object& child : csg->children) {
+        bool empty = false;
+        ForEach(csg->children, [&](const Object& child) {
+            if (empty) return;
             std::size_t before = kids.size();
             Visit(child, worldFromObject, ctx, true, &kids, &kidIds);
             // Without its first member a difference (or an intersection without any member)
             // is empty; dropping a degenerate member silently would change the meaning.
             bool dropped = kids.size() == before;
-            if (dropped &&
-                (kind == CsgKind::Intersection || (kind == CsgKind::Difference && before == 0)))
-                return;
-        }
-        if (kids.empty()) return;
+            empty = dropped &&
+                    (kind == CsgKind::Intersection || (kind == CsgKind::Difference && before == 0));
+        });
+        if (empty || kids.empty()) return;
         prims->push_back(&out.csgNodes.emplace_back(kind, std::move(kids), o.inverse));
         ids->push_back(ctx.interiorId);
         return;
@@ -399,17 +428,27 @@ bool Builder::Run() {
     needInteriorIds = AnyTransparent(in.objects);
     out.interiorIor.push_back(1.0);  // id 0: the shared default when identities do not matter
 
+    // Loads every image_map now (a missing file is an error at its range, not black pixels),
+    // while the object tree that names them is still there.
+    if (AnyPattern(in.objects)) {
+        out.textures = TextureEvaluator::Create(in, diags);
+        if (!out.textures) return false;
+    }
+
     std::vector<const Primitive*> prims;
     std::vector<std::uint32_t> ids;
-    prims.reserve(in.objects.size());
-    for (const Object& o : in.objects) {
+    // One primitive per leaf is the common case: reserving it avoids a doubling at the peak.
+    std::size_t leaves = in.CountObjects();
+    prims.reserve(leaves);
+    ids.reserve(leaves);
+    ForEach(in.objects, [&](const Object& o) {
         Context ctx;
         ctx.texture = scene::DefaultTexture();
         ctx.interior = scene::DefaultInterior();
         // Every top-level object has an interior of its own (POV-Ray copies it per object).
         ctx.interiorId = o.interior ? 0 : NewInterior(1.0);
         Visit(o, Transform(), ctx, false, &prims, &ids);
-    }
+    });
     if (diags.ErrorCount() > 0 && prims.empty()) return false;
     out.interiorStack = NeedsRefraction(out.materials);
     if (out.interiorStack) {
@@ -434,11 +473,7 @@ bool Builder::Run() {
     }
     out.transparentShadows = out.shadows && out.transparency;
     out.textureFilter = EffectiveTextureFilter(options.textureFilter, in.globals.textureFilter);
-    if (f.textures) {
-        // Loads every image_map now: a missing file is an error at its range, not black pixels.
-        out.textures = TextureEvaluator::Create(in, diags);
-        if (!out.textures) return false;
-    }
+    if (!f.textures) out.textures.reset();  // no material kept a pattern
     // Only rays that can meet a filtered pattern pay for differentials (or path lengths).
     out.differentials = false;
     for (const Material& m : out.materials) {
@@ -473,8 +508,19 @@ std::unique_ptr<RenderScene> BuildRenderScene(const scene::Scene& scene,
                                               const TraceOptions& options,
                                               support::Diagnostics& diags) {
     auto out = std::make_unique<RenderScene>();
-    Builder builder(scene, options, diags, *out);
+    Builder builder(scene, false, options, diags, *out);
     if (!builder.Run()) return nullptr;
+    return out;
+}
+
+std::unique_ptr<RenderScene> BuildRenderScene(scene::Scene&& scene, const TraceOptions& options,
+                                              support::Diagnostics& diags) {
+    auto out = std::make_unique<RenderScene>();
+    {
+        Builder builder(scene, true, options, diags, *out);
+        if (!builder.Run()) return nullptr;
+    }
+    scene = scene::Scene();
     return out;
 }
 

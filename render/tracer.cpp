@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
 namespace snell::render {
 
@@ -103,14 +104,31 @@ class WhittedTracer final : public Tracer {
 
 }  // namespace
 
-std::unique_ptr<Tracer> Tracer::Build(const scene::Scene& scene, const TraceOptions& options,
-                                      support::Diagnostics& diags) {
+namespace {
+
+/// Tracer::Build for a scene passed as const& (kept) or as an rvalue (consumed).
+template <class SceneRef>
+std::unique_ptr<Tracer> BuildWhitted(SceneRef&& scene, const TraceOptions& options,
+                                     support::Diagnostics& diags) {
     auto start = std::chrono::steady_clock::now();
-    std::unique_ptr<RenderScene> built = BuildRenderScene(scene, options, diags);
+    std::unique_ptr<RenderScene> built =
+        BuildRenderScene(std::forward<SceneRef>(scene), options, diags);
     if (!built) return nullptr;
     double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return std::make_unique<WhittedTracer>(std::move(built), seconds, options.aovs);
+}
+
+}  // namespace
+
+std::unique_ptr<Tracer> Tracer::Build(const scene::Scene& scene, const TraceOptions& options,
+                                      support::Diagnostics& diags) {
+    return BuildWhitted(scene, options, diags);
+}
+
+std::unique_ptr<Tracer> Tracer::Build(scene::Scene&& scene, const TraceOptions& options,
+                                      support::Diagnostics& diags) {
+    return BuildWhitted(std::move(scene), options, diags);
 }
 
 }  // namespace snell::render

@@ -83,6 +83,10 @@ public:
     /// reported to `diags`; returns null if the scene cannot be rendered.
     static std::unique_ptr<Tracer> Build(const scene::Scene& scene, const TraceOptions& options,
                                          support::Diagnostics& diags);
+    /// The same, taking the scene apart while building (it is left empty): a big scene and its
+    /// render objects are never held in full at once.
+    static std::unique_ptr<Tracer> Build(scene::Scene&& scene, const TraceOptions& options,
+                                         support::Diagnostics& diags);
 
     /// Linear RGB radiance through image point (u, v) in [0,1]^2 (u right, v down), using the
     /// camera's ray for that point. `du`, `dv` are the sample spacing in u and v (one pixel

@@ -6,6 +6,7 @@ add_executable(render_tests
     core_differentials_test.cpp
     core_features_test.cpp
     core_integrator_test.cpp
+    core_memory_test.cpp
     core_shapes_test.cpp
     core_texture_test.cpp
     core_torus_test.cpp
