@@ -1,5 +1,7 @@
 #include "render/image_io.h"
 
+#include "render/plugin_module.h"
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -75,34 +77,14 @@ const OiioModule& Oiio() {
     static OiioModule module;
     static std::once_flag once;
     std::call_once(once, [] {
-        std::vector<std::string> candidates;
-        if (const char* env = std::getenv("SNELL_OIIO_MODULE"); env && *env)
-            candidates.push_back(env);
-        std::error_code ec;
-        fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-        if (!ec) {
-            candidates.push_back((exe.parent_path() / "libsnell_oiio.so").string());
-            candidates.push_back(
-                (exe.parent_path().parent_path() / "lib" / "snell" / "libsnell_oiio.so").string());
-        }
-        if (*SNELL_OIIO_MODULE_PATH) candidates.push_back(SNELL_OIIO_MODULE_PATH);
-        std::string tried;
-        for (const std::string& path : candidates) {
-            if (!fs::exists(path, ec)) continue;
-            void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-            if (!handle) {
-                tried += std::string(" (") + dlerror() + ")";
-                continue;
-            }
-            module.write = reinterpret_cast<WriteFn>(dlsym(handle, "snell_oiio_write"));
-            module.read = reinterpret_cast<ReadFn>(dlsym(handle, "snell_oiio_read"));
-            module.free = reinterpret_cast<FreeFn>(dlsym(handle, "snell_oiio_free"));
-            if (module.write && module.read && module.free) return;
-            module = {};
-            tried += " (" + path + " lacks the snell_oiio_* functions)";
-        }
-        module.error = "the OpenImageIO module (libsnell_oiio.so) could not be loaded" + tried +
-                       "; set SNELL_OIIO_MODULE to its path";
+        const PluginModuleSpec spec{"SNELL_OIIO_MODULE", "libsnell_oiio.so", SNELL_OIIO_MODULE_PATH,
+                                    "the OpenImageIO module", "the snell_oiio_* functions"};
+        void* handle = OpenPluginModule(
+            spec, {"snell_oiio_write", "snell_oiio_read", "snell_oiio_free"}, &module.error);
+        if (!handle) return;
+        module.write = reinterpret_cast<WriteFn>(dlsym(handle, "snell_oiio_write"));
+        module.read = reinterpret_cast<ReadFn>(dlsym(handle, "snell_oiio_read"));
+        module.free = reinterpret_cast<FreeFn>(dlsym(handle, "snell_oiio_free"));
     });
     return module;
 }

@@ -1,24 +1,19 @@
 #include "render/texture/image_texture.h"
 
+#include "render/plugin_module.h"
 #include "render/texture/image_texture_backend.h"
 
-#include <cstdlib>
 #include <dlfcn.h>
-#include <filesystem>
 #include <mutex>
 #include <new>
 #include <stdexcept>
 #include <string>
-#include <system_error>
-#include <vector>
 
 #ifndef SNELL_TEXTURE_MODULE_PATH
 #define SNELL_TEXTURE_MODULE_PATH ""
 #endif
 
 namespace snell::render {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -28,37 +23,16 @@ struct Module {
 };
 
 /// Loads the OpenImageIO module once per process, on first use: scenes without image maps
-/// never pay for OpenImageIO. Looked for at $SNELL_TEXTURE_MODULE, next to the executable, in
-/// ../lib/snell beside it, then where the build put it.
+/// never pay for OpenImageIO. OpenPluginModule says where it is looked for.
 const Module& TextureModule() {
     static Module module;
     static std::once_flag once;
     std::call_once(once, [] {
-        std::vector<std::string> candidates;
-        if (const char* env = std::getenv("SNELL_TEXTURE_MODULE"); env && *env)
-            candidates.push_back(env);
-        std::error_code ec;
-        fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-        if (!ec) {
-            candidates.push_back((exe.parent_path() / kTextureModuleName).string());
-            candidates.push_back(
-                (exe.parent_path().parent_path() / "lib" / "snell" / kTextureModuleName).string());
-        }
-        if (*SNELL_TEXTURE_MODULE_PATH) candidates.push_back(SNELL_TEXTURE_MODULE_PATH);
-        std::string tried;
-        for (const std::string& path : candidates) {
-            if (!fs::exists(path, ec)) continue;
-            void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-            if (!handle) {
-                tried += std::string(" (") + dlerror() + ")";
-                continue;
-            }
+        const PluginModuleSpec spec{"SNELL_TEXTURE_MODULE", kTextureModuleName,
+                                    SNELL_TEXTURE_MODULE_PATH, "the image texture module",
+                                    kCreateBackendSymbol};
+        if (void* handle = OpenPluginModule(spec, {kCreateBackendSymbol}, &module.error))
             module.create = reinterpret_cast<CreateBackendFn>(dlsym(handle, kCreateBackendSymbol));
-            if (module.create) return;
-            tried += " (" + path + " lacks " + kCreateBackendSymbol + ")";
-        }
-        module.error = std::string("the image texture module (") + kTextureModuleName +
-                       ") could not be loaded" + tried + "; set SNELL_TEXTURE_MODULE to its path";
     });
     return module;
 }
