@@ -5,7 +5,9 @@ Renders each scene with `snell render` and with `povray`, both with the same num
 (+WT2 by default), the same resolution and the same anti-aliasing, several times, and prints
 the median wall time of each, their ratio, the peak RSS of each (/usr/bin/time %M) and snell's
 rays per second per core (from `--stats-file`). Wall times are of whole commands: parse,
-build, trace and write for both programs.
+build, trace and write for both programs. Memory per object: each program's peak RSS above its
+peak on a one-sphere scene at the same settings (the process baseline: binary, libraries,
+image buffers), divided by the scene's object count (snell's, CSG nodes included).
 
 Usage: bench/compare_povray.py [--snell build/release/snell] [--runs 3] [--width 640]
            [--height 480] [--threads 2] [--aa off|THRESHOLD] [--json OUT] [SCENE[:NAME=VALUE]...]
@@ -73,6 +75,17 @@ def povray_command(args, scene, declares, out):
     return cmd
 
 
+BASELINE_SCENE = """camera { location <0, 0, -5> look_at 0 }
+light_source { <5, 5, -5>, rgb 1 }
+sphere { 0, 1 pigment { rgb 1 } }
+"""
+
+
+def per_object(peak, baseline, objects):
+    """Bytes per object above the process baseline (None without objects)."""
+    return (peak - baseline) / objects if objects else None
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -98,9 +111,19 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         print("snell vs POV-Ray 3.7: %dx%d, %d threads, AA %s, median of %d runs" % (
             args.width, args.height, args.threads, args.aa, args.runs))
-        header = "%-28s %9s %9s %7s %9s %9s %7s %12s" % (
+        baseline_scene = os.path.join(tmp, "baseline.pov")
+        with open(baseline_scene, "w") as f:
+            f.write(BASELINE_SCENE)
+        stats_file = os.path.join(tmp, "stats.json")
+        snell_base = timed(snell_command(args, baseline_scene, [], os.path.join(tmp, "s.png"),
+                                         stats_file), tmp)[1]
+        pov_base = timed(povray_command(args, baseline_scene, [], os.path.join(tmp, "p.png")),
+                         tmp)[1]
+        print("process baseline (one sphere): snell %.1f MB, povray %.1f MB" % (
+            snell_base / 2**20, pov_base / 2**20))
+        header = "%-28s %9s %9s %7s %9s %9s %7s %11s %11s %12s" % (
             "scene", "snell s", "povray s", "ratio", "snell MB", "pov MB", "ratio",
-            "Mrays/s/core")
+            "snell B/obj", "pov B/obj", "Mrays/s/core")
         print(header)
         print("-" * len(header))
         for spec in args.scenes:
@@ -110,7 +133,6 @@ def main():
             if not os.path.exists(path):
                 print("%-28s (missing: %s)" % (label, scene))
                 continue
-            stats_file = os.path.join(tmp, "stats.json")
             snell_runs, pov_runs, rates = [], [], []
             for _ in range(args.runs):
                 snell_runs.append(timed(snell_command(args, path, declares,
@@ -119,6 +141,7 @@ def main():
                 with open(stats_file) as f:
                     stats = json.load(f)
                 rates.append(stats["rays_per_second_per_thread"])
+                objects = stats["objects"]
                 pov_runs.append(timed(povray_command(args, path, declares,
                                                      os.path.join(tmp, "p.png")), tmp))
             st = statistics.median(w for w, _ in snell_runs)
@@ -126,19 +149,25 @@ def main():
             sm = statistics.median(m for _, m in snell_runs)
             pm = statistics.median(m for _, m in pov_runs)
             rate = statistics.median(rates)
-            print("%-28s %9.3f %9.3f %6.2fx %9.1f %9.1f %6.2fx %12.2f" % (
-                label, st, pt, st / pt, sm / 2**20, pm / 2**20, sm / pm, rate / 1e6))
+            sb, pb = per_object(sm, snell_base, objects), per_object(pm, pov_base, objects)
+            fmt = lambda b: "%11.0f" % b if b is not None else "%11s" % "-"
+            print("%-28s %9.3f %9.3f %6.2fx %9.1f %9.1f %6.2fx %s %s %12.2f" % (
+                label, st, pt, st / pt, sm / 2**20, pm / 2**20, sm / pm, fmt(sb), fmt(pb),
+                rate / 1e6))
             results.append({"scene": scene, "declares": dict(declares),
                             "snell_seconds": st, "povray_seconds": pt,
                             "time_ratio": st / pt, "snell_peak_rss_bytes": sm,
                             "povray_peak_rss_bytes": pm, "rss_ratio": sm / pm,
+                            "objects": objects, "snell_bytes_per_object": sb,
+                            "povray_bytes_per_object": pb,
                             "snell_rays_per_second_per_core": rate,
                             "snell_runs": snell_runs, "povray_runs": pov_runs})
     print("ratio = snell / POV-Ray (issue 3 targets: time <= 0.33x, memory <= 0.5x)")
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"width": args.width, "height": args.height, "threads": args.threads,
-                       "aa": args.aa, "runs": args.runs, "results": results}, f, indent=1)
+                       "aa": args.aa, "runs": args.runs, "snell_baseline_rss_bytes": snell_base,
+                       "povray_baseline_rss_bytes": pov_base, "results": results}, f, indent=1)
 
 
 if __name__ == "__main__":

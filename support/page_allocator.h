@@ -1,9 +1,8 @@
 #pragma once
 
-#include <sys/mman.h>
-
 #include <cstddef>
 #include <new>
+#include <sys/mman.h>
 
 namespace snell::support {
 

@@ -3,9 +3,8 @@
 
 #include "core_test_util.h"
 
-#include <gtest/gtest.h>
-
 #include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
 
 #include <cstddef>
 #include <vector>
@@ -95,9 +94,9 @@ scene::Scene Flock() {
     flock.shape = std::move(u);
     flock.texture = testing::SolidTexture({0.8, 0.7, 0.6});
     s.objects.push_back(std::move(flock));
-    s.objects.push_back(testing::MakeCsg(
-        scene::CsgOp::Difference, {MakeObject(scene::Box{{-1, -1, -1}, {1, 1, 1}}),
-                                   MakeObject(scene::Sphere{{0, 0, 0}, 1.2})}));
+    s.objects.push_back(
+        testing::MakeCsg(scene::CsgOp::Difference, {MakeObject(scene::Box{{-1, -1, -1}, {1, 1, 1}}),
+                                                    MakeObject(scene::Sphere{{0, 0, 0}, 1.2})}));
     return s;
 }
 
