@@ -35,12 +35,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 void PrintWarnings(const std::vector<std::string>& warnings) {
     for (const std::string& w : warnings) std::cerr << "snell: warning: " << w << "\n";
 }

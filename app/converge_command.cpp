@@ -38,12 +38,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 /// Renders longer than this are timed once; shorter ones take the median of three runs.
 constexpr double kRepeatBelowSeconds = 2.0;
 

@@ -1,11 +1,20 @@
 #pragma once
 
+#include <chrono>
 #include <string>
 #include <vector>
 
 /// Operating-system helpers the commands share: finding and running external programs (POV-Ray
-/// for `snell compare` and `snell converge`) and writing output files atomically.
+/// for `snell compare` and `snell converge`), writing output files atomically, timing stages.
 namespace snell::app {
+
+/// The clock the commands time their stages with (steady: a clock change cannot skew it).
+using Clock = std::chrono::steady_clock;
+
+/// Seconds from `start` until now.
+inline double SecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 /// `name` if it contains a '/', else the first executable `name` on $PATH; empty if none.
 std::string FindOnPath(const std::string& name);

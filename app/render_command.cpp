@@ -3,6 +3,7 @@
 
 #include "app/aov_output.h"
 #include "app/commands.h"
+#include "app/os_util.h"
 #include "app/render_stats.h"
 #include "app/scene_input.h"
 #include "render/image_io.h"
@@ -31,12 +32,6 @@ namespace snell::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 /// Everything `snell render` accepts besides the shared scene options.
 struct RenderOptions {
