@@ -18,6 +18,8 @@ class FakeTracer : public Tracer {
 
     explicit FakeTracer(Radiance f) : radiance(std::move(f)) {}
 
+    using Tracer::TraceCamera;  // the AOV overload keeps the base's default (no AOVs)
+
     glm::dvec3 TraceCamera(double u, double v, double du, double dv,
                            RayStats& stats) const override {
         ++stats.cameraRays;
