@@ -38,7 +38,9 @@ constexpr double kBound = 1e-3;
 constexpr double kStep = 1e-6;
 constexpr double kCoarseStep = 1e-5;
 
-enum class Event { Reflect, Refract };
+/// What a path does at a hit: mirror reflection (also the integrator's total internal
+/// reflection), refraction, or straight on through an ior-1 interface.
+enum class Event { Reflect, Refract, Continue };
 
 dvec3 Mirror(const dvec3& d, const dvec3& n) { return d - 2.0 * glm::dot(d, n) * n; }
 
@@ -85,6 +87,9 @@ Path TracePath(const RenderScene& scene, RayDifferential ray, const std::vector<
             dvec3 dir = glm::normalize(Mirror(ray.d, n));
             next = RayDifferential(OffsetRayOrigin(si.p, si.pErr, si.n, dir), dir);
             if (ray.hasDifferentials) ReflectDifferentials(ray, si, n, &next);
+        } else if (events[i] == Event::Continue) {
+            next = RayDifferential(OffsetRayOrigin(si.p, si.pErr, si.n, ray.d), ray.d);
+            if (ray.hasDifferentials) ContinueDifferentials(ray, si, &next);
         } else {
             double eta = entering ? 1.0 / ior : ior;
             double cosI = -glm::dot(ray.d, n);
@@ -233,6 +238,22 @@ TEST(CoreDifferentialPaths, TwoRefractionsThroughTheMagnifierLens) {
     Errors e2 = CheckPaths("tilted magnifier", *core2, Eye({1.0, 4.5, -1.2}, {0, 1.2, 0}), 0.12, 7,
                            {Event::Refract, Event::Refract});
     EXPECT_GE(e2.checked, 20);
+}
+
+TEST(CoreDifferentialPaths, InternalReflectionAndStraightTransmission) {
+    // Into a glass ball, off its inside wall (the ray the integrator spawns on total internal
+    // reflection, with the normal facing inwards), out again, then the floor.
+    auto ball = Core({MakeObject(scene::Sphere{{0, 1.2, 0}, 1.0}), Floor()});
+    Errors inside = CheckPaths("glass ball, refraction, internal reflection, refraction", *ball,
+                               Eye({0.6, 5.0, -3.0}, {0.2, 1.2, 0}), 0.06, 7,
+                               {Event::Refract, Event::Reflect, Event::Refract});
+    EXPECT_GE(inside.checked, 30);
+    // Through an ior-1 ball (no bending: the transmitted differentials only move their origin),
+    // then the floor.
+    Errors straight =
+        CheckPaths("ior-1 ball, straight through", *ball, Eye({0.3, 5.0, -1.0}, {0, 1.2, 0}), 0.08,
+                   7, {Event::Continue, Event::Continue});
+    EXPECT_GE(straight.checked, 40);
 }
 
 TEST(CoreDifferentialPaths, TheMagnifierShrinksTheFootprintOnTheFloor) {
