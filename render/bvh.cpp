@@ -1,5 +1,7 @@
 #include "render/bvh.h"
 
+#include "render/slab_test.h"
+
 #include <glm/common.hpp>
 
 #include <algorithm>
@@ -17,8 +19,6 @@ constexpr int kMaxDepth = 60;
 // test): larger values make fuller leaves and half as many nodes for the sphereflake.
 constexpr double kTraversalCost = 4.0;
 
-dvec3 SafeReciprocal(const dvec3& d) { return {1.0 / d.x, 1.0 / d.y, 1.0 / d.z}; }
-
 /// A bound in single precision for the SAH's estimates (clamped: finite doubles beyond the
 /// float range would not convert).
 glm::vec3 SingleBound(const dvec3& p) {
@@ -27,22 +27,6 @@ glm::vec3 SingleBound(const dvec3& p) {
 }
 
 }  // namespace
-
-bool IntersectBounds(const Bounds3& b, const Ray& ray, const dvec3& invDir, double tMax) {
-    double t0 = 0, t1 = tMax;
-    for (int i = 0; i < 3; ++i) {
-        double tNear = (b.min[i] - ray.o[i]) * invDir[i];
-        double tFar = (b.max[i] - ray.o[i]) * invDir[i];
-        if (tNear > tFar) std::swap(tNear, tFar);
-        tFar *= 1 + 2 * Gamma(3);
-        // Written so that NaN (0 * inf: origin on a slab plane, direction parallel to it)
-        // never rejects.
-        t0 = tNear > t0 ? tNear : t0;
-        t1 = tFar < t1 ? tFar : t1;
-        if (t0 > t1) return false;
-    }
-    return true;
-}
 
 void Bvh::Build(std::vector<const Primitive*> prims) {
     nodes.clear();
@@ -207,15 +191,14 @@ bool ClosestHitSearch::Consider(const Primitive* p) {
 
 void Bvh::Intersect(const Ray& ray, ClosestHitSearch& search, RayStats& stats) const {
     if (nodes.empty()) return;
-    dvec3 invDir = SafeReciprocal(ray.d);
-    bool dirNeg[3] = {invDir.x < 0, invDir.y < 0, invDir.z < 0};
+    SlabTest slabs(ray);
     std::uint32_t stack[128];  // depth <= kMaxDepth + log2(n) (median splits)
     int top = 0;
     std::uint32_t current = 0;
     while (true) {
         const Node& node = nodes[current];
         ++stats.bvhNodeVisits;
-        if (IntersectBounds(node.bounds, ray, invDir, search.Limit())) {
+        if (slabs.Hits(node.bounds, search.Limit())) {
             if (node.count > 0) {
                 for (std::uint32_t i = 0; i < node.count; ++i) {
                     ++stats.intersectionTests;
@@ -223,7 +206,7 @@ void Bvh::Intersect(const Ray& ray, ClosestHitSearch& search, RayStats& stats) c
                 }
                 if (top == 0) break;
                 current = stack[--top];
-            } else if (dirNeg[node.axis]) {
+            } else if (slabs.Negative(node.axis)) {
                 stack[top++] = current + 1;
                 current = node.offset;
             } else {
@@ -239,15 +222,14 @@ void Bvh::Intersect(const Ray& ray, ClosestHitSearch& search, RayStats& stats) c
 
 bool Bvh::IntersectP(const Ray& ray, RayStats& stats) const {
     if (nodes.empty()) return false;
-    dvec3 invDir = SafeReciprocal(ray.d);
-    bool dirNeg[3] = {invDir.x < 0, invDir.y < 0, invDir.z < 0};
+    SlabTest slabs(ray);
     std::uint32_t stack[128];  // depth <= kMaxDepth + log2(n) (median splits)
     int top = 0;
     std::uint32_t current = 0;
     while (true) {
         const Node& node = nodes[current];
         ++stats.bvhNodeVisits;
-        if (IntersectBounds(node.bounds, ray, invDir, ray.tMax)) {
+        if (slabs.Hits(node.bounds, ray.tMax)) {
             if (node.count > 0) {
                 for (std::uint32_t i = 0; i < node.count; ++i) {
                     ++stats.intersectionTests;
@@ -255,7 +237,7 @@ bool Bvh::IntersectP(const Ray& ray, RayStats& stats) const {
                 }
                 if (top == 0) break;
                 current = stack[--top];
-            } else if (dirNeg[node.axis]) {
+            } else if (slabs.Negative(node.axis)) {
                 stack[top++] = current + 1;
                 current = node.offset;
             } else {

@@ -102,8 +102,4 @@ class Aggregate {
     std::vector<const Primitive*> unbounded;
 };
 
-/// Slab test of a box against a ray segment (0, tMax) with precomputed reciprocal directions;
-/// NaN-safe for zero direction components (NaN comparisons never reject).
-bool IntersectBounds(const Bounds3& b, const Ray& ray, const dvec3& invDir, double tMax);
-
 }  // namespace snell::render

@@ -1,6 +1,6 @@
 #include "render/csg.h"
 
-#include "render/bvh.h"
+#include "render/slab_test.h"
 
 namespace snell::render {
 
@@ -25,39 +25,48 @@ CsgNode::CsgNode(CsgKind kind, std::vector<const Primitive*> kids, bool inverse)
             break;
     }
     bounds = inverse ? Bounds3::Infinite() : b;
+    bounded = bounds.IsFinite();
 }
 
 void CsgNode::Spans(const Ray& ray, double tMax, SpanList* out) const {
     out->clear();
-    dvec3 invDir(1.0 / ray.d.x, 1.0 / ray.d.y, 1.0 / ray.d.z);
+    SlabTest slabs(ray);
     // Children whose bounds the segment (0, tMax) misses contribute nothing on the segment.
     auto misses = [&](std::size_t i) {
-        return childBounded[i] && !IntersectBounds(childBounds[i], ray, invDir, tMax);
+        return childBounded[i] && !slabs.Hits(childBounds[i], tMax);
     };
-    SpanList acc, child, tmp;
+    // The accumulated spans and two scratch lists, exchanged by pointer.
+    SpanList lists[3];
+    SpanList* acc = &lists[0];
+    SpanList* child = &lists[1];
+    SpanList* tmp = &lists[2];
     bool first = true;
     for (std::size_t i = 0; i < children.size(); ++i) {
         bool culled = misses(i);
         switch (kind) {
             case CsgKind::Merge:
                 if (culled) continue;
-                children[i]->Spans(ray, tMax, &child);
-                SpanUnion(acc, child, &tmp);
-                acc.swap(tmp);
+                children[i]->Spans(ray, tMax, child);
+                if (acc->empty()) {
+                    std::swap(acc, child);
+                } else {
+                    SpanUnion(*acc, *child, tmp);
+                    std::swap(acc, tmp);
+                }
                 break;
             case CsgKind::Intersection:
                 if (culled) {
-                    acc.clear();
+                    acc->clear();
                     first = false;
                     i = children.size();  // empty on the segment: nothing can survive
                     continue;
                 }
-                children[i]->Spans(ray, tMax, &child);
+                children[i]->Spans(ray, tMax, child);
                 if (first) {
-                    acc.swap(child);
+                    std::swap(acc, child);
                 } else {
-                    SpanIntersection(acc, child, &tmp);
-                    acc.swap(tmp);
+                    SpanIntersection(*acc, *child, tmp);
+                    std::swap(acc, tmp);
                 }
                 break;
             case CsgKind::Difference:
@@ -66,27 +75,31 @@ void CsgNode::Spans(const Ray& ray, double tMax, SpanList* out) const {
                         i = children.size();
                         continue;
                     }
-                    children[0]->Spans(ray, tMax, &acc);
+                    children[0]->Spans(ray, tMax, acc);
                 } else {
-                    if (culled || acc.empty()) continue;
-                    children[i]->Spans(ray, tMax, &child);
-                    SpanComplement(child, &tmp);
-                    SpanIntersection(acc, tmp, &child);
-                    acc.swap(child);
+                    if (culled || acc->empty()) continue;
+                    children[i]->Spans(ray, tMax, child);
+                    SpanComplement(*child, tmp);
+                    SpanIntersection(*acc, *tmp, child);
+                    std::swap(acc, child);
                 }
                 break;
         }
         first = false;
-        SpanRegularize(ray, &acc);
-        if (acc.empty() && kind != CsgKind::Merge) break;
+        SpanRegularize(ray, acc);
+        if (acc->empty() && kind != CsgKind::Merge) break;
     }
     if (inverse)
-        SpanComplement(acc, out);
+        SpanComplement(*acc, out);
     else
-        out->swap(acc);
+        out->swap(*acc);
 }
 
 bool CsgNode::FirstSurface(const Ray& ray, double tMax, bool shadowQuery, Boundary* found) const {
+    // The aggregate tests its primitives without their bounds (a BVH leaf holds several):
+    // a ray that misses the node's conservative bounds on (0, tMax) meets none of its
+    // surfaces there, so it skips the span algebra altogether.
+    if (bounded && !SlabTest(ray).Hits(bounds, tMax)) return false;
     SpanList spans;
     Spans(ray, tMax, &spans);
     auto usable = [&](const Boundary& b) {

@@ -36,6 +36,7 @@ class CsgNode final : public Primitive {
     std::vector<Bounds3> childBounds;
     std::vector<bool> childBounded;
     Bounds3 bounds;
+    bool bounded = false;  ///< finite bounds, worth a slab test before the span algebra
 };
 
 }  // namespace snell::render

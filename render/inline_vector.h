@@ -26,8 +26,8 @@ class InlineVector {
     }
     ~InlineVector() = default;
 
-    T* data() { return heap ? heap.get() : local; }
-    const T* data() const { return heap ? heap.get() : local; }
+    T* data() { return heap ? heap.get() : store.items; }
+    const T* data() const { return heap ? heap.get() : store.items; }
     std::size_t size() const { return count; }
     bool empty() const { return count == 0; }
     void clear() { count = 0; }
@@ -54,14 +54,38 @@ class InlineVector {
         if (count == capacity) reserve(count + 1);
         data()[count++] = v;
     }
+    /// Exchanges contents without a temporary copy: heap blocks change owner, inline
+    /// elements are exchanged up to the shorter size and the rest moved across.
     void swap(InlineVector& other) {
-        InlineVector tmp(other);
-        other = *this;
-        *this = tmp;
+        if (this == &other) return;
+        if (heap && other.heap) {
+            std::swap(heap, other.heap);
+        } else if (heap || other.heap) {
+            InlineVector& big = heap ? *this : other;
+            InlineVector& small = heap ? other : *this;
+            std::copy(small.store.items, small.store.items + small.count, big.store.items);
+            small.heap = std::move(big.heap);
+        } else {
+            std::size_t common = std::min(count, other.count);
+            std::swap_ranges(store.items, store.items + common, other.store.items);
+            if (count > common)
+                std::copy(store.items + common, store.items + count, other.store.items + common);
+            else
+                std::copy(other.store.items + common, other.store.items + other.count,
+                          store.items + common);
+        }
+        std::swap(count, other.count);
+        std::swap(capacity, other.capacity);
     }
 
   private:
-    T local[N];
+    /// Inline slots left uninitialised: zeroing them cost more than the CSG span algebra
+    /// itself (three lists per CSG test).
+    union Storage {
+        Storage() {}
+        T items[N];
+    };
+    Storage store;
     std::unique_ptr<T[]> heap;
     std::size_t count = 0;
     std::size_t capacity = N;
