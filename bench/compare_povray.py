@@ -82,8 +82,9 @@ sphere { 0, 1 pigment { rgb 1 } }
 
 
 def per_object(peak, baseline, objects):
-    """Bytes per object above the process baseline (None without objects)."""
-    return (peak - baseline) / objects if objects else None
+    """Bytes per object above the process baseline; None for small scenes, where the
+    difference is noise of the baseline (a few hundred kilobytes)."""
+    return (peak - baseline) / objects if objects >= 1000 else None
 
 
 def main():

@@ -516,11 +516,9 @@ std::unique_ptr<RenderScene> BuildRenderScene(const scene::Scene& scene,
 std::unique_ptr<RenderScene> BuildRenderScene(scene::Scene&& scene, const TraceOptions& options,
                                               support::Diagnostics& diags) {
     auto out = std::make_unique<RenderScene>();
-    {
-        Builder builder(scene, true, options, diags, *out);
-        if (!builder.Run()) return nullptr;
-    }
-    scene = scene::Scene();
+    bool built = Builder(scene, true, options, diags, *out).Run();
+    scene = scene::Scene();  // empty whether or not the build got through the whole tree
+    if (!built) return nullptr;
     return out;
 }
 
