@@ -1,6 +1,7 @@
 // Benchmarks of the ray-tracing core (Google Benchmark): building the BVH of the depth-6
 // sphereflake (597,871 spheres, bench/sphereflake.pov rebuilt in C++), and rays per second on
-// a Whitted scene (mirror and glass spheres over a checker plane) and on the sphereflake.
+// a Whitted scene (mirror and glass spheres over a checker plane), on CSG solids and on the
+// sphereflake.
 // Single-threaded: the render driver spreads TraceCamera over threads.
 //   build/release/bench/render_core_bench --benchmark_filter=Build
 
@@ -129,6 +130,66 @@ scene::Scene Whitted() {
     return s;
 }
 
+/// A CSG node of two members placed by `parentFromObject`.
+scene::Object Csg2(scene::CsgOp op, scene::Object a, scene::Object b,
+                   std::shared_ptr<const scene::Texture> t, const scene::Transform& placement) {
+    scene::Csg c;
+    c.op = op;
+    c.children.push_back(std::move(a));
+    c.children.push_back(std::move(b));
+    scene::Object o;
+    o.shape = std::move(c);
+    o.texture = std::move(t);
+    o.parentFromObject = placement;
+    return o;
+}
+
+/// examples/csg.pov's solids: a glass merge, a rotated cube with a spherical bite (as a
+/// difference and as an intersection with an inverse sphere), a rounded cube, and a tile
+/// with a hole of the same height (coincident faces), over a checker plane.
+scene::Scene CsgScene() {
+    scene::Scene s;
+    s.hasCamera = true;
+    s.camera = LookAt({0, 4.0, -6.2}, {0, 0.5, 0.4}, 54);
+    s.lights.push_back({{-4, 9, -5}, dvec3(1), false});
+    s.lights.push_back({{5, 6, -6}, dvec3(0.35), false});
+    s.background.rgb = {0.65, 0.75, 0.9};
+    s.objects.push_back(Object(scene::Plane{{0, 1, 0}, 0}, CheckerFloor()));
+    auto glass = Solid(dvec3(0.9, 0.95, 1), 0.95);
+    glass->finish.ambient = dvec3(0);
+    glass->finish.diffuse = 0;
+    glass->finish.reflection.max = dvec3(1);
+    glass->finish.reflection.fresnel = true;
+    auto solid = Solid({0.9, 0.55, 0.2});
+    solid->finish.phong = 0.5;
+    solid->finish.phongSize = 60;
+    using scene::Transform;
+    scene::Object merge =
+        Csg2(scene::CsgOp::Merge, Object(scene::Sphere{{-0.35, 0, 0}, 0.6}),
+             Object(scene::Sphere{{0.35, 0, 0}, 0.6}), glass, Transform::Translate({0, 0.6, 1.6}));
+    auto interior = std::make_shared<scene::Interior>();
+    interior->ior = 1.5;
+    merge.interior = interior;
+    s.objects.push_back(std::move(merge));
+    scene::Object cube = Object(scene::Box{dvec3(-0.5), dvec3(0.5)});
+    scene::Object ball = Object(scene::Sphere{{0.35, 0.35, -0.35}, 0.55});
+    scene::Object inverseBall = ball;
+    inverseBall.inverse = true;
+    auto placed = [](double x, double z, double degrees) {
+        return Transform::Translate({x, 0.5, z}) * Transform::RotateEuler({0, degrees, 0});
+    };
+    s.objects.push_back(Csg2(scene::CsgOp::Intersection, cube,
+                             Object(scene::Sphere{{0, 0, 0}, 0.68}), solid, placed(2.2, 1.6, 30)));
+    s.objects.push_back(Csg2(scene::CsgOp::Difference, cube, ball, solid, placed(-2.2, -0.6, 25)));
+    s.objects.push_back(
+        Csg2(scene::CsgOp::Intersection, cube, inverseBall, solid, placed(0, -0.6, 25)));
+    s.objects.push_back(
+        Csg2(scene::CsgOp::Difference, Object(scene::Box{{-0.6, 0, -0.6}, {0.6, 0.3, 0.6}}),
+             Object(scene::Box{{-0.3, 0, -0.3}, {0.3, 0.3, 0.3}}), solid,
+             Transform::Translate({2.2, 0.001, -0.6}) * Transform::RotateEuler({0, 20, 0})));
+    return s;
+}
+
 std::unique_ptr<render::Tracer> Build(const scene::Scene& s) {
     support::SourceManager sources;
     support::Diagnostics diags(sources, nullptr);
@@ -189,6 +250,12 @@ void BM_WhittedRays(benchmark::State& state) {
     TraceImage(state, *tracer, 320, 240);
 }
 BENCHMARK(BM_WhittedRays)->Unit(benchmark::kMillisecond);
+
+void BM_CsgRays(benchmark::State& state) {
+    auto tracer = Build(CsgScene());
+    TraceImage(state, *tracer, 320, 240);
+}
+BENCHMARK(BM_CsgRays)->Unit(benchmark::kMillisecond);
 
 void BM_SphereflakeRays(benchmark::State& state) {
     auto tracer = Build(Sphereflake(static_cast<int>(state.range(0))));
