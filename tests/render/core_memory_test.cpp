@@ -125,7 +125,9 @@ TEST(SceneMemory, ConsumingBuildMatchesTheKeepingOneAndEmptiesTheScene) {
         bool fa = a->aggregate.Intersect(ray, &ha, false, stats);
         bool fb = b->aggregate.Intersect(ray, &hb, false, stats);
         ASSERT_EQ(fa, fb);
-        if (fa) EXPECT_EQ(ha.t, hb.t);
+        if (fa) {
+            EXPECT_EQ(ha.t, hb.t);
+        }
     }
 }
 
