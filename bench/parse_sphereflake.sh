@@ -38,3 +38,7 @@ printf "  snell check : %8.3f s wall %8.3f s CPU %8.1f MB peak\n" "$st" "$sc" "$
 printf "  povray      : %8.3f s wall %8.3f s CPU %8.1f MB peak (parse + 1x1 render)\n" "$pt" "$pc" "$(echo "$pm/1024" | bc -l)"
 [ -s "$tmp/povparse" ] && echo "  povray's own report: $(tail -1 "$tmp/povparse" | tr -s ' ')"
 printf "  ratio povray/snell: %.1fx wall, %.1fx CPU\n" "$(echo "$pt/$st" | bc -l)" "$(echo "$pc/$sc" | bc -l)"
+# Peak memory per sphere (1 + 9 + ... + 9^depth of them), process baseline included.
+spheres=$(( (9 ** (depth + 1) - 1) / 8 ))
+printf "  peak per sphere (%d spheres): snell %.0f B, povray %.0f B\n" "$spheres" \
+    "$(echo "$sm*1024/$spheres" | bc -l)" "$(echo "$pm*1024/$spheres" | bc -l)"
