@@ -153,30 +153,12 @@ ClosestHitSearch::ClosestHitSearch(const Ray& ray, Hit* best, bool shadowQuery)
     originScale = dirScale > 0 ? MaxAbsComponent(ray.o) / dirScale : 0.0;
 }
 
-double ClosestHitSearch::Tolerance(double t) const {
-    return 256 * kMachineEpsilon * (originScale + std::abs(t));
-}
-
-double ClosestHitSearch::Limit() const {
-    return found ? std::min(tMax, best->t + Tolerance(best->t)) : tMax;
-}
-
 bool ClosestHitSearch::Entering(const Hit& h) const {
     SurfaceInteraction si = h.shape->Interact(ray, h, false);
     return glm::dot(si.n, ray.d) < 0;
 }
 
-bool ClosestHitSearch::Consider(const Primitive* p) {
-    Hit trial;
-    trial.t = Limit();
-    if (!p->Intersect(ray, &trial, shadowQuery)) return false;
-    if (!found || trial.t < best->t - Tolerance(best->t)) {
-        *best = trial;
-        found = true;
-        bestEnteringKnown = false;
-        return true;
-    }
-    // A tie between two primitives: prefer the surface being entered, else the nearer one.
+void ClosestHitSearch::ResolveTie(const Hit& trial) {
     if (!bestEnteringKnown) {
         bestEntering = Entering(*best);
         bestEnteringKnown = true;
@@ -186,7 +168,6 @@ bool ClosestHitSearch::Consider(const Primitive* p) {
         *best = trial;
         bestEntering = entering;
     }
-    return true;
 }
 
 void Bvh::Intersect(const Ray& ray, ClosestHitSearch& search, RayStats& stats) const {

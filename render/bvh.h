@@ -3,6 +3,8 @@
 #include "render/shape.h"
 #include "render/tracer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -18,13 +20,29 @@ class ClosestHitSearch {
     /// Searches (0, best->t); *best is updated in place.
     ClosestHitSearch(const Ray& ray, Hit* best, bool shadowQuery);
     /// Upper bound of t worth testing (the best t plus the tie tolerance).
-    double Limit() const;
-    /// Tests one primitive; true if it was hit within the limit.
-    bool Consider(const Primitive* p);
+    double Limit() const { return found ? std::min(tMax, best->t + Tolerance(best->t)) : tMax; }
+    /// Tests one primitive; true if it was hit within the limit. Inline, with ties handled
+    /// out of line: the traversal calls it for every primitive of every leaf it reaches.
+    bool Consider(const Primitive* p) {
+        Hit trial;
+        trial.t = Limit();
+        if (!p->Intersect(ray, &trial, shadowQuery)) return false;
+        if (!found || trial.t < best->t - Tolerance(best->t)) {
+            *best = trial;
+            found = true;
+            bestEnteringKnown = false;
+        } else {
+            ResolveTie(trial);
+        }
+        return true;
+    }
     bool Found() const { return found; }
 
   private:
-    double Tolerance(double t) const;
+    double Tolerance(double t) const { return 256 * kMachineEpsilon * (originScale + std::abs(t)); }
+    /// A hit within the tie tolerance of the best one: prefer the surface being entered,
+    /// else the nearer one.
+    void ResolveTie(const Hit& trial);
     bool Entering(const Hit& h) const;
 
     const Ray& ray;
