@@ -201,7 +201,9 @@ bool WritePng(FileSink& out, const Image& image, bool sixteen, std::string* erro
     WriteChunk(out, "tEXt", std::string("Software\0snell", 14));
 
     z_stream z{};
-    if (deflateInit(&z, 6) != Z_OK) return Fail(error, "PNG compression failed");
+    // Level 3: a 640x480 render writes in 13 ms instead of 20 ms at level 6, 2% larger (the
+    // write is serial, after the threads are done).
+    if (deflateInit(&z, 3) != Z_OK) return Fail(error, "PNG compression failed");
     std::size_t bpp = sixteen ? 6 : 3, rowBytes = bpp * image.width;
     std::vector<unsigned char> previous(rowBytes, 0), row(rowBytes), filtered(rowBytes + 1),
         candidate(rowBytes), buffer(1 << 16);
