@@ -201,8 +201,8 @@ void Bvh::Intersect(const Ray& ray, ClosestHitSearch& search, RayStats& stats) c
     }
 }
 
-bool Bvh::IntersectP(const Ray& ray, RayStats& stats) const {
-    if (nodes.empty()) return false;
+const Primitive* Bvh::IntersectP(const Ray& ray, RayStats& stats) const {
+    if (nodes.empty()) return nullptr;
     SlabTest slabs(ray);
     std::uint32_t stack[128];  // depth <= kMaxDepth + log2(n) (median splits)
     int top = 0;
@@ -214,7 +214,8 @@ bool Bvh::IntersectP(const Ray& ray, RayStats& stats) const {
             if (node.count > 0) {
                 for (std::uint32_t i = 0; i < node.count; ++i) {
                     ++stats.intersectionTests;
-                    if (ordered[node.offset + i]->IntersectP(ray)) return true;
+                    const Primitive* p = ordered[node.offset + i];
+                    if (p->IntersectP(ray)) return p;
                 }
                 if (top == 0) break;
                 current = stack[--top];
@@ -230,7 +231,7 @@ bool Bvh::IntersectP(const Ray& ray, RayStats& stats) const {
             current = stack[--top];
         }
     }
-    return false;
+    return nullptr;
 }
 
 // ------------------------------------------------------------------------------- aggregate
@@ -286,17 +287,17 @@ bool Aggregate::Intersect(const Ray& ray, Hit* hit, bool shadowQuery, RayStats& 
     return search.Found();
 }
 
-bool Aggregate::IntersectP(const Ray& ray, RayStats& stats) const {
+const Primitive* Aggregate::IntersectP(const Ray& ray, RayStats& stats) const {
     for (const Primitive* p : unbounded) {
         ++stats.intersectionTests;
-        if (p->IntersectP(ray)) return true;
+        if (p->IntersectP(ray)) return p;
     }
     if (useBvh) return bvh.IntersectP(ray, stats);
     for (const Primitive* p : bounded) {
         ++stats.intersectionTests;
-        if (p->IntersectP(ray)) return true;
+        if (p->IntersectP(ray)) return p;
     }
-    return false;
+    return nullptr;
 }
 
 }  // namespace snell::render

@@ -66,7 +66,8 @@ class Bvh {
     /// peaks while building).
     void Build(std::vector<const Primitive*> prims);
     void Intersect(const Ray& ray, ClosestHitSearch& search, RayStats& stats) const;
-    bool IntersectP(const Ray& ray, RayStats& stats) const;
+    /// A primitive with a shadow-casting hit on (0, ray.tMax), or null.
+    const Primitive* IntersectP(const Ray& ray, RayStats& stats) const;
 
     std::size_t NodeCount() const { return nodes.size(); }
     std::size_t MemoryBytes() const;
@@ -101,7 +102,8 @@ class Aggregate {
     /// are bounded. Taken by value: callers move their list in, so it is not held twice.
     void Build(std::vector<const Primitive*> prims, std::size_t bvhThreshold = 2);
     bool Intersect(const Ray& ray, Hit* hit, bool shadowQuery, RayStats& stats) const;
-    bool IntersectP(const Ray& ray, RayStats& stats) const;
+    /// A primitive with a shadow-casting hit on (0, ray.tMax), or null.
+    const Primitive* IntersectP(const Ray& ray, RayStats& stats) const;
 
     bool HasBvh() const { return useBvh; }
     const Bvh& GetBvh() const { return bvh; }

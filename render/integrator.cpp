@@ -136,7 +136,8 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
     dvec3 colour = pig.rgb * fin.ambient * scene.ambientLight * att + pig.rgb * fin.emission * att;
 
     if (fin.diffuse != 0 || fin.specular != 0 || fin.phong != 0) {
-        for (const RenderLight& light : scene.lights) {
+        for (std::size_t li = 0; li < scene.lights.size(); ++li) {
+            const RenderLight& light = scene.lights[li];
             dvec3 toLight = light.position - si.p;
             double dist = glm::length(toLight);
             if (!(dist > 0) || !std::isfinite(dist)) continue;
@@ -144,7 +145,7 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
             double cosL = glm::dot(n, l);
             if (cosL < kPovEpsilon) continue;  // light behind the surface
             dvec3 lc = light.colour;
-            if (scene.shadows && !light.shadowless) lc = LightThrough(si, l, dist, lc, stats);
+            if (scene.shadows && !light.shadowless) lc = LightThrough(si, l, dist, lc, li, stats);
             if (IsBlack(lc)) continue;
             if (fin.diffuse > 0)
                 colour += DiffuseIntensity(fin.diffuse, fin.brilliance, cosL) * att * pig.rgb * lc;
@@ -252,14 +253,26 @@ dvec3 WhittedIntegrator::Refract(const RayDifferential& ray, const SurfaceIntera
 }
 
 dvec3 WhittedIntegrator::LightThrough(const SurfaceInteraction& si, const dvec3& l, double dist,
-                                      const dvec3& colour, RayStats& stats) const {
+                                      const dvec3& colour, std::size_t lightIndex,
+                                      RayStats& stats) const {
     ++stats.shadowRays;
     dvec3 origin = scene.offset.Origin(si, l);
     dvec3 lightPos = si.p + dist * l;
     double len = glm::length(lightPos - origin);
     Ray shadow(origin, l, len * (1.0 - kShadowShort));
-    if (!scene.transparentShadows)
-        return scene.aggregate.IntersectP(shadow, stats) ? dvec3(0.0) : colour;
+    if (!scene.transparentShadows) {
+        if (lightIndex >= static_cast<std::size_t>(RayStats::kShadowCacheLights))
+            return scene.aggregate.IntersectP(shadow, stats) ? dvec3(0.0) : colour;
+        const Primitive*& cached = stats.shadowOccluders[lightIndex];
+        if (cached) {
+            ++stats.intersectionTests;
+            if (cached->IntersectP(shadow)) return dvec3(0.0);
+        }
+        // Kept only while rays are blocked: in the light, a stale entry would cost every ray
+        // one useless test.
+        cached = scene.aggregate.IntersectP(shadow, stats);
+        return cached ? dvec3(0.0) : colour;
+    }
     // Transparent occluders filter the light and the ray goes on (POV-Ray's
     // TracePointLightShadowRay): closest hits in order, no refraction.
     dvec3 filter = colour;

@@ -20,14 +20,15 @@ class WhittedIntegrator {
              const InteriorStack& interiors, RayStats& stats) const;
 
     /// The light arriving at `si` from a point light along unit `l` (distance `dist`), after
-    /// shadow rays: 0 when blocked, filtered by transparent occluders.
+    /// shadow rays: 0 when blocked, filtered by transparent occluders. `lightIndex` picks the
+    /// light's entry of the shadow cache in `stats` (RayStats::shadowOccluders).
     dvec3 LightThrough(const SurfaceInteraction& si, const dvec3& l, double dist,
-                       const dvec3& colour, RayStats& stats) const;
+                       const dvec3& colour, std::size_t lightIndex, RayStats& stats) const;
 
   private:
     /// The material's pigment at si, counting pattern lookups in `stats`.
-    PigmentColour PigmentAt(const Material& mat, const SurfaceInteraction& si,
-                            double distanceWidth, RayStats& stats) const;
+    PigmentColour PigmentAt(const Material& mat, const SurfaceInteraction& si, double distanceWidth,
+                            RayStats& stats) const;
     dvec3 Shade(const RayDifferential& ray, const SurfaceInteraction& si, double weight, int level,
                 const InteriorStack& interiors, RayStats& stats) const;
     dvec3 Reflect(const RayDifferential& ray, const SurfaceInteraction& si, const dvec3& n,

@@ -1,27 +1,30 @@
 #pragma once
 
+#include "render/aov.h"
+#include "scene/scene.h"
+#include "support/diagnostics.h"
+
+#include <glm/vec3.hpp>
+
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <glm/vec3.hpp>
-
-#include "render/aov.h"
-#include "scene/scene.h"
-#include "support/diagnostics.h"
-
 /// The contract between the ray-tracing core (shapes, CSG, BVH, Whitted integrator) and the
 /// render driver (film, anti-aliasing, threads, output, statistics printing).
 namespace snell::render {
 
-/// Ray counters, kept per thread and merged at the end (so counting costs no atomics).
+class Primitive;
+
+/// Ray counters, kept per tile and merged in tile order at the end (no atomics, and the same
+/// totals for any thread count).
 struct RayStats {
     std::uint64_t cameraRays = 0;
     std::uint64_t shadowRays = 0;
     std::uint64_t reflectedRays = 0;
     std::uint64_t refractedRays = 0;
-    std::uint64_t transmittedRays = 0;  ///< straight through an ior-1 interface (no refraction)
+    std::uint64_t transmittedRays = 0;    ///< straight through an ior-1 interface (no refraction)
     std::uint64_t intersectionTests = 0;  ///< ray-primitive tests (not BVH node visits)
     std::uint64_t bvhNodeVisits = 0;
     std::uint64_t totalInternalReflections = 0;
@@ -36,6 +39,13 @@ struct RayStats {
     /// Where the integrator records the current camera sample's AOVs (set by TraceCamera for
     /// the duration of one sample; null when none are asked for). Not a counter: not merged.
     SampleAovs* aovs = nullptr;
+    /// Per-tile trace scratch, not a counter (not merged): the opaque occluder each light's last
+    /// blocked shadow ray met, tested first by the next shadow ray to that light (POV-Ray's
+    /// shadow cache; neighbouring samples are usually blocked by the same object). It changes
+    /// only the work, never the answer; a tile's samples run in a fixed order, so the counts
+    /// do not depend on the thread count either.
+    static constexpr int kShadowCacheLights = 8;
+    const Primitive* shadowOccluders[kShadowCacheLights] = {};
 
     void Merge(const RayStats& other);
 };
@@ -56,17 +66,17 @@ struct TraceOptions {
 /// Which subsystems the built scene needs and uses: "leave out what a scene does not need".
 /// Tests assert on these; `--stats` prints them.
 struct FeatureReport {
-    bool shadowRays = false;       ///< some light casts shadows and some object casts them
-    bool reflection = false;       ///< some finish reflects
-    bool refraction = false;       ///< some object is transparent with ior != 1
-    bool transparency = false;     ///< some pigment has filter/transmit
-    bool interiorStack = false;    ///< the interior stack is built (only with refraction)
-    bool bvh = false;              ///< a BVH was built (not for one or two objects)
+    bool shadowRays = false;     ///< some light casts shadows and some object casts them
+    bool reflection = false;     ///< some finish reflects
+    bool refraction = false;     ///< some object is transparent with ior != 1
+    bool transparency = false;   ///< some pigment has filter/transmit
+    bool interiorStack = false;  ///< the interior stack is built (only with refraction)
+    bool bvh = false;            ///< a BVH was built (not for one or two objects)
     bool csg = false;
-    bool textures = false;         ///< non-solid pigments (checker, image_map)
-    bool differentials = false;    ///< rays carry differentials (only for filtered textures)
+    bool textures = false;             ///< non-solid pigments (checker, image_map)
+    bool differentials = false;        ///< rays carry differentials (only for filtered textures)
     bool differentialsForAov = false;  ///< ... only because the footprint AOV needs them
-    bool filteredTextures = false; ///< some pattern lookup is filtered (distance or differentials)
+    bool filteredTextures = false;  ///< some pattern lookup is filtered (distance or differentials)
     std::size_t boundedPrimitives = 0;
     std::size_t unboundedPrimitives = 0;
     std::size_t bvhNodes = 0;
@@ -76,7 +86,7 @@ struct FeatureReport {
 
 /// The scene as the core traces it: built once, then shared read-only by all threads.
 class Tracer {
-public:
+  public:
     virtual ~Tracer() = default;
 
     /// Builds render-side objects, bounds and the BVH. Problems (e.g. a degenerate shape) are

@@ -4,6 +4,7 @@
 
 #include "tests/render/core_test_util.h"
 
+#include "render/render_driver.h"
 #include "render/shading.h"
 
 #include <gtest/gtest.h>
@@ -268,6 +269,72 @@ TEST(CoreIntegrator, TraceCameraIsAPureFunction) {
         EXPECT_EQ(first, second);
     }
     EXPECT_EQ(a.refractedRays, b.refractedRays);
+}
+
+/// A floor under a 5 x 5 grid of spheres lit by two lights: most floor samples are in the
+/// shadow of some sphere, and neighbouring samples of different ones.
+scene::Scene ShadowGrid() {
+    scene::Scene s;
+    s.camera = LookAt({0, 6, -9}, {0, 0, 0});
+    s.lights.push_back({{-4, 9, -3}, {1, 1, 1}, false});
+    s.lights.push_back({{5, 7, 2}, {0.5, 0.5, 0.5}, false});
+    s.objects.push_back(
+        MakeObject(scene::Plane{{0, 1, 0}, 0}, Finish(SolidTexture(dvec3(0.9)), 0.1, 0.8)));
+    for (int i = 0; i < 25; ++i)
+        s.objects.push_back(
+            MakeObject(scene::Sphere{{(i % 5 - 2) * 1.3, 0.6, (i / 5 - 2) * 1.3}, 0.45},
+                       Finish(SolidTexture(dvec3(0.7, 0.4, 0.2)), 0.1, 0.7)));
+    return s;
+}
+
+TEST(CoreIntegrator, ShadowCacheChangesTheWorkNotTheAnswer) {
+    // One RayStats for the whole image keeps the last occluder of each light (the per-tile
+    // cache); a fresh RayStats per sample never has one. The colours must agree to the bit,
+    // including where the cached occluder does not block the next ray, and the warm cache must
+    // save work (measured: 396k tests and node visits against 424k).
+    auto tracer = BuildTracer(ShadowGrid());
+    ASSERT_TRUE(tracer);
+    RayStats warm, coldTotal;
+    int cachedMissed = 0;
+    const int w = 240, h = 160;  // a pixel's neighbour is usually shadowed by the same sphere
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            double u = (x + 0.5) / w, v = (y + 0.5) / h;
+            const Primitive* before = warm.shadowOccluders[0];
+            RayStats cold;
+            dvec3 a = tracer->TraceCamera(u, v, 1.0 / w, 1.0 / h, warm);
+            dvec3 b = tracer->TraceCamera(u, v, 1.0 / w, 1.0 / h, cold);
+            ASSERT_EQ(a, b) << x << "," << y;
+            if (before && warm.shadowOccluders[0] != before) ++cachedMissed;
+            coldTotal.Merge(cold);
+        }
+    EXPECT_EQ(warm.shadowRays, coldTotal.shadowRays);
+    EXPECT_GT(cachedMissed, 10);  // the cached sphere did not block: the full search ran
+    EXPECT_LT(warm.intersectionTests + warm.bvhNodeVisits,
+              coldTotal.intersectionTests + coldTotal.bvhNodeVisits)
+        << warm.intersectionTests << " " << warm.bvhNodeVisits << " / "
+        << coldTotal.intersectionTests << " " << coldTotal.bvhNodeVisits;
+}
+
+TEST(CoreIntegrator, WorkCountsDoNotDependOnTheThreadCount) {
+    // The shadow cache lives in each tile's statistics, so the counts are the same for any
+    // number of threads, not only the image.
+    auto tracer = BuildTracer(ShadowGrid());
+    ASSERT_TRUE(tracer);
+    RenderSettings s;
+    s.width = 70;
+    s.height = 45;
+    s.tileSize = 16;
+    s.threads = 1;
+    RenderResult one = RenderImage(*tracer, s);
+    for (int threads : {2, 3}) {
+        s.threads = threads;
+        RenderResult many = RenderImage(*tracer, s);
+        EXPECT_EQ(one.image.pixels, many.image.pixels) << threads;
+        EXPECT_EQ(one.stats.intersectionTests, many.stats.intersectionTests) << threads;
+        EXPECT_EQ(one.stats.bvhNodeVisits, many.stats.bvhNodeVisits) << threads;
+        EXPECT_EQ(one.stats.shadowRays, many.stats.shadowRays) << threads;
+    }
 }
 
 }  // namespace
