@@ -265,17 +265,8 @@ std::vector<std::string> PovrayArguments(const std::string& exe, const std::stri
     } else {
         args.push_back("-A");
     }
-    // POV-Ray does not search the scene's own folder for #include; snell does.
-    std::error_code ec;
-    fs::path sceneDir = fs::absolute(fs::path(o.input.file), ec).parent_path();
-    args.push_back("+L" + sceneDir.string());
-    for (const std::string& dir : o.input.libraryPaths)
-        args.push_back("+L" + fs::absolute(dir, ec).string());
-    if (o.input.clock != 0) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "+K%.17g", o.input.clock);
-        args.push_back(buf);
-    }
+    std::vector<std::string> sceneArgs = o.input.PovrayArgs();
+    args.insert(args.end(), sceneArgs.begin(), sceneArgs.end());
     return args;
 }
 

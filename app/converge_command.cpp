@@ -73,20 +73,6 @@ const char* MethodName(Method m) {
 
 bool IsPovray(Method m) { return m == Method::PovraySingle || m == Method::PovrayAdaptive; }
 
-const char* FilterName(scene::TextureFilter f) {
-    switch (f) {
-        case scene::TextureFilter::None:
-            return "none";
-        case scene::TextureFilter::Distance:
-            return "distance";
-        case scene::TextureFilter::Differentials:
-            return "differentials";
-        case scene::TextureFilter::Default:
-            return "default";
-    }
-    return "?";
-}
-
 /// One quality setting: how the pixels are sampled and how textures are filtered.
 struct Setting {
     Method method = Method::Single;
@@ -105,7 +91,7 @@ struct Setting {
     std::string Name() const {
         std::string name = MethodName(method);
         if (method != Method::Single && method != Method::PovraySingle) name += "-" + ValueText();
-        if (!IsPovray(method)) name += std::string("-") + FilterName(filter);
+        if (!IsPovray(method)) name += std::string("-") + scene::TextureFilterName(filter);
         return name;
     }
     /// The marker label in the plot.
@@ -126,7 +112,7 @@ struct Setting {
         if (filter == scene::TextureFilter::None)
             return method == Method::Stratified ? "stratified, point-sampled textures"
                                                 : "adaptive +AM1 +R3, point-sampled";
-        return std::string(FilterName(filter)) + " texture filter";
+        return std::string(scene::TextureFilterName(filter)) + " texture filter";
     }
 };
 
@@ -280,15 +266,9 @@ class PovrayRunner {
             o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
         args.push_back("+WT" + std::to_string(std::max(1, threads)));
         args.insert(args.end(), quality.begin(), quality.end());
+        std::vector<std::string> sceneArgs = o.input.PovrayArgs();
+        args.insert(args.end(), sceneArgs.begin(), sceneArgs.end());
         std::error_code ec;
-        args.push_back("+L" + fs::absolute(fs::path(o.input.file), ec).parent_path().string());
-        for (const std::string& lib : o.input.libraryPaths)
-            args.push_back("+L" + fs::absolute(lib, ec).string());
-        if (o.input.clock != 0) {
-            char buf[64];
-            std::snprintf(buf, sizeof buf, "+K%.17g", o.input.clock);
-            args.push_back(buf);
-        }
 
         Rendered out;
         std::vector<double> times;
@@ -339,7 +319,7 @@ std::string CsvText(const std::vector<Measurement>& rows, const std::string& hea
     for (const Measurement& m : rows) {
         const Setting& s = m.setting;
         csv += s.Name() + "," + MethodName(s.method) + "," + s.Parameter() + "," + s.ValueText() +
-               "," + FilterName(s.filter) + "," + General(m.seconds) + "," +
+               "," + scene::TextureFilterName(s.filter) + "," + General(m.seconds) + "," +
                std::to_string(m.runs) + "," + General(m.metrics.rmse) + "," +
                General(m.metrics.psnr) + "," + General(m.metrics.relMse) + "," +
                General(m.metrics.ssim) + "," + General(m.metrics.rmseLinear) + "," +
@@ -426,10 +406,11 @@ void PrintSummary(const std::vector<Measurement>& rows) {
             (!fastest || m.seconds < fastest->seconds))
             fastest = &m;
     if (fastest && s16->seconds > 0)
-        std::printf("fastest setting with RMSE at most 16 spp's: %s, RMSE %.5f in %.3f s (%.2fx "
-                    "the time)\n",
-                    fastest->setting.Name().c_str(), fastest->metrics.rmse, fastest->seconds,
-                    fastest->seconds / s16->seconds);
+        std::printf(
+            "fastest setting with RMSE at most 16 spp's: %s, RMSE %.5f in %.3f s (%.2fx "
+            "the time)\n",
+            fastest->setting.Name().c_str(), fastest->metrics.rmse, fastest->seconds,
+            fastest->seconds / s16->seconds);
 }
 
 bool WriteImages(const std::string& dir, const std::string& stem, const render::Image& image,

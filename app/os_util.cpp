@@ -25,7 +25,7 @@ bool WriteFileAtomically(const std::string& path, const std::string& text, std::
         out.write(text.data(), static_cast<std::streamsize>(text.size()));
         out.close();
         if (!out) {
-            *error = "cannot write '" + temp + "'";
+            *error = "cannot write '" + path + "'";
             std::remove(temp.c_str());
             return false;
         }
@@ -33,7 +33,7 @@ bool WriteFileAtomically(const std::string& path, const std::string& text, std::
     std::error_code ec;
     fs::rename(temp, path, ec);
     if (ec) {
-        *error = "cannot rename '" + temp + "' to '" + path + "': " + ec.message();
+        *error = "cannot write '" + path + "': " + ec.message();
         std::remove(temp.c_str());
         return false;
     }

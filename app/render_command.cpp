@@ -18,7 +18,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -210,28 +209,6 @@ scene::TextureFilter TextureFilterFromName(const std::string& name) {
     return scene::TextureFilter::Default;
 }
 
-bool WriteText(const std::string& path, const std::string& text, std::string* error) {
-    std::string temp = path + ".snell-" + std::to_string(getpid()) + ".tmp";
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.close();
-        if (!out) {
-            std::remove(temp.c_str());
-            *error = "cannot write '" + path + "'";
-            return false;
-        }
-    }
-    std::error_code ec;
-    fs::rename(temp, path, ec);
-    if (ec) {
-        std::remove(temp.c_str());
-        *error = "cannot write '" + path + "': " + ec.message();
-        return false;
-    }
-    return true;
-}
-
 int Run(const RenderOptions& o, const CLI::App& command) {
     Clock::time_point start = Clock::now();
     render::RenderSettings settings = Settings(o, command);
@@ -328,7 +305,7 @@ int Run(const RenderOptions& o, const CLI::App& command) {
         bool json = o.stats == "json" || (o.stats.empty() && !o.statsFile.empty());
         std::string text = json ? FormatStatsJson(report) : FormatStatsText(report);
         if (!o.statsFile.empty()) {
-            if (!WriteText(o.statsFile, text, &error)) {
+            if (!WriteFileAtomically(o.statsFile, text, &error)) {
                 std::cerr << "snell: error: " << error << "\n";
                 return kSceneError;
             }

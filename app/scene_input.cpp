@@ -1,10 +1,11 @@
 #include "app/scene_input.h"
 
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #ifndef SNELL_STDLIB_DIR
 #define SNELL_STDLIB_DIR ""
@@ -42,6 +43,21 @@ std::string StdlibPath() {
         if (fs::is_directory(installed, ec)) return installed.string();
     }
     return SNELL_STDLIB_DIR;
+}
+
+std::vector<std::string> SceneInput::PovrayArgs() const {
+    std::vector<std::string> args;
+    std::error_code ec;
+    args.push_back(
+        "+L" + std::filesystem::absolute(std::filesystem::path(file), ec).parent_path().string());
+    for (const std::string& dir : libraryPaths)
+        args.push_back("+L" + std::filesystem::absolute(dir, ec).string());
+    if (clock != 0) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "+K%.17g", clock);
+        args.push_back(buf);
+    }
+    return args;
 }
 
 interp::Options SceneInput::InterpreterOptions() const {

@@ -30,6 +30,9 @@ struct SceneInput {
     void AddOptions(CLI::App& command);
     /// Interpreter options built from these settings (stdlib path resolved).
     interp::Options InterpreterOptions() const;
+    /// The same inputs as POV-Ray switches: +L for the scene's folder (POV-Ray does not search
+    /// it for #include; snell does) and each -L path, +K for --clock.
+    std::vector<std::string> PovrayArgs() const;
 };
 
 /// Loads and evaluates the scene; diagnostics go to `diags`. Nullopt on any error.

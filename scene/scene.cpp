@@ -66,4 +66,18 @@ std::shared_ptr<const Interior> DefaultInterior() {
     return interior;
 }
 
+const char* TextureFilterName(TextureFilter f) {
+    switch (f) {
+        case TextureFilter::Default:
+            return "default";
+        case TextureFilter::None:
+            return "none";
+        case TextureFilter::Distance:
+            return "distance";
+        case TextureFilter::Differentials:
+            return "differentials";
+    }
+    return "?";
+}
+
 }  // namespace snell::scene

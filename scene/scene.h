@@ -318,6 +318,8 @@ enum class RayOffsetMode { Robust, Fixed };
 
 /// Texture filtering over the ray footprint (`--texture-filter`, global_settings extension).
 enum class TextureFilter { Default, None, Distance, Differentials };
+/// The filter's name as scene files and the command line spell it ("default" for Default).
+const char* TextureFilterName(TextureFilter f);
 
 struct GlobalSettings {
     int maxTraceLevel = 5;

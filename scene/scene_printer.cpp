@@ -72,20 +72,6 @@ const char* FresnelName(FresnelMode m) {
     return "?";
 }
 
-const char* FilterName(TextureFilter f) {
-    switch (f) {
-        case TextureFilter::Default:
-            return "default";
-        case TextureFilter::None:
-            return "none";
-        case TextureFilter::Distance:
-            return "distance";
-        case TextureFilter::Differentials:
-            return "differentials";
-    }
-    return "?";
-}
-
 // ------------------------------------------------------------------------------ text
 
 class TextPrinter {
@@ -228,7 +214,7 @@ class TextPrinter {
         if (g.rayOffset == RayOffsetMode::Fixed)
             Line(1, "ray_offset fixed " + Num(g.rayOffsetEpsilon));
         if (g.textureFilter != TextureFilter::Default)
-            Line(1, std::string("texture_filter ") + FilterName(g.textureFilter));
+            Line(1, std::string("texture_filter ") + TextureFilterName(g.textureFilter));
         Line(0, "background " + Col(scene.background));
         if (scene.version != 3.7) Line(0, "version " + Num(scene.version));
         if (scene.features.usesExtensions) {
@@ -408,7 +394,7 @@ class JsonWriter {
              ",\"ambientLight\":" + V(g.ambientLight) +
              ",\"rayOffset\":" + Quote(g.rayOffset == RayOffsetMode::Fixed ? "fixed" : "robust") +
              ",\"rayOffsetEpsilon\":" + N(g.rayOffsetEpsilon) +
-             ",\"textureFilter\":" + Quote(FilterName(g.textureFilter)) + "}";
+             ",\"textureFilter\":" + Quote(TextureFilterName(g.textureFilter)) + "}";
         s += ",\"background\":" + C(sc.background) + ",\"version\":" + N(sc.version);
         s += ",\"extensions\":[";
         for (std::size_t i = 0; i < sc.features.extensions.size(); ++i)

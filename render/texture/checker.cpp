@@ -126,9 +126,9 @@ int CheckerProbeCount(const Footprint& footprint) {
 }
 
 double CheckerFootprintMean(const glm::dvec3& p, const Footprint& footprint,
-                            CheckerFilterShape shape) {
+                            const glm::dvec3& halfWidth, CheckerFilterShape shape) {
     int n = shape == CheckerFilterShape::Box ? CheckerProbeCount(footprint) : 1;
-    if (n == 1) return CheckerFiltered(p, CheckerHalfWidths(footprint, shape), shape);
+    if (n == 1) return CheckerFiltered(p, halfWidth, shape);
     bool xLonger = glm::length(footprint.dpdx) >= glm::length(footprint.dpdy);
     glm::dvec3 longSide = xLonger ? footprint.dpdx : footprint.dpdy;
     Footprint strip = footprint;

@@ -64,8 +64,9 @@ int CheckerProbeCount(const Footprint& footprint);
 /// keeps towards the horizon). So the parallelogram is cut into CheckerProbeCount strips along
 /// its long side and each strip, nearly square, gets its own closed-form box; their mean is
 /// the result (GPU anisotropic filtering's idea, with analytic probes instead of texels).
-/// The tent shape always uses one probe.
+/// The tent shape always uses one probe. `halfWidth` is CheckerHalfWidths(footprint, shape),
+/// which callers have for their statistics anyway.
 double CheckerFootprintMean(const glm::dvec3& p, const Footprint& footprint,
-                            CheckerFilterShape shape);
+                            const glm::dvec3& halfWidth, CheckerFilterShape shape);
 
 }  // namespace snell::render

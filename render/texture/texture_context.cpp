@@ -28,20 +28,6 @@ std::string Vec(const glm::dvec3& v) {
     return out.str();
 }
 
-const char* FilterName(scene::TextureFilter f) {
-    switch (f) {
-        case scene::TextureFilter::Default:
-            return "default";
-        case scene::TextureFilter::None:
-            return "none";
-        case scene::TextureFilter::Distance:
-            return "distance";
-        case scene::TextureFilter::Differentials:
-            return "differentials";
-    }
-    return "?";
-}
-
 }  // namespace
 
 glm::dvec3 SanitizeDerivative(const glm::dvec3& v) {
@@ -128,7 +114,8 @@ std::string TextureContext::ToString() const {
     std::ostringstream out;
     out.precision(17);
     out << "TextureContext{p " << Vec(p) << " dpdx " << Vec(dpdx) << " dpdy " << Vec(dpdy) << " n "
-        << Vec(n) << " filter " << FilterName(filter) << " distanceWidth " << distanceWidth << "}";
+        << Vec(n) << " filter " << scene::TextureFilterName(filter) << " distanceWidth "
+        << distanceWidth << "}";
     return out.str();
 }
 

@@ -186,7 +186,7 @@ scene::Colour TextureEvaluator::Impl::Checker(const scene::Pigment& pigment,
     ++stats.filteredLookups;
     stats.footprintSum += 2.0 * std::max({h.x, h.y, h.z});
     return Blend(pigment.checker[0], pigment.checker[1],
-                 CheckerFootprintMean(ctx.p, fp, options.checkerFilter));
+                 CheckerFootprintMean(ctx.p, fp, h, options.checkerFilter));
 }
 
 scene::Colour TextureEvaluator::Impl::Image(const scene::Pigment& pigment,

@@ -257,7 +257,8 @@ TEST(CheckerFootprintMean, AxisAlignedAndRoundFootprintsUseTheExactBox) {
     fp.dpdy = {0, 0, 0.5};
     EXPECT_EQ(CheckerProbeCount(fp), 1);
     glm::dvec3 p(0.3, 1e-3, 0.7);
-    EXPECT_EQ(CheckerFootprintMean(p, fp, CheckerFilterShape::Box),
+    EXPECT_EQ(CheckerFootprintMean(p, fp, CheckerHalfWidths(fp, CheckerFilterShape::Box),
+                                   CheckerFilterShape::Box),
               CheckerFiltered(p, CheckerHalfWidths(fp, CheckerFilterShape::Box),
                               CheckerFilterShape::Box));
     // Tiny or very wide footprints and the distance cube need no probes either.
@@ -284,9 +285,10 @@ TEST(CheckerFootprintMean, ThinFootprintAlongTheDiagonalKeepsItsColour) {
     fp.dpdy = {0.05, 0, -0.05};
     glm::dvec3 p(0.5, 0.5, 0.5);  // on the diagonal through the cell centres
     double brute = BruteFootprintMean(p, fp, 400);
-    double probes = CheckerFootprintMean(p, fp, CheckerFilterShape::Box);
-    double box = CheckerFiltered(p, CheckerHalfWidths(fp, CheckerFilterShape::Box),
-                                 CheckerFilterShape::Box);
+    double probes = CheckerFootprintMean(p, fp, CheckerHalfWidths(fp, CheckerFilterShape::Box),
+                                         CheckerFilterShape::Box);
+    double box =
+        CheckerFiltered(p, CheckerHalfWidths(fp, CheckerFilterShape::Box), CheckerFilterShape::Box);
     EXPECT_LT(brute, 0.1);  // nearly all of the first colour
     EXPECT_NEAR(probes, brute, 0.06);
     EXPECT_NEAR(box, 0.5, 0.05);  // what the single box makes of it
@@ -309,7 +311,8 @@ TEST(CheckerFootprintMean, ThinRotatedFootprintsAreFarCloserToTheIntegralThanOne
         fp.dpdy = shortSide * across;
         glm::dvec3 p(20.0 * unit(rng), 0.25, 20.0 * unit(rng));
         double brute = BruteFootprintMean(p, fp, 250);
-        double probes = CheckerFootprintMean(p, fp, CheckerFilterShape::Box);
+        double probes = CheckerFootprintMean(p, fp, CheckerHalfWidths(fp, CheckerFilterShape::Box),
+                                             CheckerFilterShape::Box);
         double box = CheckerFiltered(p, CheckerHalfWidths(fp, CheckerFilterShape::Box),
                                      CheckerFilterShape::Box);
         probeSq += (probes - brute) * (probes - brute);
