@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -128,32 +129,22 @@ TEST_P(PovrayDebug, MatchesPovray) {
     std::string povArgs;
     std::istringstream words(command.substr(5));
     for (std::string w; words >> w;) povArgs += w == "--declare" ? " Declare=" : w + " ";
-    const fs::path tmp = fs::temp_directory_path() / ("snell-povdebug-" + name);
-    const std::string cmd = "cd '" + dir.string() + "' && HOME='" +
-                            fs::temp_directory_path().string() + "' povray '+I" + name +
-                            ".scene' +W1 +H1 -D -V '+O" + tmp.string() + ".png' '+L" +
-                            SNELL_LANG_DIR "/../../stdlib' " + povArgs + " > '" + tmp.string() +
-                            ".log' 2>&1";
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << "povray failed on " << name << ":\n"
-                                           << ReadFile(tmp.string() + ".log");
-    // POV-Ray prints the debug stream after its "[Parsing...]" banner and before its first
-    // own message (a warning, statistics or the render banner).
-    std::istringstream log(ReadFile(tmp.string() + ".log"));
-    std::string line, povray;
-    bool inParse = false;
-    while (std::getline(log, line)) {
-        if (!inParse) {
-            inParse = line.find("[Parsing...]") != std::string::npos;
-            continue;
-        }
-        if (line.rfind("File '", 0) == 0 || line.rfind("====", 0) == 0 ||
-            line.rfind("----", 0) == 0 || line.rfind("Parse Warning", 0) == 0 ||
-            line.rfind("Possible Parse", 0) == 0)
-            break;
-        povray += line + "\n";
-    }
-    fs::remove(tmp.string() + ".log");
-    fs::remove(tmp.string() + ".png");
+    // POV-Ray's console interleaves the debug stream with its own messages asynchronously
+    // (under load the #debug lines can be missing from the log), so read the stream from the
+    // file +GD writes. POV-Ray only writes stream files next to the image, so both go into a
+    // private folder.
+    const fs::path tmp = fs::temp_directory_path() /
+                         ("snell-povdebug-" + name + "-" + std::to_string(::getpid()));
+    fs::create_directories(tmp);
+    const std::string cmd = "cd '" + tmp.string() + "' && HOME='" + tmp.string() +
+                            "' povray '+I" + (dir / (name + ".scene")).string() +
+                            "' +W1 +H1 -D -V +Oout.png +GDdebug.txt '+L" + dir.string() + "' '+L" +
+                            SNELL_LANG_DIR "/../../stdlib' " + povArgs + " > povray.log 2>&1";
+    const int status = std::system(cmd.c_str());
+    const std::string log = ReadFile(tmp / "povray.log");
+    const std::string povray = fs::exists(tmp / "debug.txt") ? ReadFile(tmp / "debug.txt") : "";
+    fs::remove_all(tmp);
+    ASSERT_EQ(status, 0) << "povray failed on " << name << ":\n" << log;
     std::string expected = ReadFile(dir / (name + ".out"));
     expected = expected.substr(0, expected.find(name + ".scene: ok\n"));
     EXPECT_EQ(povray, expected) << "POV-Ray's #debug output differs for " << name;
