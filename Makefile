@@ -3,7 +3,7 @@ PRESET ?= ci
 BUILD := build/$(PRESET)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build demo test fuzz bench clean
+.PHONY: all deps configure build demo test fuzz bench corpus clean
 
 all: build
 
@@ -34,6 +34,11 @@ fuzz: deps
 bench: PRESET = release
 bench: build
 	@bash bench/run-all build/release
+
+# The breadth figure over Debian's povray-examples: how many scenes check and render like POV-Ray.
+corpus: PRESET = release
+corpus: build
+	@python3 bench/corpus.py --snell build/release/snell --json build/release/corpus.json
 
 clean:
 	rm -rf build
