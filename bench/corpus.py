@@ -90,7 +90,7 @@ def povray_reference(scene, args, version):
         cmd = [args.povray, "+I" + scene, "+W%d" % args.width, "+H%d" % args.height, "-A",
                "-D", "-V", "+WT1", "+FN", "+Oref.png", "+L" + os.path.dirname(scene),
                "+L" + POV_INCLUDE]
-        code, seconds, out, err = run(cmd, work, args.timeout, dict(os.environ, HOME=work))
+        code, seconds, out, err = run(cmd, work, args.povray_timeout, dict(os.environ, HOME=work))
         ok = code == 0 and os.path.exists(os.path.join(work, "ref.png"))
         error = ""
         if not ok:
@@ -101,8 +101,11 @@ def povray_reference(scene, args, version):
     finally:
         shutil.rmtree(work, ignore_errors=True)
     meta = {"ok": ok, "seconds": round(seconds, 3), "error": error[-600:]}
-    with open(meta_path, "w") as f:
-        json.dump(meta, f)
+    # A timeout says as much about the machine's load as about the scene: not cached, so a
+    # later run on a quieter machine tries again.
+    if code != "timeout":
+        with open(meta_path, "w") as f:
+            json.dump(meta, f)
     meta["image"] = image
     return meta
 
@@ -192,7 +195,9 @@ def main():
     p.add_argument("--width", type=int, default=160)
     p.add_argument("--height", type=int, default=120)
     p.add_argument("--jobs", type=int, default=2)
-    p.add_argument("--timeout", type=float, default=300.0, help="seconds per command")
+    p.add_argument("--timeout", type=float, default=300.0, help="seconds per snell command")
+    p.add_argument("--povray-timeout", type=float, default=900.0,
+                   help="seconds per POV-Ray render (timeouts are reported, not cached)")
     p.add_argument("--only", help="regular expression on the scene's path")
     p.add_argument("--no-render", action="store_true", help="check only")
     p.add_argument("--json", help="write every scene's result here")
@@ -229,8 +234,10 @@ def main():
     s = summarise(results)
     print("povray-examples corpus (%s), %dx%d, POV-Ray %s" % (args.scenes, args.width,
                                                              args.height, version))
-    print("  scenes: %d, POV-Ray renders: %d (the base of every figure below)" %
-          (s["scenes"], s["povray_ok"]))
+    timeouts = sum(1 for r in results if r["povray_error"] == "timeout")
+    print("  scenes: %d, POV-Ray renders: %d (the base of every figure below), POV-Ray fails: %d"
+          " (of them timeouts: %d)" % (s["scenes"], s["povray_ok"], s["scenes"] - s["povray_ok"],
+                                       timeouts))
     base = max(s["povray_ok"], 1)
     print("  snell check: %d (%.0f %%)" % (s["check"], 100.0 * s["check"] / base))
     if not args.no_render:
