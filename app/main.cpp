@@ -17,6 +17,11 @@ int main(int argc, char** argv) {
     CLI::App app{"snell: a POV-Ray 3.7 style scene interpreter and Whitted ray tracer.\n"
                  "A POV-Ray command line (snell scene.pov +W640 +H480 +A0.3) renders."};
     app.require_subcommand(1);
+    app.footer(
+        "#include looks in the scene's folder, then each -L DIR, then the folders of\n"
+        "$SNELL_INCLUDE and $POVRAY_INCLUDE (colon-separated), then snell's stdlib.\n"
+        "For POV-Ray's own include files (Debian povray-includes):\n"
+        "  export SNELL_INCLUDE=/usr/share/povray-3.7/include   (or -L that folder)");
     CommandState state;
     RegisterCheckCommands(app, state);
     RegisterRenderCommand(app, state);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <string_view>
 
 #ifndef SNELL_STDLIB_DIR
 #define SNELL_STDLIB_DIR ""
@@ -15,8 +16,12 @@ namespace snell::app {
 
 void SceneInput::AddOptions(CLI::App& command) {
     command.add_option("file", file, "Scene file (.scene or .pov)")->required();
-    command.add_option("-L,--library-path", libraryPaths,
-                       "Directory searched by #include (after the scene's own folder)");
+    // One directory per -L (repeat it for more), so `render -L DIR scene.pov` keeps the scene.
+    command
+        .add_option("-L,--library-path", libraryPaths,
+                    "Directory searched by #include after the scene's own folder (repeatable)")
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     command.add_option("--declare", declares, "Declare NAME=VALUE before the scene is read")
         ->type_name("NAME=VALUE");
     command.add_option("--clock", clock, "Value of the built-in `clock`");
@@ -45,12 +50,35 @@ std::string StdlibPath() {
     return SNELL_STDLIB_DIR;
 }
 
+std::vector<std::string> IncludePathsFromEnvironment() {
+    std::vector<std::string> dirs;
+    for (const char* name : {"SNELL_INCLUDE", "POVRAY_INCLUDE"}) {
+        const char* value = std::getenv(name);
+        if (!value) continue;
+        std::string_view rest(value);
+        while (!rest.empty()) {
+            std::size_t colon = rest.find(':');
+            std::string_view dir = rest.substr(0, colon);
+            if (!dir.empty()) dirs.emplace_back(dir);
+            if (colon == std::string_view::npos) break;
+            rest.remove_prefix(colon + 1);
+        }
+    }
+    return dirs;
+}
+
+std::vector<std::string> SceneInput::LibraryPaths() const {
+    std::vector<std::string> dirs = libraryPaths;
+    for (std::string& dir : IncludePathsFromEnvironment()) dirs.push_back(std::move(dir));
+    return dirs;
+}
+
 std::vector<std::string> SceneInput::PovrayArgs() const {
     std::vector<std::string> args;
     std::error_code ec;
     args.push_back(
         "+L" + std::filesystem::absolute(std::filesystem::path(file), ec).parent_path().string());
-    for (const std::string& dir : libraryPaths)
+    for (const std::string& dir : LibraryPaths())
         args.push_back("+L" + std::filesystem::absolute(dir, ec).string());
     if (clock != 0) {
         char buf[64];
@@ -62,7 +90,7 @@ std::vector<std::string> SceneInput::PovrayArgs() const {
 
 interp::Options SceneInput::InterpreterOptions() const {
     interp::Options options;
-    options.libraryPaths = libraryPaths;
+    options.libraryPaths = LibraryPaths();
     options.stdlibPath = StdlibPath();
     for (const std::string& d : declares) {
         auto eq = d.find('=');

@@ -28,6 +28,8 @@ struct SceneInput {
 
     /// Adds FILE, -L/--library-path, -D/--declare, --clock, --max-* and -q to `command`.
     void AddOptions(CLI::App& command);
+    /// The -L folders, then those of $SNELL_INCLUDE and $POVRAY_INCLUDE (colon-separated).
+    std::vector<std::string> LibraryPaths() const;
     /// Interpreter options built from these settings (stdlib path resolved).
     interp::Options InterpreterOptions() const;
     /// The same inputs as POV-Ray switches: +L for the scene's folder (POV-Ray does not search
@@ -44,6 +46,9 @@ std::optional<scene::Scene> LoadScene(const SceneInput& input, support::SourceMa
 std::optional<scene::Scene> LoadSceneAtSize(const SceneInput& input, int width, int height,
                                             support::SourceManager& sources,
                                             support::Diagnostics& diags);
+
+/// The folders named by $SNELL_INCLUDE, then $POVRAY_INCLUDE (each a colon-separated list).
+std::vector<std::string> IncludePathsFromEnvironment();
 
 /// Where snell's stdlib/ lives: $SNELL_STDLIB, else next to the binary's install prefix, else
 /// the source tree it was built from.

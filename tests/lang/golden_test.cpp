@@ -128,7 +128,14 @@ TEST_P(PovrayDebug, MatchesPovray) {
     // --declare N=V becomes POV-Ray's Declare=N=V.
     std::string povArgs;
     std::istringstream words(command.substr(5));
-    for (std::string w; words >> w;) povArgs += w == "--declare" ? " Declare=" : w + " ";
+    // -L DIR becomes +L with the folder made absolute (POV-Ray runs in a private folder).
+    for (std::string w; words >> w;) {
+        if (w == "-L" && words >> w) {
+            povArgs += "'+L" + (dir / w).string() + "' ";
+            continue;
+        }
+        povArgs += w == "--declare" ? " Declare=" : w + " ";
+    }
     // POV-Ray's console interleaves the debug stream with its own messages asynchronously
     // (under load the #debug lines can be missing from the log), so read the stream from the
     // file +GD writes. POV-Ray only writes stream files next to the image, so both go into a
