@@ -28,6 +28,7 @@ set(SNELL_STDLIB_DIR "${CMAKE_CURRENT_SOURCE_DIR}/stdlib")
 
 add_subdirectory(support)
 add_subdirectory(grammar)
+add_subdirectory(function)
 add_subdirectory(scene)
 add_subdirectory(interpreter)
 add_subdirectory(render)
