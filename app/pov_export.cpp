@@ -248,9 +248,64 @@ private:
                 AppendColour(out, p.checker[1]);
                 break;
             case scene::PigmentKind::ImageMap: WriteImageMap(p.image.get()); break;
+            case scene::PigmentKind::Pattern: WritePattern(p); break;
         }
         AppendTransform(out, p.textureFromPigment);
         out += " }";
+    }
+
+    /// A pattern pigment: the keyword, its modifiers, its warps and its colour_map or list.
+    void WritePattern(const scene::Pigment& p) {
+        if (!p.pattern) {
+            AppendColour(out, p.colour);
+            return;
+        }
+        const scene::Pattern& pat = *p.pattern;
+        out += scene::PatternKindName(pat.kind);
+        if (pat.kind == scene::PatternKind::Gradient) {
+            out += ' ';
+            AppendVector(out, pat.vector);
+        }
+        for (int i = 0; i < p.listCount; ++i) {
+            out += i ? ", " : " ";
+            AppendColour(out, p.listColours[static_cast<std::size_t>(i)]);
+        }
+        if (pat.kind == scene::PatternKind::Agate) AppendIfSet(out, "agate_turb", pat.param, 1.0);
+        if (pat.kind == scene::PatternKind::Brick) {
+            out += " brick_size ";
+            AppendVector(out, pat.vector);
+            AppendIfSet(out, "mortar", pat.mortar, 0.5);
+        }
+        if (pat.classicTurbulence >= 0) {
+            const scene::Warp& w = pat.warps[static_cast<std::size_t>(pat.classicTurbulence)];
+            out += " turbulence ";
+            AppendVector(out, w.turbulence);
+            AppendIfSet(out, "octaves", static_cast<double>(w.octaves), 6.0);
+            AppendIfSet(out, "omega", w.omega, 0.5);
+            AppendIfSet(out, "lambda", w.lambda, 2.0);
+        }
+        AppendIfSet(out, "frequency", pat.frequency, 1.0);
+        AppendIfSet(out, "phase", pat.phase, 0.0);
+        AppendIfSet(out, "noise_generator", static_cast<double>(pat.noiseGenerator), 2.0);
+        if (pat.waveSet) {
+            out += ' ';
+            out += scene::WaveTypeName(pat.wave);
+            if (pat.wave == scene::WaveType::Poly) {
+                out += ' ';
+                AppendNumber(out, pat.waveExponent);
+            }
+        }
+        if (p.colourMap) {
+            out += " color_map {";
+            for (const scene::MapEntry& e : p.colourMap->entries) {
+                out += " [";
+                AppendNumber(out, e.value);
+                out += ' ';
+                AppendColour(out, e.colour);
+                out += ']';
+            }
+            out += " }";
+        }
     }
 
     void WriteImageMap(const scene::ImageMap* image) {

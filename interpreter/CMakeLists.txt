@@ -12,6 +12,7 @@ add_library(snell_interpreter STATIC
     build_transforms.cpp
     build_objects.cpp
     build_materials.cpp
+    build_patterns.cpp
     build_scene.cpp
 )
 target_include_directories(snell_interpreter PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,5 @@
 // Material blocks: texture, pigment, finish, reflection, interior, normal, material, image_map.
+#include "interpreter/build_patterns.h"
 #include "interpreter/builder.h"
 #include "interpreter/registry.h"
 
@@ -33,21 +34,40 @@ double ReadPositive(Interp& in, Stream& s, std::string_view what) {
 ///   image_map   an image pattern (rendered by the renderer when it supports it)
 ///   translate rotate scale matrix transform   place the pattern
 /// Inside an object or texture the block starts from the current pigment, as in POV-Ray.
-class PigmentState : public BlockState {
+class PigmentState : public PatternBlock {
   public:
     PigmentState(const grammar::Expr& block, const BlockState* context)
-        : BlockState(ctx::Pigment, block) {
-        if (context && context->CurrentPigment()) pigment = *context->CurrentPigment();
+        : PatternBlock(ctx::Pigment, block) {
+        if (context && context->CurrentPigment()) From(*context->CurrentPigment());
         if (context) placement = context->PigmentPlacement();
         pigment.range = block.range;
     }
     void ApplyTransform(Interp&, const scene::Transform& t, support::SourceRange) override {
         local = t * local;
     }
+    /// Starts from a declared or enclosing pigment (its pattern becomes editable).
+    void From(const scene::Pigment& p) {
+        pigment = p;
+        if (p.pattern) pattern = *p.pattern;
+        colourMap = p.colourMap;
+        listColours = p.listColours;
+        listCount = p.listCount;
+    }
+    void StartPattern(scene::PatternKind kind) override {
+        pigment.kind = scene::PigmentKind::Pattern;
+        pattern.kind = kind;
+        setsPattern = true;
+    }
+    bool HasPattern() const override { return pigment.kind != scene::PigmentKind::Solid; }
     bool TakeValue(Interp& in, Stream& s, Token& t) override {
         if (t.value.Is(ValueKind::Pigment)) {
-            pigment = t.value.Payload<scene::Pigment>();
+            From(t.value.Payload<scene::Pigment>());
             pigment.range = block.range;
+            return true;
+        }
+        if (t.value.Is(ValueKind::ColourMap)) {
+            colourMap =
+                std::make_shared<const scene::ColourMap>(t.value.Payload<scene::ColourMap>());
             return true;
         }
         if (t.value.Is(ValueKind::ImageMap)) {
@@ -65,6 +85,27 @@ class PigmentState : public BlockState {
             return true;
         }
         return false;
+    }
+    /// The pigment with the pattern state folded in.
+    scene::Pigment Finished() {
+        scene::Pigment p = pigment;
+        if (p.kind == scene::PigmentKind::Checker && patternModifiers) {
+            // Turbulence or a wave on a checker: the general pattern path evaluates it.
+            p.kind = scene::PigmentKind::Pattern;
+            pattern.kind = scene::PatternKind::Checker;
+            listColours = {p.checker[0], p.checker[1], scene::Colour{}};
+            listCount = 2;
+        }
+        if (p.kind == scene::PigmentKind::Pattern) {
+            p.pattern = std::make_shared<const scene::Pattern>(pattern);
+            p.colourMap = colourMap;
+            p.listColours = listColours;
+            p.listCount = listCount;
+        } else {
+            p.pattern.reset();
+            p.colourMap.reset();
+        }
+        return p;
     }
     scene::Pigment pigment;
     scene::Transform placement;
@@ -96,23 +137,16 @@ void QuickColour(Interp& in, Stream& s, BlockState&, const Token&) {
 // A POV-Ray pattern snell does not render: an error, since the picture would be wrong
 // (deferred to the first use when it happens inside a #declare).
 void UnsupportedPattern(Interp& in, Stream& s, BlockState& st, const Token& kw) {
-    in.FailUnsupported(kw.range, fmt::format("the '{}' pattern is not supported by snell (pigments "
-                                             "are solid colours, checker and image_map)",
-                                             kw.name));
+    in.FailUnsupported(kw.range,
+                       fmt::format("the '{}' pattern is not supported by snell", kw.name));
 }
 
 /// POV-Ray's patterns, maps and pattern modifiers that snell does not render.
 constexpr std::string_view kUnsupportedPatterns[] = {
-    "agate",        "agate_turb", "aoi",         "average",      "boxed",         "bozo",
-    "brick",        "bumps",      "cells",       "color_map",    "colour_map",    "crackle",
-    "cubic",        "cubic_wave", "cylindrical", "density_file", "dents",         "facets",
-    "frequency",    "gradient",   "granite",     "hexagon",      "image_pattern", "julia",
-    "lambda",       "leopard",    "magnet",      "mandel",       "marble",        "noise_generator",
-    "octaves",      "omega",      "onion",       "pavement",     "phase",         "pigment_map",
-    "planar",       "poly_wave",  "quilted",     "radial",       "ramp_wave",     "ripples",
-    "scallop_wave", "sine_wave",  "slope",       "solid",        "spherical",     "spiral1",
-    "spiral2",      "spotted",    "square",      "tiling",       "triangle_wave", "triangular",
-    "turbulence",   "uv_mapping", "warp",        "waves",        "wood",          "wrinkles",
+    "aoi",         "average",       "cells",      "crackle",    "cubic",   "density_file",
+    "facets",      "image_pattern", "julia",      "magnet",     "mandel",  "pavement",
+    "pigment_map", "quilted",       "slope",      "solid",      "spiral1", "spiral2",
+    "square",      "tiling",        "triangular", "uv_mapping", "warp",
 };
 
 Value BuildPigment(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
@@ -123,8 +157,7 @@ Value BuildPigment(Interp& in, Stream& s, const grammar::Expr& block, const Bloc
     scene::Transform local =
         st.placement.IsIdentity() ? st.local : st.placement.Inverted() * st.local * st.placement;
     st.pigment.textureFromPigment = local * st.pigment.textureFromPigment;
-    return Value::Block(ValueKind::Pigment,
-                        std::make_shared<scene::Pigment>(std::move(st.pigment)));
+    return Value::Block(ValueKind::Pigment, std::make_shared<scene::Pigment>(st.Finished()));
 }
 
 // ------------------------------------------------------------------------------ image_map
@@ -689,6 +722,8 @@ std::span<const KeywordInfo> MaterialKeywords() {
         std::vector<KeywordInfo> r(std::begin(kMaterialKeywords), std::end(kMaterialKeywords));
         for (const ImageFormatInfo& f : kImageFormats)
             r.push_back({f.name, ctx::ImageMap, ImageFormat, nullptr, f.name, f.doc});
+        std::span<const KeywordInfo> patterns = PatternKeywords();
+        r.insert(r.end(), patterns.begin(), patterns.end());
         for (std::string_view name : kUnsupportedPatterns)
             r.push_back({name, ctx::Pigment | ctx::Texture, UnsupportedPattern, nullptr, name,
                          "a POV-Ray pattern snell does not render (an error)"});

@@ -285,6 +285,14 @@ bool Interp::ExpandItem(const grammar::Expr& e, Token& out, const BlockState* co
             }
         }
     }
+    if (e.kind == K::Entry) {
+        // `[ ... ]` of a map: the consumer (a map builder) reads the entry's own body.
+        out.kind = Token::Kind::Value;
+        out.value = Value();
+        out.range = e.range;
+        out.source = &e;
+        return true;
+    }
     std::optional<SymbolId> word;
     if (e.kind == K::Ident && (word = UserSymbol(e)) && !symbols.IsDefined(*word)) {
         // A word nobody declared where keywords go: let the consumer decide (a keyword it
@@ -526,7 +534,10 @@ void Interp::ExecuteDirective(const grammar::Item& item, Stream& s) {
         case I::Version: {
             double v = EvalFloat(*item.expr, "#version");
             version = v;
-            if (includeStack.size() <= 1 && macroStack.empty()) scene.version = v;
+            if (includeStack.size() <= 1 && macroStack.empty()) {
+                scene.version = v;
+                scene.versionSet = true;
+            }
             return;
         }
 

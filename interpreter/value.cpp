@@ -32,6 +32,8 @@ std::string_view KindName(ValueKind kind) {
             return "texture";
         case ValueKind::Pigment:
             return "pigment";
+        case ValueKind::ColourMap:
+            return "color_map";
         case ValueKind::Finish:
             return "finish";
         case ValueKind::Normal:

@@ -47,6 +47,7 @@ enum class ValueKind : std::uint8_t {
     ImageMap,    ///< `image_map { ... }` inside a pigment
     Array,       ///< `array[n][m] { ... }`
     Deferred,    ///< declared from something snell does not support: an error when used
+    ColourMap,   ///< `color_map { [v colour] ... }` (payload scene::ColourMap)
 };
 
 /// "float", "vector", "object"... for messages.

@@ -53,6 +53,9 @@ Material MakeMaterial(std::shared_ptr<const scene::Texture> texture,
         case scene::PigmentKind::ImageMap:
             m.opaque = false;
             break;
+        case scene::PigmentKind::Pattern:
+            m.opaque = PatternOpaque(pig);
+            break;
     }
     const scene::Finish& f = m.texture->finish;
     auto nonZero = [](const glm::dvec3& c) { return c.x != 0 || c.y != 0 || c.z != 0; };

@@ -365,6 +365,23 @@ std::vector<Rect> Tiles(const Rect& window, int size) {
 
 }  // namespace
 
+glm::vec3 OutputGamma::Apply(const glm::vec3& c) const {
+    glm::vec3 out;
+    for (int i = 0; i < 3; ++i) {
+        float v = std::max(c[i], 0.0f);
+        if (legacy) {
+            // The sRGB decoding of min(v, 1), so the file's encoding gives back v. POV-Ray
+            // rounds v * 255 half up (rgb 0.5 is 128): the nudge keeps exact halves from
+            // falling below .5 in the float round trip, and moves nothing else.
+            v = std::min(v, 1.0f) + 1e-6f;
+            out[i] = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+        } else {
+            out[i] = static_cast<float>(std::pow(static_cast<double>(v), power));
+        }
+    }
+    return out;
+}
+
 RenderResult RenderImage(const Tracer& tracer, const RenderSettings& requested,
                          const std::atomic<bool>* cancel, const ProgressCallback& progress) {
     const RenderSettings settings = ResolveSettings(tracer, requested);
@@ -436,6 +453,9 @@ RenderResult RenderImage(const Tracer& tracer, const RenderSettings& requested,
         result.supersampledPixels += tileResults[i].supersampled;
     }
     result.interrupted = result.tilesDone < result.tilesTotal;
+    OutputGamma gamma = tracer.Gamma();
+    if (!gamma.IsIdentity())
+        for (glm::vec3& p : result.image.pixels) p = gamma.Apply(p);
     if (aovs.Active()) result.aovs = aovs.Resolve();
     return result;
 }

@@ -80,6 +80,7 @@ struct RenderScene {
     double adcBailout = 1.0 / 255.0;
     dvec3 ambientLight{1.0};
     double languageVersion = 3.7;
+    OutputGamma gamma;
     RayOffset offset;
 
     bool shadows = false;             ///< some light casts shadows on something

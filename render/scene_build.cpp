@@ -100,6 +100,8 @@ bool TextureTransparent(const scene::Texture& t) {
             return clear(t.pigment.checker[0]) || clear(t.pigment.checker[1]);
         case scene::PigmentKind::ImageMap:
             return true;
+        case scene::PigmentKind::Pattern:
+            return !PatternOpaque(t.pigment);
     }
     return false;
 }
@@ -231,6 +233,8 @@ std::uint32_t Builder::MaterialFor(const Context& ctx) {
     key.Add(pig.checker[0]);
     key.Add(pig.checker[1]);
     key.AddPointer(pig.image.get());
+    key.AddPointer(pig.pattern.get());
+    key.AddPointer(pig.colourMap.get());
     const scene::Finish& f = tex->finish;
     key.Add(f.ambient);
     key.Add(f.emission);
@@ -417,6 +421,10 @@ bool Builder::Run() {
     out.adcBailout = std::max(0.0, g.adcBailout);
     out.ambientLight = g.ambientLight;
     out.languageVersion = in.version;
+    if (g.assumedGammaSet && g.assumedGamma > 0)
+        out.gamma.power = g.assumedGamma;
+    else if (in.versionSet && in.version < 3.7)
+        out.gamma.legacy = true;
     out.background = in.background.rgb;
     out.camera = in.camera;
     out.offset.robust = g.rayOffset == scene::RayOffsetMode::Robust;

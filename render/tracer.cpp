@@ -91,6 +91,7 @@ class WhittedTracer final : public Tracer {
         return l;
     }
     const FeatureReport& Features() const override { return scene->features; }
+    OutputGamma Gamma() const override { return scene->gamma; }
     double BuildSeconds() const override { return buildSeconds; }
     std::size_t MemoryBytes() const override { return scene->MemoryBytes(); }
 

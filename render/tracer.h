@@ -84,6 +84,21 @@ struct FeatureReport {
     std::vector<std::string> Names() const;
 };
 
+/// POV-Ray 3.7's gamma rule for a scene (measured against the reference binary): how a traced
+/// colour becomes the linear light that the image files then encode (sRGB).
+///   assumed_gamma G          linear = value^G (G = 1, the #version 3.7 default: unchanged)
+///   none, #version < 3.7     the value is written as it is (no gamma handling): linear =
+///                            sRGB-decode(value), so the file holds value * 255
+/// POV-Ray treats a scene without any #version like the older versions; snell keeps such
+/// scenes linear for now (its own tests and .scene files rely on it).
+struct OutputGamma {
+    double power = 1.0;
+    bool legacy = false;
+
+    bool IsIdentity() const { return !legacy && power == 1.0; }
+    glm::vec3 Apply(const glm::vec3& c) const;
+};
+
 /// The scene as the core traces it: built once, then shared read-only by all threads.
 class Tracer {
   public:
@@ -112,6 +127,8 @@ class Tracer {
     }
 
     virtual const FeatureReport& Features() const = 0;
+    /// The scene's gamma rule, applied by RenderImage to the finished pixels.
+    virtual OutputGamma Gamma() const { return {}; }
     /// Seconds spent in Build().
     virtual double BuildSeconds() const = 0;
     /// Bytes held by the built scene (shapes, materials, BVH), for --stats and benchmarks.

@@ -80,4 +80,32 @@ const char* TextureFilterName(TextureFilter f) {
     return "?";
 }
 
+const char* PatternKindName(PatternKind k) {
+    static const char* const names[] = {
+        "agate",       "boxed",   "bozo",     "brick",   "bumps",    "cells",     "crackle",
+        "cylindrical", "dents",   "gradient", "granite", "hexagon",  "leopard",   "marble",
+        "onion",       "planar",  "quilted",  "radial",  "ripples",  "spherical", "spiral1",
+        "spiral2",     "spotted", "waves",    "wood",    "wrinkles", "checker"};
+    auto i = static_cast<std::size_t>(k);
+    return i < std::size(names) ? names[i] : "?";
+}
+
+const char* WaveTypeName(WaveType w) {
+    switch (w) {
+        case WaveType::Ramp:
+            return "ramp_wave";
+        case WaveType::Triangle:
+            return "triangle_wave";
+        case WaveType::Sine:
+            return "sine_wave";
+        case WaveType::Scallop:
+            return "scallop_wave";
+        case WaveType::Cubic:
+            return "cubic_wave";
+        case WaveType::Poly:
+            return "poly_wave";
+    }
+    return "?";
+}
+
 }  // namespace snell::scene

@@ -34,7 +34,96 @@ struct Colour {
 
 // ---------------------------------------------------------------------------------- textures
 
-enum class PigmentKind { Solid, Checker, ImageMap };
+enum class PigmentKind { Solid, Checker, ImageMap, Pattern };
+
+/// POV-Ray's procedural patterns (render/texture/pattern.h evaluates them).
+enum class PatternKind {
+    Agate,
+    Boxed,
+    Bozo,
+    Brick,
+    Bumps,
+    Cells,
+    Crackle,
+    Cylindrical,
+    Dents,
+    Gradient,
+    Granite,
+    Hexagon,
+    Leopard,
+    Marble,
+    Onion,
+    Planar,
+    Quilted,
+    Radial,
+    Ripples,
+    Spherical,
+    Spiral1,
+    Spiral2,
+    Spotted,
+    Waves,
+    Wood,
+    Wrinkles,
+    Checker
+};
+
+/// How a pattern's value is shaped before the map lookup (`ramp_wave`...).
+enum class WaveType { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
+
+/// A `warp { }` (or the classic turbulence of a pattern body, the first warp of the list).
+struct Warp {
+    enum class Kind { Turbulence, Repeat, BlackHole };
+    Kind kind = Kind::Turbulence;
+    glm::dvec3 turbulence{0.0};  ///< Turbulence: the amount per axis
+    int octaves = 6;
+    double omega = 0.5;      ///< kept in single precision, as POV-Ray
+    double lambda = 2.0;     ///< kept in single precision, as POV-Ray
+    glm::dvec3 repeat{0.0};  ///< Repeat: the step (one axis), offset and flip below
+    glm::dvec3 offset{0.0};
+    glm::dvec3 flip{0.0};
+    glm::dvec3 centre{0.0};  ///< BlackHole
+    double strength = 1.0, radius = 1.0, falloff = 2.0;
+    bool inverse = false;
+    /// Transforms among the warps of a pattern: a plain transform of the point.
+    bool isTransform = false;
+    Transform transform;
+};
+
+/// One colour_map entry: the colour at `value` (entries sorted by value).
+struct MapEntry {
+    double value = 0.0;
+    Colour colour;
+};
+
+/// A procedural pattern and its modifiers: the value in [0, 1] that a map turns into a colour.
+struct Pattern {
+    PatternKind kind = PatternKind::Bozo;
+    glm::dvec3 vector{1, 0, 0};  ///< gradient: the direction; brick: the size
+    double mortar = 0.5;         ///< brick
+    double param = 0.0;          ///< agate_turb, spiral arms, crackle metric, quilted c0...
+    double param2 = 0.0;         ///< quilted c1
+    WaveType wave = WaveType::Ramp;
+    bool waveSet = false;
+    double waveExponent = 1.0;  ///< poly_wave
+    double frequency = 1.0;     ///< single precision, as POV-Ray
+    double phase = 0.0;         ///< single precision, as POV-Ray
+    int noiseGenerator = 2;
+    /// Warps in the order written; the body's classic `turbulence` is the first.
+    std::vector<Warp> warps;
+    /// Index of the classic turbulence in `warps` (-1: none). Marble, wood, agate and the
+    /// spirals read it themselves instead of warping the point.
+    int classicTurbulence = -1;
+};
+
+/// A colour_map.
+struct ColourMap {
+    std::vector<MapEntry> entries;
+};
+
+/// The pattern's keyword ("bozo", "gradient"...).
+const char* PatternKindName(PatternKind k);
+/// The wave type's keyword ("ramp_wave"...).
+const char* WaveTypeName(WaveType w);
 
 /// `image_map { png "file" map_type N interpolate N once }`.
 struct ImageMap {
@@ -51,10 +140,16 @@ struct ImageMap {
 
 struct Pigment {
     PigmentKind kind = PigmentKind::Solid;
-    Colour colour;                         ///< Solid
-    std::array<Colour, 2> checker{};       ///< Checker: the two colours
+    Colour colour;                          ///< Solid
+    std::array<Colour, 2> checker{};        ///< Checker: the two colours
     std::shared_ptr<const ImageMap> image;  ///< ImageMap
-    Transform textureFromPigment;          ///< the pigment's own modifiers
+    /// Pattern: the pattern, and its colour_map (null: the pattern's default map). Checker,
+    /// brick and hexagon list their colours in `checker`/`listColours` instead.
+    std::shared_ptr<const scene::Pattern> pattern;
+    std::shared_ptr<const ColourMap> colourMap;
+    std::array<Colour, 3> listColours{};
+    int listCount = 0;             ///< colours given as a list (brick 2, hexagon 3)
+    Transform textureFromPigment;  ///< the pigment's own modifiers
     support::SourceRange range;
 };
 
@@ -349,7 +444,8 @@ struct Scene {
     GlobalSettings globals;
     ObjectList objects;
     Features features;
-    double version = 3.7;  ///< from #version, if any
+    double version = 3.7;     ///< from #version, if any
+    bool versionSet = false;  ///< the main file has a #version (POV-Ray's gamma rules)
 
     /// Number of objects in the tree, CSG nodes included.
     std::size_t CountObjects() const;

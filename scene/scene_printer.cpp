@@ -42,6 +42,8 @@ const char* PigmentKindName(PigmentKind k) {
             return "checker";
         case PigmentKind::ImageMap:
             return "image_map";
+        case PigmentKind::Pattern:
+            return "pattern";
     }
     return "?";
 }
@@ -88,6 +90,10 @@ class TextPrinter {
         std::string s = "pigment " + std::string(PigmentKindName(p.kind));
         if (p.kind == PigmentKind::Solid) s += " " + Col(p.colour);
         if (p.kind == PigmentKind::Checker) s += " " + Col(p.checker[0]) + " " + Col(p.checker[1]);
+        if (p.kind == PigmentKind::Pattern && p.pattern) {
+            s += std::string(" ") + PatternKindName(p.pattern->kind);
+            if (p.colourMap) s += " color_map[" + std::to_string(p.colourMap->entries.size()) + "]";
+        }
         if (p.kind == PigmentKind::ImageMap && p.image) {
             const ImageMap& im = *p.image;
             s += " " + im.format + " \"" + im.path + "\" map_type " + std::to_string(im.mapType) +

@@ -8,13 +8,14 @@ add_library(snell_texture STATIC
     ${CMAKE_CURRENT_LIST_DIR}/checker.cpp
     ${CMAKE_CURRENT_LIST_DIR}/image_mapping.cpp
     ${CMAKE_CURRENT_LIST_DIR}/image_texture.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/pattern.cpp
     ${CMAKE_CURRENT_LIST_DIR}/texture_context.cpp
     ${CMAKE_CURRENT_LIST_DIR}/texture_evaluator.cpp
 )
 target_include_directories(snell_texture PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(snell_texture
     PUBLIC snell_scene snell_support glm::glm
-    PRIVATE ${CMAKE_DL_LIBS} snell_options)
+    PRIVATE snell_function ${CMAKE_DL_LIBS} snell_options)
 
 # The module sits next to the snell binary; the build-tree path is compiled in for tests.
 add_library(snell_texture_oiio MODULE ${CMAKE_CURRENT_LIST_DIR}/image_texture_oiio.cpp)

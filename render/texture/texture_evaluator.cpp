@@ -170,6 +170,9 @@ scene::Colour TextureEvaluator::Evaluate(const scene::Pigment& pigment, const Te
             return Finite(impl->Checker(pigment, ctx, stats));
         case scene::PigmentKind::ImageMap:
             return Finite(impl->Image(pigment, ctx, stats));
+        case scene::PigmentKind::Pattern:
+            ++stats.lookups;
+            return Finite(PatternColour(pigment, ctx.p));
     }
     return Finite(pigment.colour);
 }

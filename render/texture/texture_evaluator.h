@@ -1,6 +1,7 @@
 #pragma once
 
 #include "render/texture/checker.h"
+#include "render/texture/pattern.h"
 #include "render/texture/texture_context.h"
 #include "scene/scene.h"
 #include "support/diagnostics.h"

@@ -86,28 +86,27 @@ TEST(Deferred, UnsupportedFeaturesInUnusedDeclarationsDoNoHarm) {
 
 TEST(Deferred, TheErrorAppearsWhereTheNameIsUsed) {
     Eval e(
-        "#declare Jade = texture { pigment { marble } }\n"
+        "#declare Jade = texture { pigment { crackle } }\n"
         "sphere { 0, 1 texture { Jade } }\n"
         "sphere { 0, 1 texture { Jade } }\n");
     EXPECT_FALSE(e.Ok());
     EXPECT_EQ(e.Messages(),
-              "test.pov:1:37: error: the 'marble' pattern is not supported by snell (pigments are "
-              "solid colours, checker and image_map)\n"
-              " #declare Jade = texture { pigment { marble } }\n"
-              "                                     ^~~~~~\n"
+              "test.pov:1:37: error: the 'crackle' pattern is not supported by snell\n"
+              " #declare Jade = texture { pigment { crackle } }\n"
+              "                                     ^~~~~~~\n"
               "test.pov:2:25: note: reported here, where 'Jade' is used\n"
               " sphere { 0, 1 texture { Jade } }\n"
               "                         ^~~~\n");
 }
 
 TEST(Deferred, RealErrorsInADeclarationAreReportedAtOnce) {
-    Eval e("#declare T = texture { pigment { marble } finish { phong 1 / 0 } }\n");
+    Eval e("#declare T = texture { pigment { crackle } finish { phong 1 / 0 } }\n");
     EXPECT_FALSE(e.Ok());
     EXPECT_EQ(e.diags.ErrorCount(), 2u) << e.Messages();
 }
 
 TEST(Deferred, OutsideADeclarationTheErrorIsImmediate) {
-    Eval e("sphere { 0, 1 pigment { bozo } }\n");
+    Eval e("sphere { 0, 1 pigment { crackle } }\n");
     EXPECT_EQ(e.diags.ErrorCount(), 1u);
 }
 

@@ -270,10 +270,9 @@ TEST(Material, NormalIsParsedAndReportedOnce) {
 }
 
 TEST(Material, UnsupportedPatternIsAnError) {
-    Eval e("sphere { 0, 1 pigment { bozo } }\n");
+    Eval e("sphere { 0, 1 pigment { crackle } }\n");
     EXPECT_EQ(e.Headlines(),
-              "test.pov:1:25: error: the 'bozo' pattern is not supported by snell (pigments are "
-              "solid colours, checker and image_map)\n");
+              "test.pov:1:25: error: the 'crackle' pattern is not supported by snell\n");
 }
 
 TEST(Material, ImageMapIsFoundLikeAnInclude) {
