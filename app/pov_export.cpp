@@ -266,6 +266,10 @@ private:
             out += ' ';
             AppendVector(out, pat.vector);
         }
+        if (pat.kind == scene::PatternKind::Spiral1) {
+            out += ' ';
+            AppendNumber(out, pat.param);
+        }
         for (int i = 0; i < p.listCount; ++i) {
             out += i ? ", " : " ";
             AppendColour(out, p.listColours[static_cast<std::size_t>(i)]);

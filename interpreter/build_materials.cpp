@@ -27,6 +27,35 @@ double ReadPositive(Interp& in, Stream& s, std::string_view what) {
 
 // ------------------------------------------------------------------------------ pigment
 
+/// `White filter 0.9`: a colour value followed by colour words that only set components
+/// (red green blue filter transmit) is one colour in POV-Ray; the parser hands over two items.
+/// Folds such following items into `c`.
+scene::Colour ContinueColour(Interp& in, Stream& s, scene::Colour c) {
+    using P = grammar::ColourPart;
+    for (;;) {
+        const Token& next = s.Peek();
+        if (!next.IsValue(ValueKind::Colour) || !next.source ||
+            next.source->kind != grammar::Expr::Kind::Colour || next.source->colour.empty())
+            return c;
+        for (const grammar::ColourItem& item : next.source->colour)
+            if (item.part != P::Red && item.part != P::Green && item.part != P::Blue &&
+                item.part != P::Filter && item.part != P::Transmit)
+                return c;
+        Token t = s.Take();
+        scene::Colour more = t.value.AsColour();
+        for (const grammar::ColourItem& item : t.source->colour) {
+            switch (item.part) {
+                case P::Red: c.rgb.x = more.rgb.x; break;
+                case P::Green: c.rgb.y = more.rgb.y; break;
+                case P::Blue: c.rgb.z = more.rgb.z; break;
+                case P::Filter: c.filter = more.filter; break;
+                case P::Transmit: c.transmit = more.transmit; break;
+                default: break;
+            }
+        }
+    }
+}
+
 /// pigment { [Ident] [colour] [checker [colour [, colour]]] [image_map { ... }] [modifiers] }
 ///   Ident       a declared pigment to start from
 ///   colour      a solid colour (a float f means rgbft <f,f,f,f,f>, as in POV-Ray)
@@ -80,7 +109,8 @@ class PigmentState : public PatternBlock {
         if (t.value.Is(ValueKind::Colour) || t.value.Is(ValueKind::Float) ||
             t.value.Is(ValueKind::Vector)) {
             pigment.kind = scene::PigmentKind::Solid;
-            pigment.colour = Convert(in, t.value, ArgType::Colour, t.range, "a colour").AsColour();
+            pigment.colour = ContinueColour(
+                in, s, Convert(in, t.value, ArgType::Colour, t.range, "a colour").AsColour());
             setsPattern = true;
             return true;
         }
@@ -125,7 +155,8 @@ void Checker(Interp& in, Stream& s, BlockState& st, const Token&) {
     // POV-Ray's defaults when no colours are given.
     p.pigment.checker = {scene::Colour{{0, 0, 1}, 0, 0}, scene::Colour{{0, 1, 0}, 0, 0}};
     for (int i = 0; i < 2 && IsColourToken(s.Peek()); ++i)
-        p.pigment.checker[static_cast<std::size_t>(i)] = ReadColour(in, s, "a checker colour");
+        p.pigment.checker[static_cast<std::size_t>(i)] =
+            ContinueColour(in, s, ReadColour(in, s, "a checker colour"));
     p.setsPattern = true;
 }
 
@@ -145,7 +176,7 @@ void UnsupportedPattern(Interp& in, Stream& s, BlockState& st, const Token& kw) 
 constexpr std::string_view kUnsupportedPatterns[] = {
     "aoi",         "average",       "cells",      "crackle",    "cubic",   "density_file",
     "facets",      "image_pattern", "julia",      "magnet",     "mandel",  "pavement",
-    "pigment_map", "quilted",       "slope",      "solid",      "spiral1", "spiral2",
+    "pigment_map", "quilted",       "slope",      "solid",      "spiral2",
     "square",      "tiling",        "triangular", "uv_mapping", "warp",
 };
 
@@ -543,7 +574,10 @@ Value BuildInterior(Interp& in, Stream& s, const grammar::Expr& block, const Blo
 ///   modifiers   translate rotate scale matrix transform: move the whole texture
 class TextureState : public BlockState {
   public:
-    explicit TextureState(const grammar::Expr& block) : BlockState(ctx::Texture, block) {
+    /// POV-Ray starts every texture { } from the default texture (`#default` included).
+    TextureState(const grammar::Expr& block, const scene::Texture* defaults)
+        : BlockState(ctx::Texture, block) {
+        if (defaults) value.texture = *defaults;
         value.texture.range = block.range;
     }
     void ApplyTransform(Interp&, const scene::Transform& t, support::SourceRange) override {
@@ -578,7 +612,7 @@ class TextureState : public BlockState {
 };
 
 Value BuildTexture(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
-    TextureState st(block);
+    TextureState st(block, in.defaultTexture.get());
     ReadBody(in, s, st);
     return Value::Block(ValueKind::Texture, std::make_shared<TextureValue>(std::move(st.value)));
 }

@@ -77,6 +77,13 @@ void Gradient(Interp& in, Stream& s, BlockState& st, const Token&) {
     b.pattern.vector = v / len;
 }
 
+void RequirePattern(Interp& in, const BlockState& st, const Token& kw) {
+    if (!static_cast<const PatternBlock&>(st).HasPattern())
+        in.Fail(kw.range, fmt::format("'{}' needs a pattern before it (bozo, marble, "
+                                      "gradient...)",
+                                      kw.name));
+}
+
 /// brick [colour [, colour]]: mortar and brick colours (grey and red by default).
 void Brick(Interp& in, Stream& s, BlockState& st, const Token&) {
     PatternBlock& b = Pat(st);
@@ -99,6 +106,13 @@ void Hexagon(Interp& in, Stream& s, BlockState& st, const Token&) {
     ReadListColours(in, s, b, 3, "a hexagon colour");
 }
 
+/// spiral1 N: N arms winding around the z axis.
+void Spiral1(Interp& in, Stream& s, BlockState& st, const Token&) {
+    PatternBlock& b = Pat(st);
+    b.StartPattern(PatternKind::Spiral1);
+    b.pattern.param = ReadFloat(in, s, "the number of arms of spiral1 (a float)");
+}
+
 void BrickSize(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     RequirePattern(in, st, kw);
     support::SourceRange at;
@@ -110,13 +124,6 @@ void BrickSize(Interp& in, Stream& s, BlockState& st, const Token& kw) {
 void Mortar(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     RequirePattern(in, st, kw);
     Pat(st).pattern.mortar = ReadFloat(in, s, "the mortar width (a float)");
-}
-
-void RequirePattern(Interp& in, const BlockState& st, const Token& kw) {
-    if (!static_cast<const PatternBlock&>(st).HasPattern())
-        in.Fail(kw.range, fmt::format("'{}' needs a pattern before it (bozo, marble, "
-                                      "gradient...)",
-                                      kw.name));
 }
 
 scene::Warp& Classic(PatternBlock& b) {
@@ -288,6 +295,7 @@ const KeywordInfo kRows[] = {
     {"agate_turb", kPig, AgateTurb, nullptr, "agate_turb F", "agate's turbulence scale (1)"},
     {"brick", kPig, Brick, nullptr, "brick [mortar colour [, brick colour]]",
      "bricks with mortar (brick_size <8, 3, 4.5>, mortar 0.5)"},
+    {"spiral1", kPig, Spiral1, nullptr, "spiral1 ARMS", "a spiral of ARMS arms around the z axis"},
     {"brick_size", kPig, BrickSize, nullptr, "brick_size V", "size of a brick (<8, 3, 4.5>)"},
     {"mortar", kPig, Mortar, nullptr, "mortar F", "width of the mortar (0.5)"},
     {"hexagon", kPig, Hexagon, nullptr, "hexagon [colour [, colour [, colour]]]",

@@ -35,7 +35,9 @@ const scene::Warp& ClassicTurbulence(const scene::Pattern& p) {
 }
 
 /// Whether the pattern evaluates its classic turbulence itself (it is then not a warp).
-bool OwnsTurbulence(PatternKind k) { return k == PatternKind::Marble || k == PatternKind::Wood; }
+bool OwnsTurbulence(PatternKind k) {
+    return k == PatternKind::Marble || k == PatternKind::Wood || k == PatternKind::Spiral1;
+}
 
 glm::dvec3 ApplyWarps(const scene::Pattern& pat, glm::dvec3 p) {
     for (std::size_t i = 0; i < pat.warps.size(); ++i) {
@@ -195,6 +197,23 @@ double CheckerIndex(const glm::dvec3& p) {
     return (s & 1) ? 1.0 : 0.0;
 }
 
+/// spiral1: r + arms * (angle around z, from the -y axis, in turns) + z, with the classic
+/// turbulence added as for marble (measured; triangle_wave by default).
+double Spiral1(const scene::Pattern& pat, const glm::dvec3& p) {
+    double r = std::sqrt(p.x * p.x + p.y * p.y);
+    double turns = 0.0;
+    if (r > 0) {
+        turns = std::atan2(p.y, p.x) / kTwoPi + 0.25;
+        turns -= std::floor(turns);
+    }
+    double turb = 0.0;
+    if (pat.classicTurbulence >= 0) {
+        const scene::Warp& t = ClassicTurbulence(pat);
+        turb = t.turbulence.x * fn::Turbulence(p, Params(t), Generator(pat));
+    }
+    return r + pat.param * turns + p.z + turb;
+}
+
 /// The raw value before frequency, phase and wave.
 double Raw(const scene::Pattern& pat, const glm::dvec3& p) {
     fn::NoiseGenerator g = Generator(pat);
@@ -247,6 +266,8 @@ double Raw(const scene::Pattern& pat, const glm::dvec3& p) {
             return Brick(pat, p);
         case PatternKind::Hexagon:
             return Hexagon(p);
+        case PatternKind::Spiral1:
+            return Spiral1(pat, p);
         default:
             return 0.0;
     }

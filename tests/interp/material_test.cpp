@@ -269,6 +269,59 @@ TEST(Material, NormalIsParsedAndReportedOnce) {
               "stays smooth\n");
 }
 
+TEST(Material, PatternsWithModifiersAndColourMaps) {
+    Eval e(
+        "#declare M = color_map { [0 rgb 0] [0.5 0.8 color rgb 1 color rgb <1, 0, 0>] }\n"
+        "sphere { 0, 1 pigment { marble turbulence <0.5, 0.2, 0> octaves 3 omega 0.7 "
+        "lambda 3 frequency 2 phase 0.1 sine_wave color_map { M } scale 2 } }\n"
+        "sphere { 0, 1 pigment { brick rgb 0.2, rgb 0.9 brick_size <2, 1, 1> mortar 0.1 } }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    const scene::Pigment& p = e.Object(0).texture->pigment;
+    ASSERT_EQ(p.kind, scene::PigmentKind::Pattern);
+    ASSERT_TRUE(p.pattern && p.colourMap);
+    EXPECT_EQ(p.pattern->kind, scene::PatternKind::Marble);
+    ASSERT_EQ(p.pattern->classicTurbulence, 0);
+    EXPECT_EQ(p.pattern->warps[0].turbulence, glm::dvec3(0.5, 0.2, 0));
+    EXPECT_EQ(p.pattern->warps[0].octaves, 3);
+    EXPECT_EQ(p.pattern->warps[0].omega, double(0.7f));  // single precision, as POV-Ray
+    EXPECT_EQ(p.pattern->phase, double(0.1f));
+    EXPECT_EQ(p.pattern->wave, scene::WaveType::Sine);
+    ASSERT_EQ(p.colourMap->entries.size(), 3u);
+    EXPECT_EQ(p.colourMap->entries[2].colour.rgb, glm::dvec3(1, 0, 0));
+    EXPECT_EQ(p.colourMap->entries[2].value, 0.8);
+    const scene::Pigment& b = e.Object(1).texture->pigment;
+    ASSERT_TRUE(b.pattern);
+    EXPECT_EQ(b.pattern->kind, scene::PatternKind::Brick);
+    EXPECT_EQ(b.listColours[1].rgb, glm::dvec3(0.9));
+    EXPECT_EQ(b.pattern->vector, glm::dvec3(2, 1, 1));
+    EXPECT_EQ(b.pattern->mortar, 0.1);
+}
+
+TEST(Material, ColourIdentifierContinuedByComponentWords) {
+    // POV-Ray reads `White filter 0.95` as one colour (White's rgb with filter 0.95).
+    Eval e(
+        "#declare White = rgb 1;\n"
+        "sphere { 0, 1 pigment { White filter 0.95 } }\n"
+        "sphere { 0, 1 pigment { checker White transmit 0.5, rgb 0.2 } }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    const scene::Colour& c = e.Object(0).texture->pigment.colour;
+    EXPECT_EQ(c.rgb, glm::dvec3(1));
+    EXPECT_EQ(c.filter, 0.95);
+    const scene::Pigment& k = e.Object(1).texture->pigment;
+    EXPECT_EQ(k.checker[0].rgb, glm::dvec3(1));
+    EXPECT_EQ(k.checker[0].transmit, 0.5);
+    EXPECT_EQ(k.checker[1].rgb, glm::dvec3(0.2));
+}
+
+TEST(Material, TextureStartsFromTheDefaultTexture) {
+    Eval e(
+        "#default { finish { ambient 0.7 diffuse 0 } }\n"
+        "sphere { 0, 1 texture { pigment { rgb 1 } } }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    EXPECT_EQ(e.Object(0).texture->finish.ambient, glm::dvec3(0.7));
+    EXPECT_EQ(e.Object(0).texture->finish.diffuse, 0.0);
+}
+
 TEST(Material, UnsupportedPatternIsAnError) {
     Eval e("sphere { 0, 1 pigment { crackle } }\n");
     EXPECT_EQ(e.Headlines(),

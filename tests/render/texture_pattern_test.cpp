@@ -63,6 +63,11 @@ scene::Pattern SineFrequencyPhase() {
     p.phase = double(0.1f);  // single precision, as POV-Ray
     return p;
 }
+scene::Pattern Spiral1(double arms) {
+    scene::Pattern p = P(PatternKind::Spiral1);
+    p.param = arms;
+    return p;
+}
 scene::Pattern AgateTurb(double s) {
     scene::Pattern p = P(PatternKind::Agate);
     p.param = s;
@@ -169,6 +174,10 @@ TEST(Pattern, ValuesMatchPovray) {
          Turbulent(PatternKind::Onion, glm::dvec3(0.3)),
          {0.331234872977, 0.033798195415, 0.356400878862, 0.954080516927, 0.584128471144,
           0.949178712508, 0.413193526974, 0.479145543602}},
+        {"spiral1 3",
+         Spiral1(3),
+         {0.129186267129, 0.290352514407, 0.713458074507, 0.601168480323, 0.299036982476,
+          0.308871641833, 0.588758771406, 0.944812583738}},
         {"agate agate_turb 0.5",
          AgateTurb(0.5),
          {0.552727874429, 0.342082978324, 0.002708009822, 0.570373797519, 0.583330518513,
