@@ -63,8 +63,8 @@ double Granite(const glm::dvec3& p, fn::NoiseGenerator g) {
     double sum = 0.0, freq = 1.0;
     for (int i = 0; i < 6; ++i, freq *= 2.0) {
         double n = fn::Noise(4.0 * freq * p, g);
-        double t = std::fabs(1.0 - 2.0 * n);
-        if (g == fn::NoiseGenerator::Original) t = std::min(t, 0.5);
+        double t =
+            g == fn::NoiseGenerator::Original ? std::fabs(0.5 - n) : std::fabs(1.0 - 2.0 * n);
         sum += t / freq;
     }
     return sum;
@@ -109,10 +109,11 @@ double Wood(const scene::Pattern& pat, const glm::dvec3& p) {
     return std::sqrt(x * x + y * y);
 }
 
+/// radial: 0.25 + (atan2(x, z) + pi) / 2 pi, in [0.25, 1.25) (so the 1.00001 period shifts the
+/// last quarter by 1e-5, as in POV-Ray); 0.25 on the y axis.
 double Radial(const glm::dvec3& p) {
-    if (p.x == 0 && p.z == 0) return 0.0;
-    double v = -std::atan2(p.z, p.x) / kTwoPi;
-    return v < 0 ? v + 1.0 : v;
+    if (p.x == 0 && p.z == 0) return 0.25;
+    return 0.25 + (std::atan2(p.x, p.z) + std::numbers::pi) / kTwoPi;
 }
 
 /// The wave sources of ripples and waves (POV-Ray's ten, measured): source i is the unit
