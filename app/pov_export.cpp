@@ -126,7 +126,10 @@ public:
             for (const std::string& e : scene.features.extensions) out += " " + e;
             out += "\n";
         }
-        out += "#version 3.7;\n\n";
+        // The scene's own #version: POV-Ray's gamma rules depend on it.
+        out += "#version ";
+        AppendNumber(out, scene.versionSet ? scene.version : 3.7);
+        out += ";\n\n";
         WriteGlobals();
         WriteCamera();
         for (const scene::Light& light : scene.lights) WriteLight(light);

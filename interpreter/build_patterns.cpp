@@ -74,7 +74,7 @@ void Gradient(Interp& in, Stream& s, BlockState& st, const Token&) {
     if (!(len > 0)) in.Fail(at, "the gradient direction must not be zero");
     PatternBlock& b = Pat(st);
     b.StartPattern(PatternKind::Gradient);
-    b.pattern.vector = v / len;
+    b.pattern.vector = v;  // normalised where it is used (an export then reads back the same)
 }
 
 void RequirePattern(Interp& in, const BlockState& st, const Token& kw) {

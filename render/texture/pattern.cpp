@@ -230,7 +230,7 @@ double Raw(const scene::Pattern& pat, const glm::dvec3& p) {
             return n * n * n;
         }
         case PatternKind::Gradient: {
-            double v = glm::dot(p, pat.vector);
+            double v = glm::dot(p, pat.vector) / glm::length(pat.vector);
             return v >= 0 ? std::fmod(v, 1.0) : v;
         }
         case PatternKind::Granite:

@@ -27,7 +27,7 @@ scene::Pattern P(PatternKind k) {
 }
 scene::Pattern Gradient(glm::dvec3 v) {
     scene::Pattern p = P(PatternKind::Gradient);
-    p.vector = v / std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    p.vector = v;
     return p;
 }
 scene::Pattern Turbulent(PatternKind k, glm::dvec3 amount) {
