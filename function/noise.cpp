@@ -127,7 +127,9 @@ double Turbulence(const glm::dvec3& p, const TurbulenceParams& t, NoiseGenerator
         return generator == NoiseGenerator::Original ? n : 2.0 * n - 0.5;
     };
     double value = octave(p);
-    if (generator != NoiseGenerator::Original) value = std::clamp(value, -1.0, 1.0);
+    // The first octave is clipped to [0, 1] (measured: where 2 Noise - 1/2 is negative POV-Ray
+    // uses 0); later octaves are not.
+    if (generator != NoiseGenerator::Original) value = std::clamp(value, 0.0, 1.0);
     double l = t.lambda, o = t.omega;
     for (int i = 2; i <= t.octaves; ++i) {
         value += o * octave(p * l);

@@ -44,7 +44,7 @@ struct TurbulenceParams {
 
 /// POV-Ray's scalar Turbulence(), as marble, agate and friends use it: the sum over octaves
 /// i = 0..octaves-1 of omega^i * noise(lambda^i * p), where noise is Noise() for the original
-/// generator and 2 * Noise() - 0.5 for the others (the first octave clipped to [-1, 1]).
+/// generator and 2 * Noise() - 0.5 for the others (the first octave clipped to [0, 1]).
 double Turbulence(const glm::dvec3& p, const TurbulenceParams& t, NoiseGenerator generator);
 
 /// POV-Ray's DTurbulence(): the vector sum over octaves of omega^i * DNoise(lambda^i * p), the

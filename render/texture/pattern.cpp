@@ -63,8 +63,9 @@ double Granite(const glm::dvec3& p, fn::NoiseGenerator g) {
     double sum = 0.0, freq = 1.0;
     for (int i = 0; i < 6; ++i, freq *= 2.0) {
         double n = fn::Noise(4.0 * freq * p, g);
-        double t =
-            g == fn::NoiseGenerator::Original ? std::fabs(0.5 - n) : std::fabs(1.0 - 2.0 * n);
+        // Each octave is clipped to 0.5 (measured; only the other generators reach it).
+        double t = g == fn::NoiseGenerator::Original ? std::fabs(0.5 - n)
+                                                     : std::min(std::fabs(1.0 - 2.0 * n), 0.5);
         sum += t / freq;
     }
     return sum;
@@ -77,11 +78,12 @@ double SignedNoise(const glm::dvec3& p, fn::NoiseGenerator g) {
     return g == fn::NoiseGenerator::Original ? n : 2.0 * n - 0.5;
 }
 
+/// wrinkles: ten octaves of the signed noise, each clipped to [0, 1] (measured).
 double Wrinkles(const glm::dvec3& p, fn::NoiseGenerator g) {
-    double value = std::fabs(SignedNoise(p, g));
+    double value = std::clamp(SignedNoise(p, g), 0.0, 1.0);
     double lambda = 2.0, omega = 0.5;
     for (int i = 1; i < 10; ++i, lambda *= 2.0, omega *= 0.5)
-        value += omega * std::fabs(SignedNoise(lambda * p, g));
+        value += omega * std::clamp(SignedNoise(lambda * p, g), 0.0, 1.0);
     return value / 2.0;
 }
 

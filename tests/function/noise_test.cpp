@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -81,8 +82,9 @@ TEST(Noise, BozoWithTurbulenceMatchesPovray) {
 TEST(Noise, ScalarTurbulenceSumsOctaves) {
     glm::dvec3 p(0.3, 1.7, -2.2);
     TurbulenceParams t{3, 0.5, 2.0};
-    double expected =
-        (2 * Noise(p) - 0.5) + 0.5 * (2 * Noise(2.0 * p) - 0.5) + 0.25 * (2 * Noise(4.0 * p) - 0.5);
+    // The first octave is clipped to [0, 1] (measured; see noise.h).
+    double expected = std::clamp(2 * Noise(p) - 0.5, 0.0, 1.0) + 0.5 * (2 * Noise(2.0 * p) - 0.5) +
+                      0.25 * (2 * Noise(4.0 * p) - 0.5);
     EXPECT_DOUBLE_EQ(Turbulence(p, t, NoiseGenerator::RangeCorrected), expected);
     double original = Noise(p, NoiseGenerator::Original) +
                       0.5 * Noise(2.0 * p, NoiseGenerator::Original) +

@@ -193,6 +193,42 @@ TEST(Pattern, ValuesMatchPovray) {
                 << c.pov << " at point " << i;
 }
 
+TEST(Pattern, ClippedOctavesMatchPovray) {
+    // Points of the z = 0 plane where octaves leave the usual range: granite's terms are
+    // clipped to 0.5, wrinkles' to [0, 1], and Turbulence's first octave (agate) to [0, 1].
+    struct Point {
+        glm::dvec3 p;
+        double granite, wrinkles, agate;
+    };
+    const Point points[] = {
+        {{-0.1943340913886622, -0.46766152001835615, 0},
+         0.338109548188,
+         0.536226215701,
+         0.905890209101},
+        {{-0.2780972589227525, 0.1443539963707161, 0},
+         0.149844006047,
+         0.166949550452,
+         0.78851440372},
+        {{-0.18734173382139518, 0.10992636067962436, 0},
+         0.373625233719,
+         0.091672003421,
+         0.980676039276},
+        {{0.03458254897036794, 0.38584422057859347, 0},
+         0.654885041468,
+         0.222139556376,
+         0.403146255457},
+        {{-0.446712716868533, 0.6372518594276328, 0},
+         0.832877969353,
+         0.27294331412,
+         0.052557188447},
+    };
+    for (const Point& q : points) {
+        EXPECT_NEAR(PatternValue(P(PatternKind::Granite), q.p), q.granite, kPrinted);
+        EXPECT_NEAR(PatternValue(P(PatternKind::Wrinkles), q.p), q.wrinkles, kPrinted);
+        EXPECT_NEAR(PatternValue(P(PatternKind::Agate), q.p), q.agate, kPrinted);
+    }
+}
+
 TEST(Pattern, ColourMapBlendsAndClamps) {
     scene::ColourMap m;
     m.entries.push_back({0.2, scene::Colour{{1, 0, 0}, 0, 0}});
