@@ -82,12 +82,15 @@ scene::TextureFilter EffectiveTextureFilter(scene::TextureFilter commandLine,
 }
 
 bool NeedsDifferentials(const scene::Pigment& pigment, scene::TextureFilter filter) {
-    if (pigment.kind == scene::PigmentKind::Solid) return false;
+    // Procedural patterns are point-sampled for now: no footprint to carry for them.
+    if (pigment.kind == scene::PigmentKind::Solid || pigment.kind == scene::PigmentKind::Pattern)
+        return false;
     return filter == scene::TextureFilter::Differentials || filter == scene::TextureFilter::Default;
 }
 
 bool NeedsDistanceWidth(const scene::Pigment& pigment, scene::TextureFilter filter) {
-    return pigment.kind != scene::PigmentKind::Solid && filter == scene::TextureFilter::Distance;
+    return pigment.kind != scene::PigmentKind::Solid &&
+           pigment.kind != scene::PigmentKind::Pattern && filter == scene::TextureFilter::Distance;
 }
 
 struct TextureEvaluator::Impl {

@@ -311,6 +311,11 @@ TEST_F(TextureEvaluatorTest, WhichPigmentsNeedDifferentials) {
     EXPECT_FALSE(NeedsDifferentials(checker, TextureFilter::Distance));
     EXPECT_TRUE(NeedsDistanceWidth(checker, TextureFilter::Distance));
     EXPECT_FALSE(NeedsDistanceWidth(solid, TextureFilter::Distance));
+    // Procedural patterns are point-sampled: no ray differentials are carried for them.
+    scene::Pigment marble;
+    marble.kind = scene::PigmentKind::Pattern;
+    EXPECT_FALSE(NeedsDifferentials(marble, TextureFilter::Differentials));
+    EXPECT_FALSE(NeedsDistanceWidth(marble, TextureFilter::Distance));
     EXPECT_EQ(EffectiveTextureFilter(TextureFilter::None, TextureFilter::Distance),
               TextureFilter::None);
     EXPECT_EQ(EffectiveTextureFilter(TextureFilter::Default, TextureFilter::Distance),
