@@ -359,12 +359,13 @@ private:
         AppendIfSet(out, "exponent", r.exponent, none.exponent);
         AppendIfSet(out, "metallic", r.metallic, none.metallic);
         out += " }";
-        if (r.fresnel && mode == scene::FresnelMode::Schlick)
-            Warn("fresnel schlick has no POV-Ray equivalent; exported as POV-Ray's exact "
-                 "fresnel");
         if (r.fresnel && mode == scene::FresnelMode::Polarized)
             Warn("fresnel polarized has no POV-Ray equivalent; exported as POV-Ray's exact "
                  "(unpolarized) fresnel");
+        else if (r.fresnel && mode != scene::FresnelMode::Exact)
+            Warn(std::string("fresnel ") + scene::FresnelModeName(mode) +
+                 " has no POV-Ray equivalent; exported as POV-Ray's exact (unpolarized) "
+                 "fresnel");
     }
 
     void WriteFinish(const scene::Finish& f) {

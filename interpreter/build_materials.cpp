@@ -308,12 +308,14 @@ Value BuildImageMap(Interp& in, Stream& s, const grammar::Expr& block, const Blo
 
 // ------------------------------------------------------------------------------ reflection
 
-/// reflection { [colour Cmin [,] [colour Cmax]] [fresnel [on|off|schlick|polarized]]
+/// reflection { [colour Cmin [,] [colour Cmax]]
+///              [fresnel [on|off|schlick|polarized|s|p|schlick_naive]]
 ///              [falloff F] [exponent F] [metallic [F]] }
 ///   Cmin, Cmax   reflection at normal and grazing incidence; one colour means both
 ///   fresnel      reflection follows the Fresnel equations with the interior's ior;
 ///                without a second colour the minimum becomes 0 (POV-Ray's rule);
-///                schlick / polarized choose snell's teaching variants
+///                schlick / polarized / s / p / schlick_naive choose snell's teaching
+///                variants (s, p: one polarisation only; schlick_naive: no TIR handling)
 ///   falloff F    exponent of the (1 - cos) blend between Cmin and Cmax (default 1)
 ///   exponent F   reflection = reflection^(1/F) (default 1)
 ///   metallic F   tints the reflection by the pigment (default amount 1)
@@ -332,13 +334,27 @@ class ReflectionState : public BlockState {
     int colours = 0;
 };
 
-/// `fresnel [on|off|schlick|polarized]`: returns whether it is on and sets *mode.
+/// `fresnel [on|off|schlick|polarized|s|p|schlick_naive]`: returns whether it is on and sets
+/// *mode. The mode words are snell extensions; a declared identifier of the same name (`s`,
+/// `p`) is read as POV-Ray reads it, as the on/off value.
 bool ReadFresnel(Interp& in, Stream& s, std::optional<scene::FresnelMode>* mode) {
+    static constexpr struct {
+        std::string_view word;
+        scene::FresnelMode mode;
+        std::string_view extension;
+    } kModes[] = {
+        {"schlick", scene::FresnelMode::Schlick, "fresnel schlick"},
+        {"polarized", scene::FresnelMode::Polarized, "fresnel polarized"},
+        {"s", scene::FresnelMode::S, "fresnel s"},
+        {"p", scene::FresnelMode::P, "fresnel p"},
+        {"schlick_naive", scene::FresnelMode::SchlickNaive, "fresnel schlick_naive"},
+    };
     const Token& next = s.Peek();
-    if (next.IsKeyword("schlick") || next.IsKeyword("polarized")) {
-        Token t = s.Take();
-        *mode = t.name == "schlick" ? scene::FresnelMode::Schlick : scene::FresnelMode::Polarized;
-        in.UseExtension(t.name == "schlick" ? "fresnel schlick" : "fresnel polarized");
+    for (const auto& m : kModes) {
+        if (!next.IsKeyword(m.word)) continue;
+        s.Take();
+        *mode = m.mode;
+        in.UseExtension(m.extension);
         return true;
     }
     return OptionalBool(in, s);
@@ -378,7 +394,8 @@ Value BuildReflection(Interp& in, Stream& s, const grammar::Expr& block, const B
 /// finish { [Ident] [ambient C] [emission C] [diffuse [albedo] F] [brilliance F]
 ///          [phong [albedo] F] [phong_size F] [specular [albedo] F] [roughness F]
 ///          [metallic [F]] [reflection C | reflection { ... }] [reflection_exponent F]
-///          [conserve_energy [bool]] [ior F] [fresnel [on|off|schlick|polarized]] }
+///          [conserve_energy [bool]] [ior F]
+///          [fresnel [on|off|schlick|polarized|s|p|schlick_naive]] }
 ///   ambient C      light the surface gives without any light source (default 0.1)
 ///   diffuse F      Lambertian reflection of light sources (default 0.6)
 ///   brilliance F   exponent on the diffuse cosine (default 1)
@@ -488,7 +505,7 @@ void ConserveEnergy(Interp& in, Stream& s, BlockState& st, const Token&) {
 void FinishIor(Interp& in, Stream& s, BlockState& st, const Token&) {
     Fin(st).ior = ReadPositive(in, s, "the index of refraction");
 }
-// fresnel [on|off|schlick|polarized]   (snell extension inside finish)
+// fresnel [on|off|schlick|polarized|s|p|schlick_naive]   (snell extension inside finish)
 void FinishFresnel(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     auto& f = static_cast<FinishState&>(st);
     std::optional<scene::FresnelMode> mode;
@@ -724,14 +741,14 @@ const KeywordInfo kMaterialKeywords[] = {
     {"conserve_energy", kFin, ConserveEnergy, nullptr, "conserve_energy [bool]",
      "reflection takes light from transmission"},
     {"ior", kFin, FinishIor, nullptr, "ior F", "index of refraction, moved to the interior"},
-    {"fresnel", kFin, FinishFresnel, nullptr, "fresnel [on|off|schlick|polarized]",
+    {"fresnel", kFin, FinishFresnel, nullptr, "fresnel [on|off|schlick|polarized|s|p|schlick_naive]",
      "snell extension: Fresnel reflection 0..1 using the interior's ior"},
     {"irid", kFin, IgnoredFinishItem, nullptr, "irid { }", "iridescence (not supported, ignored)"},
     {"crand", kFin, IgnoredFinishItem, nullptr, "crand F", "graininess (not supported, ignored)"},
     {"subsurface", kFin, IgnoredFinishItem, nullptr, "subsurface { }",
      "subsurface scattering (not supported, ignored)"},
 
-    {"fresnel", kRef, ReflectionFresnel, nullptr, "fresnel [on|off|schlick|polarized]",
+    {"fresnel", kRef, ReflectionFresnel, nullptr, "fresnel [on|off|schlick|polarized|s|p|schlick_naive]",
      "angle-dependent reflection from the Fresnel equations"},
     {"falloff", kRef, Falloff, nullptr, "falloff F", "exponent of the min..max blend (1)"},
     {"exponent", kRef, ReflectionExponent, nullptr, "exponent F", "reflection^(1/F) (1)"},

@@ -8,6 +8,23 @@ double MetallicFresnel(double cosAngle) {
     return std::clamp(f, 0.0, 1.0);
 }
 
+FresnelTerms FresnelPolarized(double cosI, double eta) {
+    FresnelTerms t;
+    cosI = std::clamp(cosI, 0.0, 1.0);
+    if (!(eta > 0) || !std::isfinite(eta)) return t;
+    double sin2T = (1.0 - cosI * cosI) / (eta * eta);
+    if (sin2T >= 1.0) return t;
+    double cosT = std::sqrt(1.0 - sin2T);
+    double rsDen = cosI + eta * cosT, rpDen = eta * cosI + cosT;
+    if (rsDen == 0 || rpDen == 0) return t;
+    double rs = (cosI - eta * cosT) / rsDen;  // perpendicular (s)
+    double rp = (eta * cosI - cosT) / rpDen;  // parallel (p)
+    t.rs = rs * rs;
+    t.rp = rp * rp;
+    t.tir = false;
+    return t;
+}
+
 double FresnelReflectance(scene::FresnelMode mode, double cosI, double eta) {
     cosI = std::clamp(cosI, 0.0, 1.0);
     if (!(eta > 0) || !std::isfinite(eta)) return 1.0;
@@ -26,14 +43,17 @@ double FresnelReflectance(scene::FresnelMode mode, double cosI, double eta) {
             return std::clamp(f, 0.0, 1.0);
         }
         case scene::FresnelMode::Polarized: {
-            double sin2T = (1.0 - cosI * cosI) / (eta * eta);
-            if (sin2T >= 1.0) return 1.0;
-            double cosT = std::sqrt(1.0 - sin2T);
-            double rsDen = cosI + eta * cosT, rpDen = eta * cosI + cosT;
-            if (rsDen == 0 || rpDen == 0) return 1.0;
-            double rs = (cosI - eta * cosT) / rsDen;  // perpendicular (s)
-            double rp = (eta * cosI - cosT) / rpDen;  // parallel (p)
-            return std::clamp(0.5 * (rs * rs + rp * rp), 0.0, 1.0);
+            FresnelTerms t = FresnelPolarized(cosI, eta);
+            return std::clamp(0.5 * (t.rs + t.rp), 0.0, 1.0);
+        }
+        case scene::FresnelMode::S:
+            return std::clamp(FresnelPolarized(cosI, eta).rs, 0.0, 1.0);
+        case scene::FresnelMode::P:
+            return std::clamp(FresnelPolarized(cosI, eta).rp, 0.0, 1.0);
+        case scene::FresnelMode::SchlickNaive: {
+            double r0 = Sqr((eta - 1.0) / (eta + 1.0));
+            double m = 1.0 - cosI;
+            return std::clamp(r0 + (1.0 - r0) * m * m * m * m * m, 0.0, 1.0);
         }
         case scene::FresnelMode::Schlick: {
             double r0 = Sqr((eta - 1.0) / (eta + 1.0));

@@ -108,4 +108,22 @@ const char* WaveTypeName(WaveType w) {
     return "?";
 }
 
+const char* FresnelModeName(FresnelMode m) {
+    switch (m) {
+        case FresnelMode::Exact:
+            return "exact";
+        case FresnelMode::Schlick:
+            return "schlick";
+        case FresnelMode::Polarized:
+            return "polarized";
+        case FresnelMode::S:
+            return "s";
+        case FresnelMode::P:
+            return "p";
+        case FresnelMode::SchlickNaive:
+            return "schlick_naive";
+    }
+    return "?";
+}
+
 }  // namespace snell::scene

@@ -165,8 +165,15 @@ struct Reflection {
     support::SourceRange fresnelRange;
 };
 
-/// How the Fresnel term is computed. Exact is POV-Ray's; the others are teaching extensions.
-enum class FresnelMode { Exact, Schlick, Polarized };
+/// How the Fresnel term is computed. Exact is POV-Ray's; the others are teaching extensions:
+/// Schlick's approximation (with the transmitted angle when leaving the denser medium),
+/// Polarized (the average of the s and p terms computed apart: equal to Exact), S and P (light
+/// polarized perpendicular / parallel to the plane of incidence: Rp is 0 at Brewster's angle)
+/// and SchlickNaive (R0 from the relative ior and the incident angle on both sides, without
+/// the total-internal-reflection handling: the failure the lecture warns about).
+enum class FresnelMode { Exact, Schlick, Polarized, S, P, SchlickNaive };
+/// The mode as scene files spell it after `fresnel` ("exact" for Exact, which is `on`).
+const char* FresnelModeName(FresnelMode m);
 
 struct Finish {
     glm::dvec3 ambient{0.1};

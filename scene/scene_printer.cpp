@@ -62,18 +62,6 @@ const char* CsgName(CsgOp op) {
     return "?";
 }
 
-const char* FresnelName(FresnelMode m) {
-    switch (m) {
-        case FresnelMode::Exact:
-            return "exact";
-        case FresnelMode::Schlick:
-            return "schlick";
-        case FresnelMode::Polarized:
-            return "polarized";
-    }
-    return "?";
-}
-
 // ------------------------------------------------------------------------------ text
 
 class TextPrinter {
@@ -121,7 +109,7 @@ class TextPrinter {
         add("metallic", f.metallic, d.metallic);
         if (f.conserveEnergy) s += " conserve_energy";
         if (f.fresnelMode != FresnelMode::Exact)
-            s += std::string(" fresnel_mode ") + FresnelName(f.fresnelMode);
+            s += std::string(" fresnel_mode ") + FresnelModeName(f.fresnelMode);
         const Reflection& r = f.reflection;
         if (r.min != glm::dvec3(0.0) || r.max != glm::dvec3(0.0) || r.fresnel) {
             s += " reflection { min " + Vec(r.min) + " max " + Vec(r.max);
@@ -312,7 +300,7 @@ class JsonWriter {
                ",\"phong\":" + N(f.phong) + ",\"phongSize\":" + N(f.phongSize) +
                ",\"specular\":" + N(f.specular) + ",\"roughness\":" + N(f.roughness) +
                ",\"metallic\":" + N(f.metallic) + ",\"conserveEnergy\":" + B(f.conserveEnergy) +
-               ",\"fresnelMode\":" + Quote(FresnelName(f.fresnelMode)) +
+               ",\"fresnelMode\":" + Quote(FresnelModeName(f.fresnelMode)) +
                ",\"reflection\":{\"min\":" + V(r.min) + ",\"max\":" + V(r.max) +
                ",\"fresnel\":" + B(r.fresnel) + ",\"falloff\":" + N(r.falloff) +
                ",\"exponent\":" + N(r.exponent) + ",\"metallic\":" + N(r.metallic) + "}" +
