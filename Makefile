@@ -3,7 +3,9 @@ PRESET ?= ci
 BUILD := build/$(PRESET)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build demo test fuzz bench corpus clean
+PREFIX ?= /usr/local
+
+.PHONY: all deps configure build demo test fuzz bench corpus clean install
 
 all: build
 
@@ -39,6 +41,12 @@ bench: build
 corpus: PRESET = release
 corpus: build
 	@python3 bench/corpus.py --snell build/release/snell --json build/release/corpus.json
+
+# The optimised binary in $(PREFIX)/bin and its include files in $(PREFIX)/share/snell/stdlib.
+install: deps
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release -j $(JOBS) --target snell
+	@cmake --install build/release --prefix $(PREFIX)
 
 clean:
 	rm -rf build

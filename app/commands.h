@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -25,5 +26,13 @@ void RegisterRenderCommand(CLI::App& app, CommandState& state);
 void RegisterCompareCommands(CLI::App& app, CommandState& state);
 /// `snell converge` (error against run time of the sampling and texture-filter settings).
 void RegisterConvergeCommand(CLI::App& app, CommandState& state);
+
+/// `snell help [TOPIC]` (a command's help or a scene keyword's doc) and `snell --version`.
+void RegisterHelpCommand(CLI::App& app, CommandState& state);
+/// "snell 0.1.0 (...)": what --version prints.
+std::string VersionText();
+/// A friendly message for a command line CLI11 would reject with a bare error (e.g. `render
+/// -h` without a value: -h is the height); empty when there is nothing to explain.
+std::string ExplainUsageMistake(const std::vector<std::string>& args);
 
 }  // namespace snell::app

@@ -9,6 +9,7 @@
 
 #include "app/commands.h"
 #include "app/pov_args.h"
+#include "app/trace_pixel_command.h"
 
 int main(int argc, char** argv) {
     using namespace snell::app;
@@ -27,6 +28,8 @@ int main(int argc, char** argv) {
     RegisterRenderCommand(app, state);
     RegisterCompareCommands(app, state);
     RegisterConvergeCommand(app, state);
+    RegisterTracePixelCommand(app);
+    RegisterHelpCommand(app, state);
 
     std::vector<std::string> names;
     for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
@@ -40,6 +43,15 @@ int main(int argc, char** argv) {
         }
         for (const std::string& n : notes) std::cerr << "snell: note: " << n << "\n";
         args = std::move(translated);
+    }
+
+    if (std::string error; !TranslateTracePixel(args, &error)) {
+        std::cerr << "snell: error: " << error << "\n";
+        return kUsageError;
+    }
+    if (std::string why = ExplainUsageMistake(args); !why.empty()) {
+        std::cerr << "snell " << args[0] << ": " << why << "\n";
+        return kUsageError;
     }
 
     std::reverse(args.begin(), args.end());  // CLI11 takes its argument vector reversed
