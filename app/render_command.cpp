@@ -6,6 +6,7 @@
 #include "app/os_util.h"
 #include "app/render_stats.h"
 #include "app/scene_input.h"
+#include "app/trace_pixel_command.h"
 #include "render/image_io.h"
 #include "render/render_driver.h"
 #include "render/tracer.h"
@@ -52,6 +53,7 @@ struct RenderOptions {
     std::string startRow, endRow, startCol, endCol;
     bool noProgress = false;
     std::vector<std::string> aovs;  ///< --aov NAME[=FILE], see aov_output.h
+    PixelTraceOptions trace;        ///< --pixel X,Y (trace_pixel_command.h)
 };
 
 // Ctrl-C: the first SIGINT asks the driver to stop after the tiles in flight (the partial image
@@ -218,6 +220,8 @@ int Run(const RenderOptions& o, const CLI::App& command) {
     if (format == render::ImageFormat::FromExtension) format = render::ImageFormat::Png;
     std::string outputPath = OutputPath(o, format);
     std::vector<AovOutput> aovOutputs = ParseAovOutputs(o.aovs, outputPath, &settings.aovs);
+    render::RayTreeRecorder recorder;
+    PreparePixelTrace(o.trace, &settings, &recorder);
 
     support::SourceManager sources;
     support::Diagnostics diags(sources, &std::cerr);
@@ -234,6 +238,10 @@ int Run(const RenderOptions& o, const CLI::App& command) {
     traceOptions.samplesPerPixel =
         settings.antiAlias == render::AntiAlias::Stratified ? settings.samplesPerPixel : 1;
     traceOptions.aovs = settings.aovs;
+    traceOptions.keepSources = o.trace.Active();
+    scene::Camera camera = scene->camera;  // for --trace-overlay (the build takes the scene)
+    bool filterChosen = traceOptions.textureFilter != scene::TextureFilter::Default ||
+                        scene->globals.textureFilter != scene::TextureFilter::Default;
     std::size_t objectCount = scene->CountObjects();
     std::size_t lightCount = scene->lights.size();
     // Handed over: the build takes the object tree apart as it makes the render objects.
@@ -241,6 +249,11 @@ int Run(const RenderOptions& o, const CLI::App& command) {
         render::Tracer::Build(std::move(*scene), traceOptions, diags);
     scene.reset();
     if (!tracer || diags.ErrorCount() > 0) return kSceneError;
+    // snell's default filters patterns over the ray footprint; POV-Ray point-samples them, so
+    // a first comparison with povray differs. Said once, where the choice takes effect.
+    if (!filterChosen && tracer->Features().filteredTextures && !o.input.quiet)
+        std::cerr << "snell: note: texture filter: differentials (POV-Ray point-samples; "
+                     "--texture-filter none to match)\n";
 
     auto span = [](int first, int last, int size) {
         return static_cast<std::size_t>((last < 0 ? size - 1 : last) - std::max(first, 0) + 1);
@@ -270,10 +283,18 @@ int Run(const RenderOptions& o, const CLI::App& command) {
         progress.Finish();
 
         Clock::time_point writeStart = Clock::now();
+        // -o DIR/x.png creates DIR, as compare and converge create their folders.
+        if (fs::path parent = fs::path(outputPath).parent_path(); !parent.empty()) {
+            std::error_code ec;
+            fs::create_directories(parent, ec);
+        }
         render::WriteOptions writeOptions;
         writeOptions.format = format;
         writeOptions.bits = o.bits;
-        written = render::WriteImage(outputPath, result.image, writeOptions, &error);
+        written = o.trace.only || render::WriteImage(outputPath, result.image, writeOptions, &error);
+        if (written && o.trace.Active())
+            written = WritePixelTrace(o.trace, settings, result, recorder, camera, o.input.file,
+                                      sources, *tracer, &error);
         std::vector<std::string> aovNotes;
         if (written && !aovOutputs.empty()) {
             written = WriteAovOutputs(aovOutputs, result.aovs, &error, &aovNotes);
@@ -399,6 +420,7 @@ void RegisterRenderCommand(CLI::App& app, CommandState& state) {
                      "width per pixel, as FILE.exr floats and a FILE.png false-colour log "
                      "scale; default <output stem>.footprint.exr/.png). Repeatable")
         ->allow_extra_args(false);
+    AddPixelTraceOptions(*render, o->trace);
     render->add_flag("--no-progress", o->noProgress,
                      "No progress line (it is shown only when stderr is a terminal)");
     // POV-Ray lets a later switch override an earlier one (an .ini file, then the command

@@ -12,12 +12,16 @@
 //
 // Render:  snell render examples/whitted.pov -o whitted.png -w 640 -h 480 --aa adaptive
 //          povray +Iexamples/whitted.pov +W640 +H480 +A0.3   (POV-Ray 3.7 renders it too)
+//          snell trace-pixel examples/whitted.pov 100 70 -w 160 -h 120   (one pixel's ray tree)
 
 #version 3.7;
 
+// The recursion depth; `--declare Level=1/2/3` shows the tree cut short (trace-pixel).
+#ifndef (Level) #declare Level = 10; #end
+
 global_settings {
     assumed_gamma 1.0
-    max_trace_level 10
+    max_trace_level Level
 }
 
 camera {

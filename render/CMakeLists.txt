@@ -10,6 +10,7 @@ add_library(snell_render STATIC
     integrator.cpp
     material.cpp
     polynomial.cpp
+    ray_tree.cpp
     scene_build.cpp
     shading.cpp
     shape.cpp

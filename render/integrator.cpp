@@ -32,6 +32,25 @@ dvec3 SafeNormalize(const dvec3& v, const dvec3& fallback) {
     return len > 0 && std::isfinite(len) ? v / len : fallback;
 }
 
+/// The Fresnel terms of a hit for the ray-tree recorder.
+void RecordFresnel(scene::FresnelMode mode, double cosI, double eta, double r, RayNode* node) {
+    FresnelTerms t = FresnelPolarized(cosI, eta);
+    node->fresnel = true;
+    node->fresnelMode = mode;
+    node->relativeIor = eta;
+    node->rs = t.rs;
+    node->rp = t.rp;
+    node->r = r;
+}
+
+/// A light that gets no shadow ray (behind the surface, or casting no shadows) as a node of
+/// its own, so each light's share of the colour has a place in the tree.
+void RecordUntracedLight(std::size_t light, const SurfaceInteraction& si, const dvec3& l,
+                         double dist, const dvec3& colour, RayEnd end, RayTreeRecorder* rec) {
+    rec->BeginShadow(light, Ray(si.p, l, dist), colour);
+    rec->EndRay(end, end == RayEnd::Behind ? dvec3(0.0) : colour);
+}
+
 }  // namespace
 
 PigmentColour WhittedIntegrator::PigmentAt(const Material& mat, const SurfaceInteraction& si,
@@ -47,14 +66,18 @@ PigmentColour WhittedIntegrator::PigmentAt(const Material& mat, const SurfaceInt
 }
 
 dvec3 WhittedIntegrator::Li(const RayDifferential& ray, double weight, int level, bool continued,
-                            const InteriorStack& interiors, RayStats& stats) const {
+                            const InteriorStack& interiors, RayStats& stats, RayKind kind) const {
+    RayTreeRecorder* rec = stats.recorder;
+    if (rec) rec->BeginRay(kind, ray, level, weight, interiors);
     // POV-Ray's TraceRay: past max_trace_level or below adc_bailout the ray returns black.
     if (level >= scene.maxTraceLevel) {
         ++stats.traceLevelCutoffs;
+        if (rec) rec->EndRay(RayEnd::MaxTraceLevel, dvec3(0.0));
         return dvec3(0.0);
     }
     if (weight < scene.adcBailout) {
         ++stats.bailouts;
+        if (rec) rec->EndRay(RayEnd::Bailout, dvec3(0.0));
         return dvec3(0.0);
     }
     Hit hit;
@@ -62,7 +85,13 @@ dvec3 WhittedIntegrator::Li(const RayDifferential& ray, double weight, int level
     bool found = scene.aggregate.Intersect(ray, &hit, false, stats);
     int newLevel = continued ? level : level + 1;
     stats.maxDepth = std::max(stats.maxDepth, newLevel);
-    if (!found) return scene.background;
+    if (!found) {
+        if (rec) {
+            rec->Current().local = scene.background;
+            rec->EndRay(RayEnd::Miss, scene.background);
+        }
+        return scene.background;
+    }
     SurfaceInteraction si = hit.shape->Interact(ray, hit, ray.hasDifferentials);
     // The teaching mode reproduces a naive tracer: its hit point is o + t d, not the point
     // re-projected onto the surface, and that rounding is what makes acne.
@@ -73,7 +102,18 @@ dvec3 WhittedIntegrator::Li(const RayDifferential& ray, double weight, int level
         TransferDifferentials(ray, &si);
     }
     if (stats.aovs) RecordHitFootprint(si, stats.aovs);
-    return Shade(ray, si, weight, newLevel, interiors, stats);
+    if (!rec) return Shade(ray, si, weight, newLevel, interiors, stats);
+    RayNode& node = rec->Current();
+    node.t = hit.t;
+    node.point = si.p;
+    node.geometricNormal = si.n;
+    node.shape = hit.shape;
+    node.hasFootprint = ray.hasDifferentials;
+    node.dpdx = si.dpdx;
+    node.dpdy = si.dpdy;
+    dvec3 c = Shade(ray, si, weight, newLevel, interiors, stats);
+    rec->EndRay(RayEnd::Hit, c);
+    return c;
 }
 
 double WhittedIntegrator::RelativeIor(const InteriorStack& interiors, std::uint32_t id,
@@ -102,6 +142,14 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
     // POV-Ray shades with the normal turned towards the viewer.
     dvec3 n = glm::dot(si.n, ray.d) > 0 ? -si.n : si.n;
     double cosI = std::clamp(-glm::dot(ray.d, n), 0.0, 1.0);
+    RayTreeRecorder* rec = stats.recorder;
+    if (rec) {
+        RayNode& node = rec->Current();
+        node.shadingNormal = n;
+        node.cosI = cosI;
+        if (mat.HasPattern())
+            node.lookupFootprint = PatternFootprint(mat, scene.textureFilter, si, width);
+    }
 
     // Reflectivity (ComputeReflectivity) and the weight of the reflected ray.
     const scene::Reflection& refl = fin.reflection;
@@ -113,6 +161,7 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
             double f = FresnelReflectance(fin.fresnelMode, cosI, eta);
             reflectivity = f * refl.max + (1.0 - f) * refl.min;
             reflWeight *= MaxComponent(reflectivity);
+            if (rec) RecordFresnel(fin.fresnelMode, cosI, eta, f, &rec->Current());
         } else {
             reflWeight *= std::max(MaxComponent(refl.max), MaxComponent(refl.min));
             double frac = refl.falloff != 1.0 ? std::pow(1.0 - cosI, refl.falloff) : 1.0 - cosI;
@@ -134,6 +183,10 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
                      ? 1.0 - (pig.filter * MaxComponent(pig.rgb) + pig.transmit)
                      : 1.0 - pig.filter - pig.transmit;
     dvec3 colour = pig.rgb * fin.ambient * scene.ambientLight * att + pig.rgb * fin.emission * att;
+    if (rec) {
+        rec->Current().local = colour;
+        rec->Current().reflectivity = reflectivity;
+    }
 
     if (fin.diffuse != 0 || fin.specular != 0 || fin.phong != 0) {
         for (std::size_t li = 0; li < scene.lights.size(); ++li) {
@@ -143,17 +196,24 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
             if (!(dist > 0) || !std::isfinite(dist)) continue;
             dvec3 l = toLight / dist;
             double cosL = glm::dot(n, l);
-            if (cosL < kPovEpsilon) continue;  // light behind the surface
+            if (cosL < kPovEpsilon) {  // light behind the surface
+                if (rec) RecordUntracedLight(li, si, l, dist, light.colour, RayEnd::Behind, rec);
+                continue;
+            }
             dvec3 lc = light.colour;
-            if (scene.shadows && !light.shadowless) lc = LightThrough(si, l, dist, lc, li, stats);
+            if (scene.shadows && !light.shadowless)
+                lc = LightThrough(si, l, dist, lc, li, stats);
+            else if (rec)
+                RecordUntracedLight(li, si, l, dist, lc, RayEnd::Unshadowed, rec);
             if (IsBlack(lc)) continue;
+            dvec3 before = colour;
             if (fin.diffuse > 0)
                 colour += DiffuseIntensity(fin.diffuse, fin.brilliance, cosL) * att * pig.rgb * lc;
             // POV-Ray's shadowless lights are fill lights: no highlights.
-            if (light.shadowless) continue;
             double highlight = 0;
-            if (fin.phong > 0) highlight += PhongIntensity(fin.phong, fin.phongSize, ray.d, n, l);
-            if (fin.specular > 0)
+            if (!light.shadowless && fin.phong > 0)
+                highlight += PhongIntensity(fin.phong, fin.phongSize, ray.d, n, l);
+            if (!light.shadowless && fin.specular > 0)
                 highlight += SpecularIntensity(fin.specular, mat.specularExponent, ray.d, n, l);
             if (highlight > 0) {
                 if (fin.metallic > 0) {
@@ -164,6 +224,8 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
                     colour += highlight * lc;
                 }
             }
+            // The light's share goes to its shadow-ray node (the one that just ended).
+            if (rec) rec->LastEnded().local = colour - before;
         }
     }
 
@@ -179,28 +241,37 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
         dvec3 transmitted = Refract(ray, si, n, weight * w1, level, interiors, &tir, stats);
         // Total internal reflection is not filtered by the surface colour (POV-Ray).
         colour += tir ? transmitted : transmitted * filCol;
+        if (rec) {
+            rec->LastEnded().factor = tir ? dvec3(1.0) : filCol;
+            if (!tir) rec->Current().transmission = filCol;
+        }
     }
     if (!tir && NonZero(reflectivity)) {
         dvec3 rc = Reflect(ray, si, n, reflWeight, level, interiors, stats);
+        if (rec) rec->LastEnded().factor = reflectivity;
+        dvec3 linear = rc;
         if (mat.reflectExponent != 1.0) {
             rc = dvec3(std::pow(std::max(rc.x, 0.0), mat.reflectExponent),
                        std::pow(std::max(rc.y, 0.0), mat.reflectExponent),
                        std::pow(std::max(rc.z, 0.0), mat.reflectExponent));
         }
         colour += reflectivity * rc;
+        // reflection^(1/exponent) is not linear in the child: the difference stays here.
+        if (rec && mat.reflectExponent != 1.0) rec->Current().local += reflectivity * (rc - linear);
     }
     return colour;
 }
 
 dvec3 WhittedIntegrator::Reflect(const RayDifferential& ray, const SurfaceInteraction& si,
                                  const dvec3& n, double weight, int level,
-                                 const InteriorStack& interiors, RayStats& stats) const {
+                                 const InteriorStack& interiors, RayStats& stats,
+                                 RayKind kind) const {
     dvec3 dir = SafeNormalize(ray.d - 2.0 * glm::dot(ray.d, n) * n, n);
     RayDifferential r(scene.offset.Origin(si, dir), dir);
     SpawnedFrom(ray, si, &r);
     if (ray.hasDifferentials) ReflectDifferentials(ray, si, n, &r);
     ++stats.reflectedRays;
-    return Li(r, weight, level, false, interiors, stats);
+    return Li(r, weight, level, false, interiors, stats, kind);
 }
 
 dvec3 WhittedIntegrator::Refract(const RayDifferential& ray, const SurfaceInteraction& si,
@@ -227,13 +298,14 @@ dvec3 WhittedIntegrator::Refract(const RayDifferential& ray, const SurfaceIntera
             next.Push(entry);
         }
     }
+    if (stats.recorder) stats.recorder->Current().refractionEta = eta;
     if (std::abs(eta - 1.0) < kPovEpsilon) {
         // Same medium on both sides: straight through, without using a trace level.
         RayDifferential r(scene.offset.Origin(si, ray.d), ray.d);
         SpawnedFrom(ray, si, &r);
         if (ray.hasDifferentials) ContinueDifferentials(ray, si, &r);
         ++stats.transmittedRays;
-        return Li(r, weight, level, true, next, stats);
+        return Li(r, weight, level, true, next, stats, RayKind::Transmitted);
     }
     double cosI = std::clamp(-glm::dot(ray.d, n), 0.0, 1.0);
     double k = 1.0 + eta * eta * (cosI * cosI - 1.0);
@@ -241,7 +313,7 @@ dvec3 WhittedIntegrator::Refract(const RayDifferential& ray, const SurfaceIntera
         // Total internal reflection: the refracted weight goes into a reflected ray.
         *tir = true;
         ++stats.totalInternalReflections;
-        return Reflect(ray, si, n, weight, level, interiors, stats);
+        return Reflect(ray, si, n, weight, level, interiors, stats, RayKind::TotalInternal);
     }
     double t = eta * cosI - std::sqrt(k);
     dvec3 dir = SafeNormalize(eta * ray.d + t * n, ray.d);
@@ -249,7 +321,7 @@ dvec3 WhittedIntegrator::Refract(const RayDifferential& ray, const SurfaceIntera
     SpawnedFrom(ray, si, &r);
     if (ray.hasDifferentials) RefractDifferentials(ray, si, n, eta, &r);
     ++stats.refractedRays;
-    return Li(r, weight, level, false, next, stats);
+    return Li(r, weight, level, false, next, stats, RayKind::Refracted);
 }
 
 dvec3 WhittedIntegrator::LightThrough(const SurfaceInteraction& si, const dvec3& l, double dist,
@@ -260,18 +332,33 @@ dvec3 WhittedIntegrator::LightThrough(const SurfaceInteraction& si, const dvec3&
     dvec3 lightPos = si.p + dist * l;
     double len = glm::length(lightPos - origin);
     Ray shadow(origin, l, len * (1.0 - kShadowShort));
+    RayTreeRecorder* rec = stats.recorder;
+    if (rec) rec->BeginShadow(lightIndex, shadow, colour);
+    // What reached the surface, and what stopped the ray (for the recorder).
+    auto done = [&](const dvec3& arriving, const Primitive* blocker) {
+        if (rec) {
+            rec->Current().blocker = blocker;
+            RayEnd end = IsBlack(arriving)    ? RayEnd::Blocked
+                         : arriving == colour ? RayEnd::Lit
+                                              : RayEnd::Filtered;
+            rec->EndRay(end, arriving);
+        }
+        return arriving;
+    };
     if (!scene.transparentShadows) {
-        if (lightIndex >= static_cast<std::size_t>(RayStats::kShadowCacheLights))
-            return scene.aggregate.IntersectP(shadow, stats) ? dvec3(0.0) : colour;
+        if (lightIndex >= static_cast<std::size_t>(RayStats::kShadowCacheLights)) {
+            const Primitive* blocker = scene.aggregate.IntersectP(shadow, stats);
+            return done(blocker ? dvec3(0.0) : colour, blocker);
+        }
         const Primitive*& cached = stats.shadowOccluders[lightIndex];
         if (cached) {
             ++stats.intersectionTests;
-            if (cached->IntersectP(shadow)) return dvec3(0.0);
+            if (cached->IntersectP(shadow)) return done(dvec3(0.0), cached);
         }
         // Kept only while rays are blocked: in the light, a stale entry would cost every ray
         // one useless test.
         cached = scene.aggregate.IntersectP(shadow, stats);
-        return cached ? dvec3(0.0) : colour;
+        return done(cached ? dvec3(0.0) : colour, cached);
     }
     // Transparent occluders filter the light and the ray goes on (POV-Ray's
     // TracePointLightShadowRay): closest hits in order, no refraction.
@@ -279,21 +366,22 @@ dvec3 WhittedIntegrator::LightThrough(const SurfaceInteraction& si, const dvec3&
     for (int segment = 0; segment < 256; ++segment) {
         Hit hit;
         hit.t = shadow.tMax;
-        if (!scene.aggregate.Intersect(shadow, &hit, true, stats)) return filter;
+        if (!scene.aggregate.Intersect(shadow, &hit, true, stats)) return done(filter, nullptr);
         const Material& mat = scene.materials[hit.shape->material];
-        if (mat.opaque) return dvec3(0.0);
+        if (mat.opaque) return done(dvec3(0.0), hit.shape);
         SurfaceInteraction occ = hit.shape->Interact(shadow, hit, false);
         if (!scene.offset.robust) occ.p = shadow(hit.t);
         occ.pTexture = mat.PigmentPoint(occ.p);
         filter *= PigmentAt(mat, occ, 0.0, stats).Transmitted();
-        if (IsBlack(filter)) return dvec3(0.0);
+        if (rec) rec->Current().occluders.push_back(ShadowOccluder{hit.t, hit.shape, filter});
+        if (IsBlack(filter)) return done(dvec3(0.0), hit.shape);
         dvec3 o = scene.offset.Origin(occ, l);
         double remaining = glm::length(lightPos - o);
         // Stop when the occluder sits at the light itself.
-        if (!(remaining > 0) || glm::dot(lightPos - o, l) <= 0) return filter;
+        if (!(remaining > 0) || glm::dot(lightPos - o, l) <= 0) return done(filter, nullptr);
         shadow = Ray(o, l, remaining * (1.0 - kShadowShort));
     }
-    return filter;
+    return done(filter, nullptr);
 }
 
 }  // namespace snell::render

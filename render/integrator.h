@@ -1,5 +1,6 @@
 #pragma once
 
+#include "render/ray_tree.h"
 #include "render/render_scene.h"
 #include "render/tracer.h"
 
@@ -15,9 +16,11 @@ class WhittedIntegrator {
 
     /// Radiance along `ray` (unit direction) at trace level `level` (rays already traced
     /// above this one) with ray weight `weight` (POV-Ray's adc_bailout weight). A continued
-    /// ray (transmission through ior 1) does not use a trace level.
+    /// ray (transmission through ior 1) does not use a trace level. `kind` is what a ray-tree
+    /// recorder (stats.recorder) calls the ray.
     dvec3 Li(const RayDifferential& ray, double weight, int level, bool continued,
-             const InteriorStack& interiors, RayStats& stats) const;
+             const InteriorStack& interiors, RayStats& stats,
+             RayKind kind = RayKind::Camera) const;
 
     /// The light arriving at `si` from a point light along unit `l` (distance `dist`), after
     /// shadow rays: 0 when blocked, filtered by transparent occluders. `lightIndex` picks the
@@ -32,7 +35,8 @@ class WhittedIntegrator {
     dvec3 Shade(const RayDifferential& ray, const SurfaceInteraction& si, double weight, int level,
                 const InteriorStack& interiors, RayStats& stats) const;
     dvec3 Reflect(const RayDifferential& ray, const SurfaceInteraction& si, const dvec3& n,
-                  double weight, int level, const InteriorStack& interiors, RayStats& stats) const;
+                  double weight, int level, const InteriorStack& interiors, RayStats& stats,
+                  RayKind kind = RayKind::Reflected) const;
     /// Returns the transmitted colour; *tir is set when total internal reflection replaced it.
     dvec3 Refract(const RayDifferential& ray, const SurfaceInteraction& si, const dvec3& n,
                   double weight, int level, const InteriorStack& interiors, bool* tir,

@@ -47,7 +47,8 @@ class TileRenderer {
           gamma(settings.displayGamma),
           threshold(static_cast<float>(settings.aaThreshold)),
           invWidth(1.0 / settings.width),
-          invHeight(1.0 / settings.height) {}
+          invHeight(1.0 / settings.height),
+          recorder(settings.recorder) {}
 
     void Render(const Rect& tile, TileResult& out) {
         result = &out;
@@ -71,25 +72,47 @@ class TileRenderer {
   private:
     /// One camera sample at POV-Ray pixel position (x, y); `spacing` is the distance to the
     /// neighbouring sample in pixels (for ray differentials).
-    glm::vec3 Sample(double x, double y, double spacing, SampleAovs* aov = nullptr) {
+    /// `record`: the sample's ray tree goes to the recorder (a sample of the recorded pixel).
+    glm::vec3 Sample(double x, double y, double spacing, SampleAovs* aov = nullptr,
+                     bool record = false) {
+        if (record) {
+            recorder->BeginSample(x, y);
+            result->stats.recorder = recorder;
+        }
         glm::dvec3 c = tracer.TraceCamera((x + 0.5) * invWidth, (y + 0.5) * invHeight,
                                           spacing * invWidth, spacing * invHeight, result->stats,
                                           aov);
         ++result->samples;
+        glm::vec3 out(c);
         if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) {
             // The core promises finite radiance; if it ever fails, one black sample is better
             // than a NaN spreading through the AA average. --stats reports the count.
             ++result->stats.nanSamples;
-            return glm::vec3(0.0f);
+            out = glm::vec3(0.0f);
         }
-        return glm::vec3(c);
+        if (record) {
+            result->stats.recorder = nullptr;
+            recorder->EndSample(glm::dvec3(out));
+            recorded.push_back(recorder->CurrentSample());
+        }
+        return out;
+    }
+
+    /// Whether pixel (x, y) is the one whose ray trees are recorded.
+    bool Recorded(int x, int y) const {
+        return recorder && x == s.recordX && y == s.recordY;
+    }
+    /// Gives every sample recorded for the pixel the same weight.
+    void WeighRecorded() {
+        for (int i : recorded) recorder->SetSampleWeight(i, 1.0 / recorded.size());
     }
 
     /// A sample whose AOVs count towards pixel (px, py).
     glm::vec3 PixelSample(double x, double y, double spacing, int px, int py) {
-        if (!aovs.Active()) return Sample(x, y, spacing);
+        bool record = Recorded(px, py);
+        if (!aovs.Active()) return Sample(x, y, spacing, nullptr, record);
         SampleAovs aov;
-        glm::vec3 c = Sample(x, y, spacing, &aov);
+        glm::vec3 c = Sample(x, y, spacing, &aov, record);
         aovs.Add(px, py, aov);
         return c;
     }
@@ -104,6 +127,7 @@ class TileRenderer {
                 image.At(x, y) = PixelSample(x, y, 1.0, x, y);
                 Count(x, y, 1);
             }
+        WeighRecorded();
     }
 
     void RenderStratified(const Rect& t) {
@@ -121,6 +145,7 @@ class TileRenderer {
                 Count(x, y, static_cast<std::uint32_t>(k * k));
                 if (k > 1) ++result->supersampled;
             }
+        WeighRecorded();
     }
 
     // ---- +AM1: POV-Ray's "non-recursive" method.
@@ -172,6 +197,8 @@ class TileRenderer {
         }
         for (int y = t.y0; y <= t.y1; ++y)
             for (int x = t.x0; x <= t.x1; ++x) image.At(x, y) = colour[at(x, y)];
+        // A supersampled pixel averages its centre and R x R grid samples, all recorded.
+        WeighRecorded();
     }
 
     /// R x R grid at cell centres, each moved by jitter/R times a hash of its lattice point.
@@ -189,7 +216,7 @@ class TileRenderer {
                     ox += jit.x * jitterScale;
                     oy += jit.y * jitterScale;
                 }
-                sum += glm::dvec3(Sample(x + ox, y + oy, step));
+                sum += glm::dvec3(Sample(x + ox, y + oy, step, nullptr, Recorded(x, y)));
             }
         return glm::vec3(sum / static_cast<double>(r * r + 1));
     }
@@ -205,11 +232,17 @@ class TileRenderer {
         std::vector<glm::vec3> corner(static_cast<std::size_t>(w) * (t.Height() + 1));
         std::vector<glm::vec3> cornerEncoded(corner.size());
         std::vector<SampleAovs> cornerAovs(aovs.Active() ? corner.size() : 0);
+        bool recordTile = recorder && s.recordX >= t.x0 && s.recordX <= t.x1 &&
+                          s.recordY >= t.y0 && s.recordY <= t.y1;
         for (int y = t.y0; y <= t.y1 + 1; ++y)
             for (int x = t.x0; x <= t.x1 + 1; ++x) {
                 std::size_t i = static_cast<std::size_t>(y - t.y0) * w + (x - t.x0);
                 SampleAovs* aov = aovs.Active() ? &cornerAovs[i] : nullptr;
-                corner[i] = Sample(x - 0.5, y - 0.5, 1.0, aov);
+                // The recorded pixel's corners are (x, y) .. (x + 1, y + 1).
+                bool record = recordTile && (x == s.recordX || x == s.recordX + 1) &&
+                              (y == s.recordY || y == s.recordY + 1);
+                corner[i] = Sample(x - 0.5, y - 0.5, 1.0, aov, record);
+                if (record) cornerSample[(y - s.recordY) * 2 + (x - s.recordX)] = recorded.back();
                 cornerEncoded[i] = gamma.Encode(corner[i]);
             }
 
@@ -228,7 +261,18 @@ class TileRenderer {
                 c(sub, 0, 1, 0);
                 c(sub, sub, 1, 1);
                 std::uint64_t before = result->samples;
+                bool record = Recorded(x, y);
+                if (record) {
+                    bufferSample.assign(buf.colour.size(), -1);
+                    bufferSample[buf.Index(0, 0)] = cornerSample[0];
+                    bufferSample[buf.Index(sub, 0)] = cornerSample[1];
+                    bufferSample[buf.Index(0, sub)] = cornerSample[2];
+                    bufferSample[buf.Index(sub, sub)] = cornerSample[3];
+                }
+                recordingBuffer = record;
                 image.At(x, y) = Subdivide(buf, x, y, 0.5, 0, 0, sub, s.aaDepth - 1);
+                recordingBuffer = false;
+                if (record) WeighSubdivision(buf, 0, 0, sub, s.aaDepth - 1, 1.0);
                 std::uint64_t extra = result->samples - before;
                 if (extra > 0) ++result->supersampled;
                 // The four shared corners are attributed one to each pixel.
@@ -279,8 +323,37 @@ class TileRenderer {
             x += jit.x * buf.jitterScale;
             y += jit.y * buf.jitterScale;
         }
-        glm::vec3 c = Sample(x, y, spacing);
+        glm::vec3 c = Sample(x, y, spacing, nullptr, recordingBuffer);
+        if (recordingBuffer) bufferSample[buf.Index(bx, by)] = recorded.back();
         buf.Set(bx, by, c, gamma.Encode(c));
+    }
+
+    /// Whether Subdivide split the square at (bx, by) of edge `step` (the same test on the
+    /// same buffer values).
+    bool Splits(const Subdivision& buf, int bx, int by, int step, int level) const {
+        if (level <= 0) return false;
+        const glm::vec3* g[4] = {&buf.Encoded(bx, by), &buf.Encoded(bx, by + step),
+                                 &buf.Encoded(bx + step, by), &buf.Encoded(bx + step, by + step)};
+        for (int a = 0; a < 4; ++a)
+            for (int b = a + 1; b < 4; ++b)
+                if (ColourDistance(*g[a], *g[b]) >= threshold) return true;
+        return false;
+    }
+
+    /// The recorded pixel's sample weights: Subdivide's averages retraced over its buffer.
+    void WeighSubdivision(const Subdivision& buf, int bx, int by, int step, int level, double w) {
+        if (!Splits(buf, bx, by, step, level)) {
+            for (auto [dx, dy] : {std::pair{0, 0}, {0, step}, {step, 0}, {step, step}}) {
+                int i = bufferSample[buf.Index(bx + dx, by + dy)];
+                recorder->SetSampleWeight(i, recorder->Samples()[i].weight + 0.25 * w);
+            }
+            return;
+        }
+        int half = step / 2;
+        WeighSubdivision(buf, bx, by, half, level - 1, 0.25 * w);
+        WeighSubdivision(buf, bx, by + half, half, level - 1, 0.25 * w);
+        WeighSubdivision(buf, bx + half, by, half, level - 1, 0.25 * w);
+        WeighSubdivision(buf, bx + half, by + half, half, level - 1, 0.25 * w);
     }
 
     glm::vec3 Subdivide(Subdivision& buf, double x, double y, double d, int bx, int by, int step,
@@ -289,16 +362,7 @@ class TileRenderer {
         const glm::vec3& c02 = buf.Get(bx, by + step);
         const glm::vec3& c20 = buf.Get(bx + step, by);
         const glm::vec3& c22 = buf.Get(bx + step, by + step);
-        bool split = false;
-        if (level > 0) {
-            const glm::vec3* g[4] = {&buf.Encoded(bx, by), &buf.Encoded(bx, by + step),
-                                     &buf.Encoded(bx + step, by),
-                                     &buf.Encoded(bx + step, by + step)};
-            for (int a = 0; a < 4 && !split; ++a)
-                for (int b = a + 1; b < 4 && !split; ++b)
-                    split = ColourDistance(*g[a], *g[b]) >= threshold;
-        }
-        if (!split) return (c00 + c02 + c20 + c22) * 0.25f;
+        if (!Splits(buf, bx, by, step, level)) return (c00 + c02 + c20 + c22) * 0.25f;
 
         int half = step / 2;
         double d2 = d * 0.5;
@@ -323,6 +387,13 @@ class TileRenderer {
     float threshold;  ///< POV-Ray compares in single precision too
     double invWidth, invHeight;
     TileResult* result = nullptr;
+    // Ray-tree recording (trace-pixel): the recorded pixel's samples, and for +AM2 which
+    // sample sits at each corner and buffer point of its subdivision.
+    RayTreeRecorder* recorder;
+    std::vector<int> recorded;
+    int cornerSample[4] = {-1, -1, -1, -1};
+    std::vector<int> bufferSample;
+    bool recordingBuffer = false;
 };
 
 }  // namespace

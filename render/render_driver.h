@@ -1,5 +1,6 @@
 #pragma once
 
+#include "render/ray_tree.h"
 #include "render/tracer.h"
 
 #include <glm/vec3.hpp>
@@ -61,6 +62,11 @@ struct RenderSettings {
     /// A pixel's AOVs average its base samples: its one sample (no AA), its --spp samples, the
     /// centre sample of +AM1, the four corner samples of +AM2 (adaptive refinements excluded).
     AovSet aovs;
+    /// Teaching (`snell trace-pixel`, `render --pixel`): the ray trees of the samples whose
+    /// colour enters pixel (recordX, recordY) go to *recorder, each sample with its weight in
+    /// that pixel, so the nodes' contributions sum to the pixel. Null: nothing is recorded.
+    RayTreeRecorder* recorder = nullptr;
+    int recordX = -1, recordY = -1;
 };
 
 /// `settings` with every value in the range the samplers use and the automatic ones chosen

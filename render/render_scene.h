@@ -39,6 +39,7 @@ class InteriorStack {
     bool Empty() const { return count == 0; }
     int Size() const { return count; }
     const InteriorEntry& Back() const { return entries[count - 1]; }
+    const InteriorEntry& At(int i) const { return entries[i]; }
     bool Contains(std::uint32_t id) const;
     void Push(const InteriorEntry& e);
     /// Removes the most recent entry with this id; false if absent.
@@ -100,6 +101,8 @@ struct RenderScene {
     scene::TextureFilter textureFilter = scene::TextureFilter::None;
     InteriorStack cameraInteriors;
     FeatureReport features;
+    /// Where primitives came from (TraceOptions::keepSources only).
+    PrimitiveSources sources;
 
     std::size_t MemoryBytes() const;
 };

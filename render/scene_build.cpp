@@ -89,6 +89,7 @@ struct Context {
     std::shared_ptr<const scene::Interior> interior;
     std::uint32_t interiorId = 0;
     bool noShadow = false;
+    std::uint32_t objectId = 0;  ///< the top-level object (Shape::objectId)
 };
 
 bool TextureTransparent(const scene::Texture& t) {
@@ -401,6 +402,7 @@ void Builder::Visit(const Object& o, const Transform& worldFromParent, Context c
         });
         if (empty || kids.empty()) return;
         prims->push_back(&out.csgNodes.emplace_back(kind, std::move(kids), o.inverse));
+        if (options.keepSources) out.sources.emplace(prims->back(), o.range);
         ids->push_back(ctx.interiorId);
         return;
     }
@@ -410,6 +412,8 @@ void Builder::Visit(const Object& o, const Transform& worldFromParent, Context c
     shape->interiorId = ctx.interiorId;
     shape->inverse = o.inverse;
     shape->noShadow = ctx.noShadow;
+    shape->objectId = ctx.objectId;
+    if (options.keepSources) out.sources.emplace(shape, o.range);
     anyShadowCaster = anyShadowCaster || !ctx.noShadow;
     prims->push_back(shape);
     ids->push_back(ctx.interiorId);
@@ -449,8 +453,10 @@ bool Builder::Run() {
     std::size_t leaves = in.CountObjects();
     prims.reserve(leaves);
     ids.reserve(leaves);
+    std::uint32_t objectCount = 0;
     ForEach(in.objects, [&](const Object& o) {
         Context ctx;
+        ctx.objectId = ++objectCount;
         ctx.texture = scene::DefaultTexture();
         ctx.interior = scene::DefaultInterior();
         // Every top-level object has an interior of its own (POV-Ray copies it per object).

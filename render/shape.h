@@ -69,6 +69,9 @@ class Shape : public Primitive {
     std::uint32_t interiorId = 0;  ///< identity of the object's interior (POV-Ray's stack)
     bool inverse = false;
     bool noShadow = false;
+    /// The top-level scene object (1-based, in scene order) this leaf belongs to: the object
+    /// id AOV and trace-pixel name it. Fits the padding after the flags.
+    std::uint32_t objectId = 0;
 
     Bounds3 Bounds() const final;
     bool Intersect(const Ray& ray, Hit* hit, bool shadowQuery) const final;

@@ -92,6 +92,7 @@ class WhittedTracer final : public Tracer {
     }
     const FeatureReport& Features() const override { return scene->features; }
     OutputGamma Gamma() const override { return scene->gamma; }
+    const PrimitiveSources& Sources() const override { return scene->sources; }
     double BuildSeconds() const override { return buildSeconds; }
     std::size_t MemoryBytes() const override { return scene->MemoryBytes(); }
 

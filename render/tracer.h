@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 /// The contract between the ray-tracing core (shapes, CSG, BVH, Whitted integrator) and the
@@ -16,6 +17,7 @@
 namespace snell::render {
 
 class Primitive;
+class RayTreeRecorder;
 
 /// Ray counters, kept per tile and merged in tile order at the end (no atomics, and the same
 /// totals for any thread count).
@@ -39,6 +41,9 @@ struct RayStats {
     /// Where the integrator records the current camera sample's AOVs (set by TraceCamera for
     /// the duration of one sample; null when none are asked for). Not a counter: not merged.
     SampleAovs* aovs = nullptr;
+    /// Where the integrator records the current sample's ray tree (trace-pixel; set by the
+    /// driver for the samples of the recorded pixel, else null). Not a counter: not merged.
+    RayTreeRecorder* recorder = nullptr;
     /// Per-tile trace scratch, not a counter (not merged): the opaque occluder each light's last
     /// blocked shadow ray met, tested first by the next shadow ray to that light (POV-Ray's
     /// shadow cache; neighbouring samples are usually blocked by the same object). It changes
@@ -61,7 +66,12 @@ struct TraceOptions {
     int samplesPerPixel = 1;
     /// AOVs the render will ask TraceCamera for (the footprint turns differentials on).
     AovSet aovs;
+    /// Keep where each primitive came from (Tracer::Sources), for trace-pixel's node names.
+    bool keepSources = false;
 };
+
+/// The source of each render primitive (leaf shapes and CSG nodes), when asked for.
+using PrimitiveSources = std::unordered_map<const Primitive*, support::SourceRange>;
 
 /// Which subsystems the built scene needs and uses: "leave out what a scene does not need".
 /// Tests assert on these; `--stats` prints them.
@@ -129,6 +139,11 @@ class Tracer {
     virtual const FeatureReport& Features() const = 0;
     /// The scene's gamma rule, applied by RenderImage to the finished pixels.
     virtual OutputGamma Gamma() const { return {}; }
+    /// Where the primitives came from (empty unless TraceOptions::keepSources was set).
+    virtual const PrimitiveSources& Sources() const {
+        static const PrimitiveSources none;
+        return none;
+    }
     /// Seconds spent in Build().
     virtual double BuildSeconds() const = 0;
     /// Bytes held by the built scene (shapes, materials, BVH), for --stats and benchmarks.
