@@ -120,7 +120,9 @@ TEST(FresnelSwitch, PPolarisedPictureDiffersOnTheFresnelSphereOnly) {
         inside += onSphere;
         bool differs = on.image.pixels[i] != p.image.pixels[i];
         differing += differs;
-        if (!onSphere) EXPECT_FALSE(differs) << "pixel " << i << " is off the sphere";
+        if (!onSphere) {
+            EXPECT_FALSE(differs) << "pixel " << i << " is off the sphere";
+        }
     }
     EXPECT_GT(inside, 200);
     // Nearly every sphere pixel reflects a little less p light (Rp <= R everywhere).
