@@ -256,8 +256,9 @@ TEST_F(Cli, SceneErrorsExitWith1) {
 }
 
 TEST_F(Cli, UnwritableOutputExitsWith1) {
-    Outcome r =
-        Run({"render", Data("tiny.pov"), "-w", "8", "-h", "6", "-o", At("no/such/folder/x.png")});
+    // A missing folder is created (-o DIR/x.png, issue 12), but not in place of a file.
+    std::ofstream(At("plain")) << "a file, not a folder";
+    Outcome r = Run({"render", Data("tiny.pov"), "-w", "8", "-h", "6", "-o", At("plain/x.png")});
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
 }
