@@ -399,7 +399,7 @@ constexpr std::string_view kIgnoredBlocks[] = {
 
 constexpr std::string_view kUnsupportedBlocks[] = {
     "clipped_by",    "material_map",  "color_map",      "colour_map",   "pigment_map",
-    "normal_map",    "texture_map",   "slope_map",      "warp",         "function",
+    "normal_map",    "texture_map",   "slope_map",      "warp",
     "spline",        "mesh",          "mesh2",          "triangle",     "smooth_triangle",
     "polygon",       "height_field",  "text",           "lathe",        "sor",
     "prism",         "blob",          "superellipsoid", "isosurface",   "parametric",

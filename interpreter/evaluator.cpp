@@ -2,6 +2,7 @@
 
 #include "interpreter/builder.h"
 #include "interpreter/builtins.h"
+#include "interpreter/function_compiler.h"
 #include "interpreter/registry.h"
 #include "support/spelling.h"
 
@@ -628,6 +629,7 @@ Value Interp::EvalCall(const grammar::Expr& e) {
         AddSuggestion(d, e.text, IdentifierCandidates());
         Fail(std::move(d));
     }
+    if (v->Is(ValueKind::Function)) return CallFunctionValue(*this, e, *v);
     if (!v->Is(ValueKind::Macro))
         Fail(e.nameRange.IsValid() ? e.nameRange : e.range,
              fmt::format("'{}' is {}, not a macro", e.text, DescribeValue(*v)));

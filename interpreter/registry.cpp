@@ -10,7 +10,8 @@ const Registry& Registry::Get() {
 }
 
 Registry::Registry() {
-    for (auto family : {ObjectKeywords(), MaterialKeywords(), SceneKeywords(), TransformKeywords()})
+    for (auto family : {ObjectKeywords(), MaterialKeywords(), SceneKeywords(), TransformKeywords(),
+                        FunctionKeywords()})
         rows.insert(rows.end(), family.begin(), family.end());
     for (std::size_t i = 0; i < rows.size(); ++i) byName[rows[i].name].push_back(i);
 }

@@ -94,5 +94,6 @@ std::span<const KeywordInfo> ObjectKeywords();
 std::span<const KeywordInfo> MaterialKeywords();
 std::span<const KeywordInfo> SceneKeywords();
 std::span<const KeywordInfo> TransformKeywords();
+std::span<const KeywordInfo> FunctionKeywords();
 
 }  // namespace snell::interp

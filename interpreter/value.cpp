@@ -52,6 +52,8 @@ std::string_view KindName(ValueKind kind) {
             return "array";
         case ValueKind::Deferred:
             return "unsupported value";
+        case ValueKind::Function:
+            return "function";
     }
     return "value";
 }

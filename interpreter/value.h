@@ -48,6 +48,7 @@ enum class ValueKind : std::uint8_t {
     Array,       ///< `array[n][m] { ... }`
     Deferred,    ///< declared from something snell does not support: an error when used
     ColourMap,   ///< `color_map { [v colour] ... }` (payload scene::ColourMap)
+    Function,    ///< `function { ... }` (payload const fn::Program, function/program.h)
 };
 
 /// "float", "vector", "object"... for messages.

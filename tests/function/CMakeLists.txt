@@ -1,3 +1,3 @@
-add_executable(function_tests noise_test.cpp)
+add_executable(function_tests noise_test.cpp interval_test.cpp)
 target_link_libraries(function_tests PRIVATE snell_function snell_options GTest::gtest_main)
 gtest_discover_tests(function_tests)
