@@ -25,6 +25,8 @@ const char* ShapeName(scene::ShapeKind kind, const scene::Object& o) {
         case scene::ShapeKind::Cone: return "cone";
         case scene::ShapeKind::Disc: return "disc";
         case scene::ShapeKind::Torus: return "torus";
+        case scene::ShapeKind::Text: return "text";
+        case scene::ShapeKind::Prism: return "prism";
         case scene::ShapeKind::Csg:
             switch (o.AsCsg()->op) {
                 case scene::CsgOp::Union: return "union";

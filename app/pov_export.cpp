@@ -89,6 +89,16 @@ void AppendIfSet(std::string& out, const char* key, const glm::dvec3& colour,
 }
 
 void AppendParam(std::string& out, double value) { AppendNumber(out, value); }
+
+/// A POV-Ray string literal.
+void AppendString(std::string& out, const std::string& s) {
+    out += '"';
+    for (char ch : s) {
+        if (ch == '"' || ch == '\\') out += '\\';
+        out += ch;
+    }
+    out += '"';
+}
 void AppendParam(std::string& out, const glm::dvec3& value) { AppendVector(out, value); }
 
 /// `keyword { p1, p2, ...`: a shape's opening and its comma-separated parameters.
@@ -483,6 +493,44 @@ private:
             void operator()(const scene::Torus& t) {
                 AppendShapeHead(out, "torus", t.major, t.minor);
                 if (t.sturm) out += " sturm";
+            }
+            void operator()(const scene::Text& t) {
+                // As written: POV-Ray finds its own fonts, and -L finds the scene's.
+                out += "text { ttf ";
+                AppendString(out, t.data->font);
+                out += ' ';
+                AppendString(out, t.data->string);
+                out += ' ';
+                AppendNumber(out, t.data->thickness);
+                out += ", ";
+                AppendVector(out, t.data->offset);
+            }
+            void operator()(const scene::Prism& p) {
+                static const char* kSplines[] = {"linear_spline", "quadratic_spline",
+                                                 "cubic_spline", "bezier_spline"};
+                out += "prism { ";
+                // The defaults (linear spline and sweep) are left out. After a word, a
+                // negative height is written as 0 + h: snell's front end would read
+                // `conic_sweep -1` as a subtraction.
+                bool word = p.spline != scene::PrismSpline::Linear || p.conic;
+                if (p.spline != scene::PrismSpline::Linear) {
+                    out += kSplines[static_cast<int>(p.spline)];
+                    out += ' ';
+                }
+                if (p.conic) out += "conic_sweep ";
+                if (word && p.height1 < 0) out += "0 + ";
+                AppendNumber(out, p.height1);
+                out += ", ";
+                AppendNumber(out, p.height2);
+                out += ", " + std::to_string(p.points.size());
+                for (const glm::dvec2& q : p.points) {
+                    out += ", <";
+                    AppendNumber(out, q.x);
+                    out += ", ";
+                    AppendNumber(out, q.y);
+                    out += '>';
+                }
+                if (p.open) out += " open";
             }
             void operator()(const scene::Csg& c) { out += CsgKeyword(c.op) + std::string(" {"); }
         };

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 namespace snell::interp {
 
@@ -211,8 +212,11 @@ void Open(Interp& in, Stream&, BlockState& st, const Token& kw) {
         c->open = true;
     else if (auto* k = std::get_if<scene::Cone>(&shape))
         k->open = true;
+    else if (auto* p = std::get_if<scene::Prism>(&shape))
+        p->open = true;
     else
-        in.Fail(kw.range, fmt::format("'open' applies to cylinder and cone, not {}", st.Name()));
+        in.Fail(kw.range,
+                fmt::format("'open' applies to cylinder, cone and prism, not {}", st.Name()));
 }
 
 // sturm: the torus is solved with Sturm sequences (more robust, slower)
@@ -220,6 +224,8 @@ void Sturm(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     OptionalBool(in, s);
     if (auto* t = std::get_if<scene::Torus>(&Obj(st).v.object.shape))
         t->sturm = true;
+    else if (std::holds_alternative<scene::Prism>(Obj(st).v.object.shape))
+        return;  // snell's prism roots are bracketed on monotone pieces already
     else
         in.Warn(kw.range, fmt::format("'sturm' has no effect on {}", st.Name()));
 }
@@ -302,6 +308,105 @@ void DiscArgs(Interp& in, Stream& s, scene::Disc& d, const grammar::Expr&) {
 void TorusArgs(Interp& in, Stream& s, scene::Torus& t, const grammar::Expr&) {
     t.major = ReadFloat(in, s, "the major radius of the torus (a float)");
     t.minor = ReadFloat(in, s, "the minor radius of the torus (a float)");
+}
+
+/// A string argument (a font or file name, the text of `text`).
+std::string ReadString(Interp& in, Stream& s, std::string_view what, support::SourceRange* at) {
+    const Token& next = s.Peek();
+    if (!next.IsValue(ValueKind::String)) {
+        in.Fail(next.kind == Token::Kind::End ? s.EndRange() : next.range,
+                fmt::format("expected {}, found {}", what, Describe(next)));
+    }
+    Token t = s.Take();
+    if (at) *at = t.range;
+    return t.value.AsString();
+}
+
+/// Where a font named in a scene is: found like an include file (the scene's folder, the -L
+/// folders, snell's stdlib), then in Debian's fonts-povray folder, where POV-Ray's own fonts
+/// (timrom.ttf, cyrvetic.ttf, crystal.ttf, povlogo.ttf) are installed.
+std::string FindFont(Interp& in, const std::string& name, support::SourceRange at) {
+    namespace fs = std::filesystem;
+    std::vector<fs::path> dirs{fs::path(in.sources.Path(at.file)).parent_path()};
+    for (const std::string& lib : in.options.libraryPaths) dirs.emplace_back(lib);
+    if (!in.options.stdlibPath.empty()) dirs.emplace_back(in.options.stdlibPath);
+    dirs.emplace_back("/usr/share/fonts/truetype/povray");
+    fs::path asked(name);
+    std::error_code ec;
+    if (asked.is_absolute()) return fs::is_regular_file(asked, ec) ? asked.string() : "";
+    for (const fs::path& d : dirs)
+        if (fs::is_regular_file(d / asked, ec)) return (d / asked).string();
+    return "";
+}
+
+/// text { ttf "font.ttf" "string" thickness [, offset] [modifiers] }
+///   font        a TrueType font, found like an include file, then in fonts-povray
+///   string      the characters, one glyph each (the font's Macintosh Roman map first)
+///   thickness   the glyphs are extruded from z = 0 to z = thickness
+///   offset      added to the pen position after each character (default <0, 0>)
+void TextArgs(Interp& in, Stream& s, scene::Text& text, const grammar::Expr& block) {
+    auto data = std::make_shared<scene::TextData>();
+    const Token& kind = s.Peek();
+    if (!kind.IsKeyword("ttf"))
+        in.Fail(kind.kind == Token::Kind::End ? block.range : kind.range,
+                fmt::format("text needs 'ttf \"font.ttf\"' first, found {}", Describe(kind)));
+    s.Take();
+    support::SourceRange fontAt;
+    data->font = ReadString(in, s, "the font file name of text (a string)", &fontAt);
+    data->resolvedPath = FindFont(in, data->font, fontAt);
+    if (data->resolvedPath.empty())
+        in.Fail(fontAt, fmt::format("cannot find font file '{}'", data->font));
+    data->string = ReadString(in, s, "the string of text", nullptr);
+    data->thickness = ReadFloat(in, s, "the thickness of text (a float)");
+    if (s.Peek().kind == Token::Kind::Value && s.Peek().value.IsNumeric())
+        data->offset = ReadVector(in, s, "the offset of text (a vector)");
+    text.data = std::move(data);
+}
+
+/// prism { [linear_spline | quadratic_spline | cubic_spline | bezier_spline]
+///         [linear_sweep | conic_sweep] height1, height2, N, <u, v> * N [open] [modifiers] }
+///   the profile (u along x, v along z) swept along y from height1 to height2; conic_sweep
+///   scales it by y towards the apex at the origin. Sub-profiles close where a point repeats
+///   the first; quadratic and cubic splines add a control point before (and cubic one after)
+///   each sub-profile, bezier takes four points per piece.
+void PrismArgs(Interp& in, Stream& s, scene::Prism& p, const grammar::Expr& block) {
+    for (;;) {
+        const Token& t = s.Peek();
+        if (t.IsKeyword("linear_spline")) p.spline = scene::PrismSpline::Linear;
+        else if (t.IsKeyword("quadratic_spline")) p.spline = scene::PrismSpline::Quadratic;
+        else if (t.IsKeyword("cubic_spline")) p.spline = scene::PrismSpline::Cubic;
+        else if (t.IsKeyword("bezier_spline")) p.spline = scene::PrismSpline::Bezier;
+        else if (t.IsKeyword("linear_sweep")) p.conic = false;
+        else if (t.IsKeyword("conic_sweep")) p.conic = true;
+        else break;
+        s.Take();
+    }
+    p.height1 = ReadFloat(in, s, "the first height of the prism (a float)");
+    p.height2 = ReadFloat(in, s, "the second height of the prism (a float)");
+    support::SourceRange at;
+    double count = ReadFloat(in, s, "the number of points of the prism", &at);
+    static constexpr int kMinPoints[] = {3, 5, 6, 4};
+    int minimum = kMinPoints[static_cast<int>(p.spline)];
+    if (!(count >= minimum) || count != std::floor(count) || count > 1e7)
+        in.Fail(at, fmt::format("this prism needs a whole number of points, at least {}, not {}",
+                                minimum, count));
+    if (p.spline == scene::PrismSpline::Bezier && static_cast<long>(count) % 4 != 0)
+        in.Fail(at, "a bezier_spline prism takes four points per piece");
+    p.points.reserve(static_cast<std::size_t>(count));
+    for (long i = 0; i < static_cast<long>(count); ++i) {
+        glm::dvec3 q = ReadVector(in, s, "a point of the prism (a 2-vector)");
+        p.points.emplace_back(q.x, q.y);
+    }
+    if (p.height1 == p.height2)
+        in.Warn(block.nameRange.IsValid() ? block.nameRange : block.range,
+                "the prism's two heights are equal: it has no volume");
+}
+
+Value BuildText(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::Text>(in, s, b, TextArgs);
+}
+Value BuildPrism(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::Prism>(in, s, b, PrismArgs);
 }
 
 Value BuildSphere(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
@@ -397,6 +502,11 @@ const KeywordInfo kObjectKeywords[] = {
      "a flat disc, optionally with a hole"},
     {"torus", 0, nullptr, BuildTorus, "torus { major, minor [sturm] }",
      "a torus around the y axis"},
+    {"text", 0, nullptr, BuildText, "text { ttf \"font.ttf\" \"string\" thickness, offset }",
+     "TrueType glyphs extruded along z"},
+    {"prism", 0, nullptr, BuildPrism,
+     "prism { [spline] [sweep] height1, height2, N, <u,v>... [open] }",
+     "a 2D profile swept along y"},
     {"union", 0, nullptr, BuildCsg, "union { objects... }", "all objects, inner surfaces kept"},
     {"merge", 0, nullptr, BuildCsg, "merge { objects... }", "all objects, inner surfaces removed"},
     {"intersection", 0, nullptr, BuildCsg, "intersection { objects... }",
@@ -409,7 +519,7 @@ const KeywordInfo kObjectKeywords[] = {
     {"no_shadow", kObj, NoShadow, nullptr, "no_shadow", "the object casts no shadow"},
     {"hollow", kObj, Hollow, nullptr, "hollow [bool]", "the object is hollow (for media)"},
     {"inverse", kObj, Inverse, nullptr, "inverse", "swaps inside and outside"},
-    {"open", kObj, Open, nullptr, "open", "no end caps (cylinder, cone)"},
+    {"open", kObj, Open, nullptr, "open", "no end caps (cylinder, cone, prism)"},
     {"sturm", kObj, Sturm, nullptr, "sturm", "robust root solver (torus)"},
     {"no_image", kObj, IgnoredObjectFlag, nullptr, "no_image", "(not supported, ignored)"},
     {"no_reflection", kObj, IgnoredObjectFlag, nullptr, "no_reflection",

@@ -401,8 +401,8 @@ constexpr std::string_view kUnsupportedBlocks[] = {
     "clipped_by",    "material_map",  "color_map",      "colour_map",   "pigment_map",
     "normal_map",    "texture_map",   "slope_map",      "warp",
     "spline",        "mesh",          "mesh2",          "triangle",     "smooth_triangle",
-    "polygon",       "height_field",  "text",           "lathe",        "sor",
-    "prism",         "blob",          "superellipsoid", "isosurface",   "parametric",
+    "polygon",       "height_field",  "lathe",        "sor",
+    "blob",          "superellipsoid", "isosurface",   "parametric",
     "julia_fractal", "bicubic_patch", "quadric",        "poly",         "cubic",
     "quartic",       "ovus",          "lemon",          "sphere_sweep", "light_group",
 };

@@ -19,14 +19,17 @@ add_library(snell_render STATIC
     shapes/cone.cpp
     shapes/cylinder.cpp
     shapes/disc.cpp
+    shapes/font.cpp
     shapes/plane.cpp
+    shapes/prism.cpp
     shapes/sphere.cpp
     shapes/torus.cpp
 )
 target_include_directories(snell_render PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Freetype REQUIRED)  # text { ttf } (Debian libfreetype-dev)
 target_link_libraries(snell_render
     PUBLIC snell_scene snell_support snell_texture glm::glm Threads::Threads
-    PRIVATE snell_options)
+    PRIVATE snell_options Freetype::Freetype)
 
 # The render driver's sources (film, sampler, image output) are listed by their owner.
 include(${CMAKE_CURRENT_SOURCE_DIR}/render_driver.cmake OPTIONAL)

@@ -10,6 +10,7 @@
 #include "render/shapes/cylinder.h"
 #include "render/shapes/disc.h"
 #include "render/shapes/plane.h"
+#include "render/shapes/prism.h"
 #include "render/shapes/sphere.h"
 #include "render/shapes/torus.h"
 #include "render/tracer.h"
@@ -67,6 +68,8 @@ struct RenderScene {
     std::deque<Cone> cones;
     std::deque<Disc> discs;
     std::deque<Torus> tori;
+    std::deque<Profile> profiles;  ///< of prisms and text glyphs
+    std::deque<Prism> prisms;
     std::deque<CsgNode> csgNodes;
     std::deque<Affine> affines;
     std::vector<Material> materials;

@@ -4,6 +4,7 @@
 // deduplicates materials by content, and decides which subsystems the scene needs.
 
 #include "render/render_scene.h"
+#include "render/shapes/font.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -38,7 +39,10 @@ std::size_t RenderScene::MemoryBytes() const {
     bytes += spheres.size() * sizeof(Sphere) + planes.size() * sizeof(Plane) +
              boxes.size() * sizeof(Box) + cylinders.size() * sizeof(Cylinder) +
              cones.size() * sizeof(Cone) + discs.size() * sizeof(Disc) +
-             tori.size() * sizeof(Torus) + affines.size() * sizeof(Affine);
+             tori.size() * sizeof(Torus) + affines.size() * sizeof(Affine) +
+             prisms.size() * sizeof(Prism);
+    for (const Profile& p : profiles)
+        bytes += sizeof(Profile) + p.Segments().capacity() * sizeof(ProfileSegment);
     for (const CsgNode& c : csgNodes)
         bytes += sizeof(CsgNode) + c.ChildCount() * (sizeof(void*) + sizeof(Bounds3) + 1);
     bytes += materials.capacity() * sizeof(Material) + interiorIor.capacity() * sizeof(double);
@@ -168,6 +172,13 @@ class Builder {
     template <class F>
     void ForEach(const scene::ObjectList& list, F&& visit);
     Shape* MakeShape(const Object& o, const Transform& worldFromObject);
+    /// Gives a leaf its material, flags and identity, and adds it to prims.
+    void AddLeaf(Shape* shape, const Object& o, const Context& ctx,
+                 std::vector<const Primitive*>* prims, std::vector<std::uint32_t>* ids);
+    /// text { }: one prism per glyph.
+    void VisitText(const Object& o, const Transform& worldFromObject, const Context& ctx,
+                   bool inCsg, std::vector<const Primitive*>* prims,
+                   std::vector<std::uint32_t>* ids);
     const Affine* StoreAffine(const glm::dmat4& m, const glm::dmat4& inv);
     const Affine* LocalFrame(const Transform& worldFromObject, const dvec3& origin,
                              const dvec3& axis);
@@ -354,6 +365,18 @@ Shape* Builder::MakeShape(const Object& o, const Transform& worldFromObject) {
             sh->worldFromObject = affine();
             return sh;
         }
+        case scene::ShapeKind::Prism: {
+            const auto& p = std::get<scene::Prism>(o.shape);
+            Profile profile;
+            AddSplineContours(static_cast<SplineKind>(p.spline), p.points, &profile);
+            if (profile.Empty() || p.height1 == p.height2) return degenerate("prism");
+            profile.Finish();
+            const Profile* stored = &out.profiles.emplace_back(std::move(profile));
+            Shape* sh = &out.prisms.emplace_back(stored, p.height1, p.height2, p.conic, p.open);
+            sh->worldFromObject = affine();
+            return sh;
+        }
+        case scene::ShapeKind::Text:  // VisitText
         case scene::ShapeKind::Csg:
             break;
     }
@@ -406,16 +429,55 @@ void Builder::Visit(const Object& o, const Transform& worldFromParent, Context c
         ids->push_back(ctx.interiorId);
         return;
     }
+    if (o.Kind() == scene::ShapeKind::Text) return VisitText(o, worldFromObject, ctx, inCsg, prims, ids);
     Shape* shape = MakeShape(o, worldFromObject);
     if (!shape) return;
+    shape->inverse = o.inverse;
+    AddLeaf(shape, o, ctx, prims, ids);
+}
+
+void Builder::AddLeaf(Shape* shape, const Object& o, const Context& ctx,
+                      std::vector<const Primitive*>* prims, std::vector<std::uint32_t>* ids) {
     shape->material = MaterialFor(ctx);
     shape->interiorId = ctx.interiorId;
-    shape->inverse = o.inverse;
     shape->noShadow = ctx.noShadow;
     shape->objectId = ctx.objectId;
     if (options.keepSources) out.sources.emplace(shape, o.range);
     anyShadowCaster = anyShadowCaster || !ctx.noShadow;
     prims->push_back(shape);
+    ids->push_back(ctx.interiorId);
+}
+
+void Builder::VisitText(const Object& o, const Transform& worldFromObject, const Context& ctx,
+                        bool inCsg, std::vector<const Primitive*>* prims,
+                        std::vector<std::uint32_t>* ids) {
+    const scene::TextData& text = *std::get<scene::Text>(o.shape).data;
+    std::vector<Profile> glyphs;
+    std::string error;
+    if (!TextProfiles(text, &glyphs, &error)) {
+        diags.Error(o.range, error);
+        return;
+    }
+    if (glyphs.empty()) return;
+    // A glyph is a prism whose profile lies in the text's xy plane and whose sweep is z.
+    glm::dmat4 swap(0.0);
+    swap[0][0] = swap[1][2] = swap[2][1] = swap[3][3] = 1.0;
+    const Affine* affine = StoreAffine(worldFromObject.Matrix() * swap,
+                                       swap * worldFromObject.Inverse());
+    // POV-Ray's text is a union of its glyphs: each one a leaf of its own, or a merge of them
+    // where only the solid matters (inside CSG, or inverted).
+    bool group = (inCsg || o.inverse) && glyphs.size() > 1;
+    std::vector<const Primitive*> kids;
+    std::vector<std::uint32_t> kidIds;
+    for (Profile& g : glyphs) {
+        const Profile* profile = &out.profiles.emplace_back(std::move(g));
+        Shape* shape = &out.prisms.emplace_back(profile, 0.0, text.thickness, false, false);
+        shape->worldFromObject = affine;
+        shape->inverse = o.inverse && !group;
+        AddLeaf(shape, o, ctx, group ? &kids : prims, group ? &kidIds : ids);
+    }
+    if (!group) return;
+    prims->push_back(&out.csgNodes.emplace_back(CsgKind::Merge, std::move(kids), o.inverse));
     ids->push_back(ctx.interiorId);
 }
 

@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "scene/transform.h"
@@ -249,6 +250,34 @@ struct Torus {
     bool sturm = false;
 };
 
+/// `text { ttf "font" "string" thickness, offset }`: the glyph outlines in the xy plane (one
+/// em is one unit, the first glyph's left edge at x = 0), extruded from z = 0 to z = thickness,
+/// each glyph after the first moved by its advance, the font's kerning and `offset`.
+struct TextData {
+    std::string font;          ///< as written in the scene
+    std::string resolvedPath;  ///< found like an include file
+    std::string string;
+    double thickness = 1.0;
+    glm::dvec3 offset{0.0};
+};
+/// Shared, so that the variant of Object stays small.
+struct Text {
+    std::shared_ptr<const TextData> data;
+};
+
+enum class PrismSpline { Linear, Quadratic, Cubic, Bezier };
+/// `prism { [spline] [linear_sweep|conic_sweep] height1, height2, N, <u, v>... [open] }`:
+/// a profile in the xz plane (u along x, v along z) swept along y between the two heights
+/// (conic: scaled by y, from the apex at the origin). `points` are as written, control points
+/// included; the interpreter has checked that every sub-profile closes.
+struct Prism {
+    PrismSpline spline = PrismSpline::Linear;
+    bool conic = false;
+    bool open = false;
+    double height1 = 0.0, height2 = 1.0;
+    std::vector<glm::dvec2> points;
+};
+
 enum class CsgOp { Union, Merge, Intersection, Difference };
 
 struct Object;
@@ -339,11 +368,11 @@ struct Csg {
     ObjectList children;
 };
 
-enum class ShapeKind { Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Csg };
+enum class ShapeKind { Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg };
 
 /// One node of the object tree: a primitive or a CSG of children.
 struct Object {
-    std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Csg> shape;
+    std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg> shape;
     /// Maps this object's own coordinates to its parent's (the world for top-level objects).
     Transform parentFromObject;
     /// Null: inherit from the enclosing CSG, or POV-Ray's default texture at the top.

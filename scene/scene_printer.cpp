@@ -159,6 +159,17 @@ class TextPrinter {
                 s = "torus major " + Num(x.major) + " minor " + Num(x.minor) +
                     (x.sturm ? " sturm" : "");
             }
+            void operator()(const Text& x) {
+                s = "text font \"" + x.data->font + "\" string \"" + x.data->string +
+                    "\" thickness " + Num(x.data->thickness) + " offset " + Vec(x.data->offset);
+            }
+            void operator()(const Prism& x) {
+                static const char* kSplines[] = {"linear", "quadratic", "cubic", "bezier"};
+                s = std::string("prism ") + kSplines[static_cast<int>(x.spline)] +
+                    (x.conic ? " conic" : " linear") + " heights " + Num(x.height1) + " " +
+                    Num(x.height2) + " points " + std::to_string(x.points.size()) +
+                    (x.open ? " open" : "");
+            }
             void operator()(const Csg& x) {
                 s = std::string(CsgName(x.op)) + " (" + std::to_string(x.children.size()) +
                     " children)";
@@ -343,6 +354,20 @@ class JsonWriter {
             void operator()(const Torus& x) {
                 s += "\"kind\":\"torus\",\"major\":" + N(x.major) + ",\"minor\":" + N(x.minor) +
                      ",\"sturm\":" + B(x.sturm);
+            }
+            void operator()(const Text& x) {
+                s += "\"kind\":\"text\",\"font\":" + Quote(x.data->font) +
+                     ",\"string\":" + Quote(x.data->string) +
+                     ",\"thickness\":" + N(x.data->thickness) + ",\"offset\":" + V(x.data->offset);
+            }
+            void operator()(const Prism& x) {
+                s += "\"kind\":\"prism\",\"spline\":" + N(static_cast<int>(x.spline)) +
+                     ",\"conic\":" + B(x.conic) + ",\"open\":" + B(x.open) +
+                     ",\"height1\":" + N(x.height1) + ",\"height2\":" + N(x.height2) +
+                     ",\"points\":[";
+                for (std::size_t i = 0; i < x.points.size(); ++i)
+                    s += (i ? "," : "") + V(glm::dvec3(x.points[i], 0.0));
+                s += "]";
             }
             void operator()(const Csg& x) {
                 s += "\"kind\":" + Quote(CsgName(x.op)) + ",\"children\":[";

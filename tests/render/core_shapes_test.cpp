@@ -71,6 +71,32 @@ std::vector<ShapeCase> Cases() {
         {"torus", MakeObject(scene::Torus{1.0, 0.3, false}), true, false, NearCircle(1.0, 0.3)});
     c.push_back({"thin_torus", MakeObject(scene::Torus{1.0, 0.01, false}), true, false,
                  NearCircle(1.0, 0.01)});
+    scene::Prism holed;
+    holed.height1 = -0.5;
+    holed.height2 = 0.7;
+    holed.points = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1},
+                    {-0.4, -0.4}, {0.4, -0.4}, {0.4, 0.4}, {-0.4, 0.4}, {-0.4, -0.4}};
+    c.push_back({"prism_linear_hole", MakeObject(holed), true, false,
+                 InBox({-1.1, -0.6, -1.1}, {1.1, 0.8, 1.1})});
+    scene::Prism cubic;
+    cubic.spline = scene::PrismSpline::Cubic;
+    cubic.height1 = 0;
+    cubic.height2 = 0.8;
+    cubic.points = {{-1, 0}, {0, -1}, {1, 0}, {0, 1}, {-1, 0}, {0, -1}, {1, 0}};
+    c.push_back({"prism_cubic", MakeObject(cubic), true, false,
+                 InBox({-1.1, -0.1, -1.1}, {1.1, 0.9, 1.1})});
+    scene::Prism conic = holed;
+    conic.conic = true;
+    conic.height1 = 0.3;
+    conic.height2 = 1.0;
+    c.push_back({"prism_conic", MakeObject(conic), true, false,
+                 InBox({-1.1, 0.2, -1.1}, {1.1, 1.1, 1.1})});
+    auto glyph = std::make_shared<scene::TextData>();
+    glyph->font = glyph->resolvedPath = "/usr/share/fonts/truetype/povray/timrom.ttf";
+    glyph->string = "o";  // one glyph with a hole: quadratic pieces
+    glyph->thickness = 0.3;
+    c.push_back({"text_glyph", MakeObject(scene::Text{glyph}), true, false,
+                 InBox({-0.02, -0.02, -0.05}, {0.5, 0.5, 0.35})});
     return c;
 }
 
