@@ -198,10 +198,10 @@ TEST(Object, LightsInsideCsgMoveWithIt) {
     ExpectNear(e.scene->lights[0].position, {1, 2, 0});
 }
 
-TEST(Object, OpenAppliesToCylindersAndCones) {
+TEST(Object, OpenAppliesToCylindersConesAndPrisms) {
     Eval e("sphere { 0, 1 open }\n");
     EXPECT_EQ(e.Headlines(),
-              "test.pov:1:15: error: 'open' applies to cylinder and cone, not sphere\n");
+              "test.pov:1:15: error: 'open' applies to cylinder, cone and prism, not sphere\n");
 }
 
 TEST(Object, ObjectsCannotNestOutsideCsg) {
