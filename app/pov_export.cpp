@@ -274,6 +274,27 @@ private:
             return;
         }
         const scene::Pattern& pat = *p.pattern;
+        WritePatternHead(pat);
+        for (int i = 0; i < p.listCount; ++i) {
+            out += i ? ", " : " ";
+            AppendColour(out, p.listColours[static_cast<std::size_t>(i)]);
+        }
+        WritePatternModifiers(pat);
+        if (p.colourMap) {
+            out += " color_map {";
+            for (const scene::MapEntry& e : p.colourMap->entries) {
+                out += " [";
+                AppendNumber(out, e.value);
+                out += ' ';
+                AppendColour(out, e.colour);
+                out += ']';
+            }
+            out += " }";
+        }
+    }
+
+    /// The pattern keyword and its arguments (gradient's vector, spiral1's arms).
+    void WritePatternHead(const scene::Pattern& pat) {
         out += scene::PatternKindName(pat.kind);
         if (pat.kind == scene::PatternKind::Gradient) {
             out += ' ';
@@ -283,10 +304,10 @@ private:
             out += ' ';
             AppendNumber(out, pat.param);
         }
-        for (int i = 0; i < p.listCount; ++i) {
-            out += i ? ", " : " ";
-            AppendColour(out, p.listColours[static_cast<std::size_t>(i)]);
-        }
+    }
+
+    /// The pattern's modifiers: agate_turb, brick size, turbulence, frequency, phase, waves.
+    void WritePatternModifiers(const scene::Pattern& pat) {
         if (pat.kind == scene::PatternKind::Agate) AppendIfSet(out, "agate_turb", pat.param, 1.0);
         if (pat.kind == scene::PatternKind::Brick) {
             out += " brick_size ";
@@ -312,17 +333,30 @@ private:
                 AppendNumber(out, pat.waveExponent);
             }
         }
-        if (p.colourMap) {
-            out += " color_map {";
-            for (const scene::MapEntry& e : p.colourMap->entries) {
+    }
+
+    void WriteNormal(const scene::Normal& n) {
+        out += "normal { ";
+        WritePatternHead(*n.pattern);
+        out += ' ';
+        AppendNumber(out, n.amount);
+        WritePatternModifiers(*n.pattern);
+        AppendIfSet(out, "accuracy", n.accuracy, 0.02);
+        if (!n.slopeMap.empty()) {
+            out += " slope_map {";
+            for (const scene::SlopeEntry& e : n.slopeMap) {
                 out += " [";
                 AppendNumber(out, e.value);
-                out += ' ';
-                AppendColour(out, e.colour);
-                out += ']';
+                out += " <";
+                AppendNumber(out, e.height);
+                out += ", ";
+                AppendNumber(out, e.slope);
+                out += ">]";
             }
             out += " }";
         }
+        AppendTransform(out, n.textureFromNormal);
+        out += " }";
     }
 
     void WriteImageMap(const scene::ImageMap* image) {
@@ -415,10 +449,12 @@ private:
             out.resize(before);
         else
             out += '\n';
+        if (t.normal) {
+            Indent(depth + 1);
+            WriteNormal(*t.normal);
+            out += '\n';
+        }
         WriteTransformLine(placement * t.objectFromTexture, depth + 1);
-        if (t.hasNormal)
-            Warn("normal { } blocks are not kept in the scene data (snell does not render "
-                 "them yet); not exported");
         Indent(depth);
         out += '}';
     }

@@ -179,6 +179,8 @@ std::string FormatStatsText(const RenderReport& r) {
                       s.footprintSum / static_cast<double>(s.filteredLookups));
     else
         out += Printf("  textures    %llu lookups, none filtered\n", Ull(s.textureLookups));
+    if (s.normalPerturbations > 0)
+        out += Printf("  normals     %llu perturbed\n", Ull(s.normalPerturbations));
     if (r.features) {
         std::vector<std::string> names = r.features->Names();
         std::string list;
@@ -238,7 +240,8 @@ std::string FormatStatsJson(const RenderReport& r) {
     textures.Add("lookups", s.textureLookups)
         .Add("filtered", s.filteredLookups)
         .Add("mean_footprint",
-             s.filteredLookups ? s.footprintSum / static_cast<double>(s.filteredLookups) : 0.0);
+             s.filteredLookups ? s.footprintSum / static_cast<double>(s.filteredLookups) : 0.0)
+        .Add("normal_perturbations", s.normalPerturbations);
 
     JsonObject root;
     root.Add("scene", r.sceneFile)

@@ -616,7 +616,7 @@ class TextureState : public BlockState {
                 return true;
             }
             case ValueKind::Normal:
-                value.texture.hasNormal = true;
+                value.texture.normal = TextureNormalOf(t.value.Payload<NormalValue>());
                 return true;
             default:
                 return false;
@@ -624,6 +624,7 @@ class TextureState : public BlockState {
     }
     const scene::Pigment* CurrentPigment() const override { return &value.texture.pigment; }
     const scene::Finish* CurrentFinish() const override { return &value.texture.finish; }
+    const scene::Normal* CurrentNormal() const override { return value.texture.normal.get(); }
     scene::Transform PigmentPlacement() const override { return value.texture.objectFromTexture; }
     TextureValue value;
 };
@@ -636,15 +637,112 @@ Value BuildTexture(Interp& in, Stream& s, const grammar::Expr& block, const Bloc
 
 // ------------------------------------------------------------------------------ normal
 
-/// normal { ... }: bump patterns. Parsed (the body is not evaluated) and kept as a flag;
-/// the renderer does not perturb normals yet, which the first use reports once.
-Value BuildNormal(Interp& in, Stream&, const grammar::Expr& block, const BlockState*) {
-    if (!in.normalWarned) {
-        in.normalWarned = true;
-        in.Warn(block.nameRange.IsValid() ? block.nameRange : block.range,
-                "'normal' is not supported by the renderer yet; the surface stays smooth");
+/// normal { [Ident] [pattern [amount]] [bump_size F] [accuracy F] [slope_map { }]
+///          [pattern modifiers] [transforms] }
+///   pattern     bumps, dents, ripples, waves, wrinkles (bump formulas of their own) or any
+///               other pattern (its value is a height field; slope_map shapes it)
+///   amount      the bump size (0.5); bump_size F sets it too
+///   accuracy F  the sampling distance of a height field's gradient (0.02)
+/// A pattern or map snell does not render makes the normal smooth, with a warning.
+class NormalState : public PatternBlock {
+  public:
+    NormalState(const grammar::Expr& block, const BlockState* context)
+        : PatternBlock(ctx::Normal, block) {
+        if (context && context->CurrentNormal()) From(*context->CurrentNormal());
+        if (context) placement = context->PigmentPlacement();
+        normal.range = block.range;
     }
-    return Value::Block(ValueKind::Normal, std::make_shared<NormalValue>(NormalValue{block.range}));
+    void From(const scene::Normal& n) {
+        normal = n;
+        if (n.pattern) {
+            pattern = *n.pattern;
+            has = true;
+        }
+    }
+    void ApplyTransform(Interp&, const scene::Transform& t, support::SourceRange) override {
+        local = t * local;
+    }
+    void StartPattern(scene::PatternKind kind) override {
+        pattern.kind = kind;
+        has = true;
+    }
+    bool HasPattern() const override { return has; }
+    bool TakeValue(Interp& in, Stream&, Token& t) override {
+        switch (t.value.Kind()) {
+            case ValueKind::Normal: {
+                const NormalValue& v = t.value.Payload<NormalValue>();
+                if (v.unsupported) smooth = true;
+                From(v.normal);
+                normal.range = block.range;
+                return true;
+            }
+            case ValueKind::SlopeMap:
+                normal.slopeMap = t.value.Payload<SlopeMapValue>().entries;
+                return true;
+            case ValueKind::Float:
+                normal.amount = t.value.AsFloat();
+                return true;
+            default:
+                // Inside a smooth (unsupported) normal, whatever belongs to the unknown
+                // construct is dropped with it.
+                return smooth;
+        }
+    }
+    scene::Normal normal;
+    scene::Transform placement, local;
+    bool has = false;
+    bool smooth = false;  ///< something snell does not render: no perturbation
+};
+
+// bump_size F
+void BumpSize(Interp& in, Stream& s, BlockState& st, const Token&) {
+    static_cast<NormalState&>(st).normal.amount = ReadFloat(in, s, "the bump_size (a float)");
+}
+// accuracy F
+void Accuracy(Interp& in, Stream& s, BlockState& st, const Token&) {
+    static_cast<NormalState&>(st).normal.accuracy = ReadPositive(in, s, "the accuracy");
+}
+// no_bump_scale [bool]
+void NoBumpScale(Interp& in, Stream& s, BlockState&, const Token& kw) {
+    OptionalBool(in, s);
+    WarnUnsupported(in, kw, "ignored (bumps scale with the normal)");
+}
+// A pattern snell does not render inside a normal: the surface stays smooth.
+void UnsupportedNormalPattern(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    auto& n = static_cast<NormalState&>(st);
+    if (!n.smooth)
+        in.Warn(kw.range, fmt::format("the '{}' normal pattern is not supported by snell; the "
+                                      "surface stays smooth",
+                                      kw.name));
+    n.smooth = true;
+}
+
+Value BuildNormal(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
+    NormalState st(block, context);
+    ReadBody(in, s, st);
+    NormalValue v;
+    v.normal = st.normal;
+    v.unsupported = st.smooth;
+    if (st.has && !st.smooth) {
+        scene::Transform local = st.placement.IsIdentity()
+                                     ? st.local
+                                     : st.placement.Inverted() * st.local * st.placement;
+        v.normal.textureFromNormal = local * v.normal.textureFromNormal;
+        v.normal.pattern = std::make_shared<const scene::Pattern>(st.pattern);
+    } else {
+        v.normal.pattern.reset();
+    }
+    return Value::Block(ValueKind::Normal, std::make_shared<NormalValue>(std::move(v)));
+}
+
+/// normal_map { }, bump_map { }: not rendered; the normal they are in stays smooth.
+Value BuildUnsupportedNormalBlock(Interp& in, Stream&, const grammar::Expr& block,
+                                  const BlockState*) {
+    in.Warn(block.nameRange.IsValid() ? block.nameRange : block.range,
+            fmt::format("'{}' is not supported by snell; the surface stays smooth", block.text));
+    NormalValue v;
+    v.unsupported = true;
+    return Value::Block(ValueKind::Normal, std::make_shared<NormalValue>(std::move(v)));
 }
 
 // ------------------------------------------------------------------------------ material
@@ -704,8 +802,17 @@ const KeywordInfo kMaterialKeywords[] = {
      "mirror reflection, constant, angle-dependent or Fresnel"},
     {"interior", 0, nullptr, BuildInterior, "interior { [Ident] ior ... }",
      "what is inside a solid: index of refraction"},
-    {"normal", 0, nullptr, BuildNormal, "normal { pattern }",
-     "bump pattern (parsed; not rendered yet)"},
+    {"normal", 0, nullptr, BuildNormal, "normal { pattern [amount] bump_size slope_map }",
+     "bumps: perturbs the surface normal by a pattern"},
+    {"normal_map", 0, nullptr, BuildUnsupportedNormalBlock, "normal_map { [value normal] }",
+     "normals blended by a pattern (not supported: the surface stays smooth)"},
+    {"bump_map", 0, nullptr, BuildUnsupportedNormalBlock, "bump_map { png \"file\" }",
+     "an image as bump heights (not supported: the surface stays smooth)"},
+    {"bump_size", ctx::Normal, BumpSize, nullptr, "bump_size F", "depth of the bumps (0.5)"},
+    {"accuracy", ctx::Normal, Accuracy, nullptr, "accuracy F",
+     "sampling distance of a pattern's slope (0.02)"},
+    {"no_bump_scale", ctx::Normal, NoBumpScale, nullptr, "no_bump_scale [bool]",
+     "bumps keep their depth when scaled (ignored)"},
     {"material", 0, nullptr, BuildMaterial, "material { [Ident] texture interior }",
      "a texture and an interior together"},
     {"image_map", 0, nullptr, BuildImageMap,
@@ -768,6 +875,11 @@ const KeywordInfo kMaterialKeywords[] = {
 
 }  // namespace
 
+std::shared_ptr<const scene::Normal> TextureNormalOf(const NormalValue& v) {
+    if (!v.normal.pattern) return nullptr;
+    return std::make_shared<const scene::Normal>(v.normal);
+}
+
 std::span<const KeywordInfo> MaterialKeywords() {
     static const std::vector<KeywordInfo> rows = [] {
         std::vector<KeywordInfo> r(std::begin(kMaterialKeywords), std::end(kMaterialKeywords));
@@ -775,9 +887,14 @@ std::span<const KeywordInfo> MaterialKeywords() {
             r.push_back({f.name, ctx::ImageMap, ImageFormat, nullptr, f.name, f.doc});
         std::span<const KeywordInfo> patterns = PatternKeywords();
         r.insert(r.end(), patterns.begin(), patterns.end());
-        for (std::string_view name : kUnsupportedPatterns)
+        for (std::string_view name : kUnsupportedPatterns) {
             r.push_back({name, ctx::Pigment | ctx::Texture, UnsupportedPattern, nullptr, name,
                          "a POV-Ray pattern snell does not render (an error)"});
+            r.push_back({name, ctx::Normal, UnsupportedNormalPattern, nullptr, name,
+                         "a POV-Ray pattern snell does not render as a normal (smooth)"});
+        }
+        r.push_back({"checker", ctx::Normal, UnsupportedNormalPattern, nullptr, "checker",
+                     "a block pattern normal (not supported: smooth)"});
         return r;
     }();
     return rows;

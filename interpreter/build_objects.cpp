@@ -1,4 +1,5 @@
 // Object blocks: the primitives, CSG, object { }, and the modifiers every object takes.
+#include "interpreter/build_patterns.h"
 #include "interpreter/builder.h"
 #include "interpreter/registry.h"
 
@@ -52,6 +53,9 @@ class ObjectState : public BlockState {
         return Base() ? &Base()->finish : nullptr;
     }
     const scene::Interior* CurrentInterior() const override { return v.object.interior.get(); }
+    const scene::Normal* CurrentNormal() const override {
+        return Base() ? Base()->normal.get() : nullptr;
+    }
     scene::Transform PigmentPlacement() const override {
         if (!Tex()) return {};  // a new texture is placed where the object is now
         return v.object.parentFromObject * v.object.objectFromTexture * Tex()->objectFromTexture;
@@ -158,7 +162,7 @@ bool ObjectState::TakeValue(Interp& in, Stream& s, Token& t) {
             AttachFinish(in, t.value.Payload<FinishValue>(), t.range);
             return true;
         case ValueKind::Normal:
-            EditTexture(in, t.range).hasNormal = true;
+            EditTexture(in, t.range).normal = TextureNormalOf(t.value.Payload<NormalValue>());
             return true;
         case ValueKind::Interior:
             v.object.interior =

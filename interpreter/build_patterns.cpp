@@ -93,7 +93,7 @@ void Brick(Interp& in, Stream& s, BlockState& st, const Token&) {
     b.listColours = {scene::Colour{glm::dvec3(0.5), 0, 0}, scene::Colour{{0.6, 0.15, 0.15}, 0, 0},
                      scene::Colour{}};
     b.listCount = 2;
-    ReadListColours(in, s, b, 2, "a brick colour");
+    if (st.where == ctx::Pigment) ReadListColours(in, s, b, 2, "a brick colour");
 }
 
 /// hexagon [colour [, colour [, colour]]]: blue, green and red by default.
@@ -103,7 +103,7 @@ void Hexagon(Interp& in, Stream& s, BlockState& st, const Token&) {
     b.listColours = {scene::Colour{{0, 0, 1}, 0, 0}, scene::Colour{{0, 1, 0}, 0, 0},
                      scene::Colour{{1, 0, 0}, 0, 0}};
     b.listCount = 3;
-    ReadListColours(in, s, b, 3, "a hexagon colour");
+    if (st.where == ctx::Pigment) ReadListColours(in, s, b, 3, "a hexagon colour");
 }
 
 /// spiral1 N: N arms winding around the z axis.
@@ -233,12 +233,7 @@ class ColourMapState : public BlockState {
 };
 
 void ColourMapState::ReadEntry(Interp& in, const grammar::Expr& entry) {
-    Stream s(in, entry.body);
-    s.SetEndRange({entry.range.file,
-                   entry.range.end > entry.range.begin ? entry.range.end - 1 : entry.range.end,
-                   entry.range.end});
-    std::vector<Token> items;
-    while (!s.AtEnd()) items.push_back(s.Take());
+    std::vector<Token> items = MapEntryTokens(in, entry);
     auto isFloat = [](const Token& t) { return t.IsValue(ValueKind::Float); };
     auto colourOf = [&](const Token& t) {
         if (t.kind != Token::Kind::Value)
@@ -275,13 +270,51 @@ Value BuildColourMap(Interp& in, Stream& s, const grammar::Expr& block, const Bl
                         std::make_shared<scene::ColourMap>(std::move(st.map)));
 }
 
-constexpr CtxSet kPig = ctx::Pigment;
+// ------------------------------------------------------------------------------ slope_map
+
+/// slope_map { [Ident] [V <height, slope>] ... }
+///   entries   the bump height and its slope at each pattern value (a normal's height field:
+///             cubic between entries, constant outside); entries in increasing order
+class SlopeMapState : public BlockState {
+  public:
+    using BlockState::BlockState;
+    bool TakeValue(Interp& in, Stream&, Token& t) override {
+        if (t.value.Is(ValueKind::SlopeMap)) {
+            map = t.value.Payload<SlopeMapValue>();
+            return true;
+        }
+        if (!t.source || t.source->kind != grammar::Expr::Kind::Entry) return false;
+        std::vector<Token> items = MapEntryTokens(in, *t.source);
+        if (items.size() != 2 || !items[0].IsValue(ValueKind::Float))
+            in.Fail(t.source->range, "a slope_map entry is [value <height, slope>]");
+        glm::dvec3 hs = Convert(in, items[1].value, ArgType::Vector, items[1].range,
+                                "the height and slope (a 2-vector)")
+                            .AsVec3();
+        map.entries.push_back({items[0].value.AsFloat(), hs.x, hs.y});
+        if (map.entries.size() > 256) in.Fail(t.source->range, "a slope_map has at most 256 entries");
+        return true;
+    }
+    SlopeMapValue map;
+};
+
+Value BuildSlopeMap(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
+    SlopeMapState st(0, block);
+    ReadBody(in, s, st);
+    for (std::size_t i = 1; i < st.map.entries.size(); ++i)
+        if (st.map.entries[i].value < st.map.entries[i - 1].value)
+            in.Fail(block.range, "slope_map entries must be in increasing order");
+    return Value::Block(ValueKind::SlopeMap, std::make_shared<SlopeMapValue>(std::move(st.map)));
+}
+
+constexpr CtxSet kPig = ctx::Pigment | ctx::Normal;
 
 const KeywordInfo kRows[] = {
     {"color_map", 0, nullptr, BuildColourMap, "color_map { [value colour] ... }",
      "the colours of a pattern's values"},
     {"colour_map", 0, nullptr, BuildColourMap, "colour_map { [value colour] ... }",
      "the colours of a pattern's values"},
+    {"slope_map", 0, nullptr, BuildSlopeMap, "slope_map { [value <height, slope>] ... }",
+     "the bump heights of a normal pattern's values"},
     {"gradient", kPig, Gradient, nullptr, "gradient V", "ramps along the direction V"},
     {"turbulence", kPig, Turbulence, nullptr, "turbulence F | V",
      "stirs the pattern with noise (octaves, omega, lambda)"},
@@ -303,6 +336,17 @@ const KeywordInfo kRows[] = {
 };
 
 }  // namespace
+
+std::vector<Token> MapEntryTokens(Interp& in, const grammar::Expr& entry) {
+    // The one place that streams a map entry's items (colour_map, slope_map).
+    Stream s(in, entry.body);
+    s.SetEndRange({entry.range.file,
+                   entry.range.end > entry.range.begin ? entry.range.end - 1 : entry.range.end,
+                   entry.range.end});
+    std::vector<Token> items;
+    while (!s.AtEnd()) items.push_back(s.Take());
+    return items;
+}
 
 std::span<const KeywordInfo> PatternKeywords() {
     static const std::vector<KeywordInfo> rows = [] {

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <span>
+#include <vector>
 
 /// POV-Ray's patterns and their modifiers inside pigment { } (and later normal { }): the
 /// pattern keywords (agate, bozo, gradient V...), turbulence/octaves/omega/lambda, frequency,
@@ -29,6 +30,13 @@ class PatternBlock : public BlockState {
     /// Any modifier that only a general pattern can honour (turbulence, wave types...).
     bool patternModifiers = false;
 };
+
+/// The items of a map entry `[ ... ]` (colour_map, slope_map), evaluated.
+std::vector<Token> MapEntryTokens(Interp& in, const grammar::Expr& entry);
+
+/// What a texture keeps of a `normal { }`: null when it perturbs nothing (no pattern, or one
+/// snell does not render).
+std::shared_ptr<const scene::Normal> TextureNormalOf(const NormalValue& v);
 
 /// The rows of the pattern keywords and modifiers (ctx::Pigment) and of color_map.
 std::span<const KeywordInfo> PatternKeywords();

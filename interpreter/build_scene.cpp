@@ -1,5 +1,6 @@
 // Scene-level blocks: camera, light_source, global_settings, background, #default, and the
 // POV-Ray blocks snell does not support (ignored with a warning, or refused).
+#include "interpreter/build_patterns.h"
 #include "interpreter/builder.h"
 #include "interpreter/registry.h"
 
@@ -38,7 +39,10 @@ class CameraState : public BlockState {
             declaredAt = t.range;
             return true;
         }
-        if (t.value.Is(ValueKind::Normal)) return true;  // camera normal: warned once already
+        if (t.value.Is(ValueKind::Normal)) {
+            in.Warn(t.range, "a camera normal is not supported by snell; ignored");
+            return true;
+        }
         return false;
     }
     /// Settings other than transforms cannot modify a declared camera.
@@ -509,7 +513,7 @@ class DefaultState : public BlockState {
                 texture.finish = t.value.Payload<FinishValue>().finish;
                 return true;
             case ValueKind::Normal:
-                texture.hasNormal = true;
+                texture.normal = TextureNormalOf(t.value.Payload<NormalValue>());
                 return true;
             default:
                 return false;
@@ -517,6 +521,7 @@ class DefaultState : public BlockState {
     }
     const scene::Pigment* CurrentPigment() const override { return &texture.pigment; }
     const scene::Finish* CurrentFinish() const override { return &texture.finish; }
+    const scene::Normal* CurrentNormal() const override { return texture.normal.get(); }
     scene::Texture texture;
 };
 

@@ -33,6 +33,7 @@ class BlockState {
     virtual const scene::Pigment* CurrentPigment() const { return nullptr; }
     virtual const scene::Finish* CurrentFinish() const { return nullptr; }
     virtual const scene::Interior* CurrentInterior() const { return nullptr; }
+    virtual const scene::Normal* CurrentNormal() const { return nullptr; }
     /// Where a pigment of this block sits, as a map from pigment-placement space to this
     /// block's space, so a nested pigment's own transforms apply where the pattern is now.
     virtual scene::Transform PigmentPlacement() const { return {}; }

@@ -39,8 +39,10 @@ constexpr CtxSet ImageMap = 1u << 10;
 constexpr CtxSet Material = 1u << 11;
 constexpr CtxSet Background = 1u << 12;
 constexpr CtxSet Default = 1u << 13;
+constexpr CtxSet Normal = 1u << 14;
 /// Blocks that take translate/rotate/scale/matrix/transform.
-constexpr CtxSet Transformable = Object | Texture | Pigment | Camera | Light | Transform | Material;
+constexpr CtxSet Transformable =
+    Object | Texture | Pigment | Camera | Light | Transform | Material | Normal;
 }  // namespace ctx
 
 /// Reads a modifier's arguments from the stream and applies it to the block being built.

@@ -34,6 +34,8 @@ std::string_view KindName(ValueKind kind) {
             return "pigment";
         case ValueKind::ColourMap:
             return "color_map";
+        case ValueKind::SlopeMap:
+            return "slope_map";
         case ValueKind::Finish:
             return "finish";
         case ValueKind::Normal:

@@ -49,6 +49,7 @@ enum class ValueKind : std::uint8_t {
     Deferred,    ///< declared from something snell does not support: an error when used
     ColourMap,   ///< `color_map { [v colour] ... }` (payload scene::ColourMap)
     Function,    ///< `function { ... }` (payload const fn::Program, function/program.h)
+    SlopeMap,    ///< `slope_map { [v <height, slope>] ... }` (payload SlopeMapValue)
 };
 
 /// "float", "vector", "object"... for messages.
@@ -83,9 +84,14 @@ struct ReflectionValue {
     std::optional<scene::FresnelMode> mode;  ///< `fresnel schlick|polarized` (extension)
 };
 
-/// `normal { ... }`: parsed, not rendered yet.
+/// `normal { ... }`.
 struct NormalValue {
-    support::SourceRange range;
+    scene::Normal normal;
+    bool unsupported = false;  ///< held something snell does not render (it stays smooth)
+};
+
+struct SlopeMapValue {
+    std::vector<scene::SlopeEntry> entries;
 };
 
 struct MaterialValue {

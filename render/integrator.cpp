@@ -139,8 +139,13 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
     PigmentColour pig = PigmentAt(mat, si, width, stats);
     if (stats.aovs && mat.HasPattern())
         RecordLookupFootprint(mat, scene.textureFilter, si, width, stats.aovs);
-    // POV-Ray shades with the normal turned towards the viewer.
+    // POV-Ray shades with the normal turned towards the viewer, then perturbed by the
+    // texture's normal pattern (lighting, highlights, reflection and refraction all use it).
     dvec3 n = glm::dot(si.n, ray.d) > 0 ? -si.n : si.n;
+    if (mat.normal) {
+        n = PerturbNormal(*mat.normal, mat.normalPlacement, si.p, n);
+        ++stats.normalPerturbations;
+    }
     double cosI = std::clamp(-glm::dot(ray.d, n), 0.0, 1.0);
     RayTreeRecorder* rec = stats.recorder;
     if (rec) {
@@ -266,7 +271,18 @@ dvec3 WhittedIntegrator::Reflect(const RayDifferential& ray, const SurfaceIntera
                                  const dvec3& n, double weight, int level,
                                  const InteriorStack& interiors, RayStats& stats,
                                  RayKind kind) const {
-    dvec3 dir = SafeNormalize(ray.d - 2.0 * glm::dot(ray.d, n) * n, n);
+    dvec3 dir = ray.d - 2.0 * glm::dot(ray.d, n) * n;
+    // A perturbed normal can send the ray into the surface: then POV-Ray reflects about the
+    // geometric normal instead (if the ray also went behind the perturbed one), or mirrors the
+    // ray back out.
+    dvec3 raw = glm::dot(si.n, ray.d) > 0 ? -si.n : si.n;
+    if (double below = glm::dot(dir, raw); below < 0) {
+        if (glm::dot(dir, n) < 0)
+            dir = ray.d - 2.0 * glm::dot(ray.d, raw) * raw;
+        else
+            dir -= 2.0 * below * raw;
+    }
+    dir = SafeNormalize(dir, n);
     RayDifferential r(scene.offset.Origin(si, dir), dir);
     SpawnedFrom(ray, si, &r);
     if (ray.hasDifferentials) ReflectDifferentials(ray, si, n, &r);

@@ -43,6 +43,13 @@ Material MakeMaterial(std::shared_ptr<const scene::Texture> texture,
         m.worldFromPigment = Affine(worldFromPigment.Matrix(), worldFromPigment.Inverse());
         m.worldFromPigmentTransform = worldFromPigment;
     }
+    if (const scene::Normal* n = m.texture->normal.get(); n && n->pattern) {
+        scene::Transform worldFromNormal =
+            worldFromTexture * m.texture->objectFromTexture * n->textureFromNormal;
+        m.normal = n;
+        m.normalPlacement =
+            NormalPlacement::From(worldFromNormal.Matrix(), worldFromNormal.Inverse());
+    }
     switch (pig.kind) {
         case scene::PigmentKind::Solid:
             m.opaque = IsOpaque(pig.colour);

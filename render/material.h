@@ -3,6 +3,7 @@
 #include "render/affine.h"
 #include "render/interaction.h"
 #include "render/math.h"
+#include "render/texture/normal.h"
 #include "render/texture/texture_evaluator.h"
 #include "scene/scene.h"
 
@@ -34,6 +35,9 @@ struct Material {
     std::optional<Affine> worldFromPigment;
     /// The same map as a scene transform, for the texture module's TextureContext.
     scene::Transform worldFromPigmentTransform;
+    /// The texture's normal pattern (null: the geometric normal) and where it sits.
+    const scene::Normal* normal = nullptr;
+    NormalPlacement normalPlacement;
     double ior = 1.0;
     bool opaque = true;              ///< the pigment never has filter or transmit
     bool reflective = false;         ///< some reflection colour is non-zero

@@ -233,7 +233,8 @@ const Affine* Builder::LocalFrame(const Transform& worldFromObject, const dvec3&
 
 std::uint32_t Builder::MaterialFor(const Context& ctx) {
     const scene::Texture* tex = ctx.texture.get();
-    bool pattern = tex->pigment.kind != scene::PigmentKind::Solid;
+    // A patterned pigment or a normal depends on where the texture sits.
+    bool pattern = tex->pigment.kind != scene::PigmentKind::Solid || tex->normal;
     // Solid pigments do not depend on where the texture sits, so their leaves can share.
     if (lastCacheable && !pattern && tex == lastTexture.get() &&
         ctx.interior.get() == lastInterior.get())
@@ -247,6 +248,7 @@ std::uint32_t Builder::MaterialFor(const Context& ctx) {
     key.AddPointer(pig.image.get());
     key.AddPointer(pig.pattern.get());
     key.AddPointer(pig.colourMap.get());
+    key.AddPointer(tex->normal.get());
     const scene::Finish& f = tex->finish;
     key.Add(f.ambient);
     key.Add(f.emission);
@@ -260,6 +262,7 @@ std::uint32_t Builder::MaterialFor(const Context& ctx) {
     key.Add(ctx.interior ? ctx.interior->ior : 1.0);
     if (pattern) {
         key.Add(pig.textureFromPigment);
+        if (tex->normal) key.Add(tex->normal->textureFromNormal);
         key.Add(tex->objectFromTexture);
         key.Add(ctx.worldFromTexture);
     }
@@ -546,6 +549,7 @@ bool Builder::Run() {
         if (!m.opaque) out.transparency = true;
         if (m.reflective) f.reflection = true;
         if (m.HasPattern()) f.textures = true;
+        if (m.normal) f.normals = true;
     }
     out.transparentShadows = out.shadows && out.transparency;
     out.textureFilter = EffectiveTextureFilter(options.textureFilter, in.globals.textureFilter);

@@ -25,6 +25,7 @@ void RayStats::Merge(const RayStats& o) {
     differentialRays += o.differentialRays;
     textureLookups += o.textureLookups;
     filteredLookups += o.filteredLookups;
+    normalPerturbations += o.normalPerturbations;
     footprintSum += o.footprintSum;
     maxDepth = std::max(maxDepth, o.maxDepth);
 }
@@ -42,6 +43,7 @@ std::vector<std::string> FeatureReport::Names() const {
     add(bvh, "bvh");
     add(csg, "csg");
     add(textures, "textures");
+    add(normals, "normals");
     add(differentials && !differentialsForAov, "differentials");
     add(differentialsForAov, "differentials-for-aov");
     return names;

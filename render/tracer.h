@@ -36,6 +36,7 @@ struct RayStats {
     std::uint64_t differentialRays = 0;   ///< rays that carried differentials to a hit
     std::uint64_t textureLookups = 0;
     std::uint64_t filteredLookups = 0;
+    std::uint64_t normalPerturbations = 0;  ///< shaded points whose normal a pattern perturbed
     double footprintSum = 0.0;  ///< sum of filter widths of filtered lookups (mean = / count)
     int maxDepth = 0;           ///< deepest ray-tree level reached
     /// Where the integrator records the current camera sample's AOVs (set by TraceCamera for
@@ -87,6 +88,7 @@ struct FeatureReport {
     bool differentials = false;        ///< rays carry differentials (only for filtered textures)
     bool differentialsForAov = false;  ///< ... only because the footprint AOV needs them
     bool filteredTextures = false;  ///< some pattern lookup is filtered (distance or differentials)
+    bool normals = false;           ///< some texture perturbs the normal (normal { })
     std::size_t boundedPrimitives = 0;
     std::size_t unboundedPrimitives = 0;
     std::size_t bvhNodes = 0;

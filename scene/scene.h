@@ -192,11 +192,30 @@ struct Finish {
     support::SourceRange range;
 };
 
-/// Whether the texture has a normal{} block (parsed, reported as unsupported for rendering).
+/// One slope_map entry: at pattern value `value`, the bump height and its slope.
+struct SlopeEntry {
+    double value = 0.0;
+    double height = 0.0;
+    double slope = 0.0;
+};
+
+/// `normal { pattern [amount] bump_size accuracy slope_map transforms }`: perturbs the surface
+/// normal (render/texture/normal.h). bumps, dents, ripples, waves and wrinkles have their own
+/// formulas; any other pattern tilts the normal against its gradient, sampled as POV-Ray does.
+struct Normal {
+    std::shared_ptr<const scene::Pattern> pattern;  ///< null: no perturbation
+    double amount = 0.5;     ///< bump_size (the float after the pattern keyword)
+    double accuracy = 0.02;  ///< the sampling distance of the gradient
+    std::vector<SlopeEntry> slopeMap;  ///< empty: the pattern's value is the height
+    Transform textureFromNormal;       ///< the normal's own modifiers
+    support::SourceRange range;
+};
+
 struct Texture {
     Pigment pigment;
     Finish finish;
-    bool hasNormal = false;
+    /// Null: the surface normal as it is.
+    std::shared_ptr<const Normal> normal;
     Transform objectFromTexture;  ///< the texture's own modifiers
     support::SourceRange range;
 };

@@ -127,7 +127,9 @@ class TextPrinter {
         Line(depth, "texture @" + Where(sources, t.range));
         PrintPigment(depth + 1, t.pigment);
         PrintFinish(depth + 1, t.finish);
-        if (t.hasNormal) Line(depth + 1, "normal (not rendered)");
+        if (t.normal)
+            Line(depth + 1, std::string("normal ") + PatternKindName(t.normal->pattern->kind) +
+                                " " + Num(t.normal->amount));
         if (!t.objectFromTexture.IsIdentity())
             Line(depth + 1, "objectFromTexture " + Matrix(t.objectFromTexture));
     }
@@ -319,7 +321,7 @@ class JsonWriter {
     }
     std::string TextureJson(const scene::Texture& t) {
         return "{\"pigment\":" + PigmentJson(t.pigment) + ",\"finish\":" + FinishJson(t.finish) +
-               ",\"hasNormal\":" + B(t.hasNormal) +
+               ",\"hasNormal\":" + B(t.normal != nullptr) +
                ",\"objectFromTexture\":" + M(t.objectFromTexture) + ",\"at\":" + At(t.range) + "}";
     }
     std::string ObjectJson(const scene::Object& o) {

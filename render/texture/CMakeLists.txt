@@ -8,6 +8,7 @@ add_library(snell_texture STATIC
     ${CMAKE_CURRENT_LIST_DIR}/checker.cpp
     ${CMAKE_CURRENT_LIST_DIR}/image_mapping.cpp
     ${CMAKE_CURRENT_LIST_DIR}/image_texture.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/normal.cpp
     ${CMAKE_CURRENT_LIST_DIR}/pattern.cpp
     ${CMAKE_CURRENT_LIST_DIR}/texture_context.cpp
     ${CMAKE_CURRENT_LIST_DIR}/texture_evaluator.cpp

@@ -7,6 +7,7 @@
 #include <glm/vec4.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -118,39 +119,18 @@ double Radial(const glm::dvec3& p) {
     return 0.25 + (std::atan2(p.x, p.z) + std::numbers::pi) / kTwoPi;
 }
 
-/// The wave sources of ripples and waves (POV-Ray's ten, measured): source i is the unit
-/// vector along DNoise(i, 0, 0); its frequency (waves only) is r/32767 + 0.01 with r the i-th
-/// output of POV-Ray's generator seeded with -560851967.
-struct WaveSources {
-    static constexpr int kCount = 10;
-    glm::dvec3 centre[kCount];
-    double frequency[kCount];
-    WaveSources() {
-        std::uint32_t next = static_cast<std::uint32_t>(-560851967);
-        for (int i = 0; i < kCount; ++i) {
-            centre[i] = glm::normalize(fn::DNoise(glm::dvec3(i, 0, 0)));
-            next = next * 1812433253u + 12345u;
-            frequency[i] = static_cast<double>((next >> 16) & 0x7fffu) / 32767.0 + 0.01;
-        }
-    }
-};
-const WaveSources& Sources() {
-    static const WaveSources sources;
-    return sources;
-}
-
 /// ripples and waves: sums of spherical sine waves around the sources; the pattern's frequency
 /// and phase act inside the sum and again on the result, as in POV-Ray.
 double Ripples(const scene::Pattern& pat, const glm::dvec3& p, bool waves) {
-    const WaveSources& src = Sources();
+    const WaveSource* src = WaveSources();
     double sum = 0.0;
-    for (int i = 0; i < WaveSources::kCount; ++i) {
-        double len = glm::length(p - src.centre[i]);
+    for (int i = 0; i < kWaveSourceCount; ++i) {
+        double len = glm::length(p - src[i].centre);
         if (len == 0.0) len = 1.0;
-        double f = waves ? src.frequency[i] : 1.0;
+        double f = waves ? src[i].frequency : 1.0;
         sum += std::sin(kTwoPi * (len * pat.frequency * f + pat.phase)) / f;
     }
-    return waves ? 0.5 + 0.2 * sum / WaveSources::kCount : 0.5 * (1.0 + sum / WaveSources::kCount);
+    return waves ? 0.5 + 0.2 * sum / kWaveSourceCount : 0.5 * (1.0 + sum / kWaveSourceCount);
 }
 
 /// brick: 1 in a brick, 0 in the mortar. Rows of height size.y alternate their offsets: half
@@ -301,6 +281,28 @@ scene::ColourMap Map(std::initializer_list<std::pair<double, glm::dvec3>> entrie
 }
 
 }  // namespace
+
+/// The sources (POV-Ray's ten, measured): source i is the unit vector along DNoise(i, 0, 0);
+/// its frequency (waves only) is r/32767 + 0.01 with r the i-th output of POV-Ray's generator
+/// seeded with -560851967.
+const WaveSource* WaveSources() {
+    static const auto table = [] {
+        std::array<WaveSource, kWaveSourceCount> t{};
+        std::uint32_t next = static_cast<std::uint32_t>(-560851967);
+        for (int i = 0; i < kWaveSourceCount; ++i) {
+            t[static_cast<std::size_t>(i)].centre = glm::normalize(fn::DNoise(glm::dvec3(i, 0, 0)));
+            next = next * 1812433253u + 12345u;
+            t[static_cast<std::size_t>(i)].frequency =
+                static_cast<double>((next >> 16) & 0x7fffu) / 32767.0 + 0.01;
+        }
+        return t;
+    }();
+    return table.data();
+}
+
+glm::dvec3 WarpedPoint(const scene::Pattern& pattern, const glm::dvec3& p) {
+    return ApplyWarps(pattern, p);
+}
 
 bool IsListPattern(PatternKind kind) {
     return kind == PatternKind::Checker || kind == PatternKind::Brick ||

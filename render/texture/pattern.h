@@ -19,6 +19,18 @@ namespace snell::render {
 /// The pattern's value at `p` (pattern space), in [0, 1]. Non-finite p gives 0.
 double PatternValue(const scene::Pattern& pattern, const glm::dvec3& p);
 
+/// The point after the pattern's warps (the body's turbulence first, except where the pattern
+/// reads it itself), as PatternValue evaluates it.
+glm::dvec3 WarpedPoint(const scene::Pattern& pattern, const glm::dvec3& p);
+
+/// ripples' and waves' ten wave sources (unit vectors) and waves' frequency per source.
+struct WaveSource {
+    glm::dvec3 centre{0.0};
+    double frequency = 1.0;
+};
+constexpr int kWaveSourceCount = 10;
+const WaveSource* WaveSources();
+
 /// The colour of `map` at `value` (POV-Ray's rules: clamped to the first and last entries,
 /// linear between neighbours, all five channels).
 scene::Colour MapColour(const scene::ColourMap& map, double value);

@@ -257,16 +257,36 @@ TEST(Material, TextureAfterADirectPigmentWarns) {
               "(POV-Ray would layer it on top; snell does not)\n");
 }
 
-TEST(Material, NormalIsParsedAndReportedOnce) {
+TEST(Material, NormalsKeepPatternAmountAndPlacement) {
     Eval e(
-        "sphere { 0, 1 normal { bumps 0.5 scale 0.1 } }\n"
-        "sphere { 0, 1 texture { normal { ripples 1 } } }\n");
+        "sphere { 0, 1 normal { bumps 0.3 scale 0.1 } }\n"
+        "sphere { 0, 1 texture { normal { ripples bump_size 1 frequency 2 } } }\n"
+        "#declare N = normal { gradient x slope_map { [0 <0, 1>] [1, <1, 0>] } accuracy 0.1 }\n"
+        "sphere { 0, 1 normal { N } }\n"
+        "sphere { 0, 1 normal { wrinkles } normal { crackle } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
-    EXPECT_TRUE(e.Object(0).texture->hasNormal);
-    EXPECT_TRUE(e.Object(1).texture->hasNormal);
+    const scene::Normal* n0 = e.Object(0).texture->normal.get();
+    ASSERT_NE(n0, nullptr);
+    EXPECT_EQ(n0->pattern->kind, scene::PatternKind::Bumps);
+    EXPECT_DOUBLE_EQ(n0->amount, 0.3);
+    EXPECT_DOUBLE_EQ(n0->textureFromNormal.Matrix()[0][0], 0.1);
+    const scene::Normal* n1 = e.Object(1).texture->normal.get();
+    ASSERT_NE(n1, nullptr);
+    EXPECT_EQ(n1->pattern->kind, scene::PatternKind::Ripples);
+    EXPECT_DOUBLE_EQ(n1->amount, 1.0);
+    EXPECT_FLOAT_EQ(n1->pattern->frequency, 2.0);
+    const scene::Normal* n2 = e.Object(2).texture->normal.get();
+    ASSERT_NE(n2, nullptr);
+    EXPECT_DOUBLE_EQ(n2->amount, 0.5);
+    EXPECT_DOUBLE_EQ(n2->accuracy, 0.1);
+    ASSERT_EQ(n2->slopeMap.size(), 2u);
+    EXPECT_DOUBLE_EQ(n2->slopeMap[1].height, 1.0);
+    EXPECT_DOUBLE_EQ(n2->slopeMap[0].slope, 1.0);
+    // A pattern snell does not render leaves the surface smooth, with a warning.
+    EXPECT_EQ(e.Object(3).texture->normal, nullptr);
     EXPECT_EQ(e.Headlines(),
-              "test.pov:1:15: warning: 'normal' is not supported by the renderer yet; the surface "
-              "stays smooth\n");
+              "test.pov:5:44: warning: the 'crackle' normal pattern is not supported by snell; "
+              "the surface stays smooth\n");
 }
 
 TEST(Material, PatternsWithModifiersAndColourMaps) {

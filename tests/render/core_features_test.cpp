@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace snell::render {
 namespace {
 
@@ -153,6 +155,26 @@ TEST(CoreFeatures, OpaqueScenesBuildNoInteriorStackAndNoRefraction) {
     scene::Scene iorOnly = Spheres(3);
     iorOnly.objects[0].interior = InteriorWithIor(1.5);
     EXPECT_FALSE(BuildTracer(iorOnly)->Features().interiorStack);
+}
+
+TEST(CoreFeatures, NormalsArePerturbedOnlyWhenATextureHasOne) {
+    auto plain = BuildTracer(Spheres(3));
+    EXPECT_FALSE(plain->Features().normals);
+    EXPECT_EQ(RenderAll(*plain).normalPerturbations, 0u);
+
+    scene::Scene s = Spheres(3);
+    auto tex = std::make_shared<scene::Texture>(*s.objects[0].texture);
+    auto normal = std::make_shared<scene::Normal>();
+    auto pattern = std::make_shared<scene::Pattern>();
+    pattern->kind = scene::PatternKind::Bumps;
+    normal->pattern = pattern;
+    tex->normal = normal;
+    s.objects[0].texture = tex;
+    auto bumpy = BuildTracer(s);
+    EXPECT_TRUE(bumpy->Features().normals);
+    std::vector<std::string> names = bumpy->Features().Names();
+    EXPECT_NE(std::find(names.begin(), names.end(), "normals"), names.end());
+    EXPECT_GT(RenderAll(*bumpy).normalPerturbations, 0u);
 }
 
 TEST(CoreFeatures, CsgIsReportedWhenItIsTraced) {

@@ -6,6 +6,7 @@ add_executable(texture_tests
     ${CMAKE_CURRENT_LIST_DIR}/texture_image_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/texture_evaluator_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/texture_pattern_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/texture_normal_test.cpp
 )
 target_link_libraries(texture_tests PRIVATE snell_texture snell_options OpenImageIO::OpenImageIO
     GTest::gtest_main)
