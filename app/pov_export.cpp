@@ -121,6 +121,16 @@ const char* CsgKeyword(scene::CsgOp op) {
     return "union";
 }
 
+bool UsesInternalFunctions(const scene::ObjectList& objects) {
+    for (const scene::Object& o : objects) {
+        if (const auto* iso = std::get_if<scene::Isosurface>(&o.shape))
+            if (iso->functionText.find("f_") != std::string::npos) return true;
+        if (const scene::Csg* c = o.AsCsg())
+            if (UsesInternalFunctions(c->children)) return true;
+    }
+    return false;
+}
+
 /// Writes one scene; keeps the names of shared textures and the warnings met on the way.
 class PovWriter {
 public:
@@ -140,6 +150,8 @@ public:
         out += "#version ";
         AppendNumber(out, scene.versionSet ? scene.version : 3.7);
         out += ";\n\n";
+        // Isosurface functions call functions.inc's internal functions by name.
+        if (UsesInternalFunctions(scene.objects)) out += "#include \"functions.inc\"\n\n";
         WriteGlobals();
         WriteCamera();
         for (const scene::Light& light : scene.lights) WriteLight(light);
@@ -567,6 +579,20 @@ private:
                     out += '>';
                 }
                 if (p.open) out += " open";
+            }
+            void operator()(const scene::Isosurface& s) {
+                out += "isosurface { function { " + s.functionText + " } contained_by { ";
+                if (s.sphereContainer)
+                    AppendShapeHead(out, "sphere", s.center, s.radius);
+                else
+                    AppendShapeHead(out, "box", s.corner1, s.corner2);
+                out += " } } threshold ";
+                AppendNumber(out, s.threshold);
+                out += " accuracy ";
+                AppendNumber(out, s.accuracy);
+                out += " max_gradient ";
+                AppendNumber(out, s.maxGradient);
+                if (s.open) out += " open";
             }
             void operator()(const scene::Csg& c) { out += CsgKeyword(c.op) + std::string(" {"); }
         };

@@ -48,6 +48,7 @@ struct RenderOptions {
     std::string stats;  ///< "", "text" or "json"
     std::string statsFile;
     std::string textureFilter;
+    std::string isosurfaceMethod;  ///< "", "certified" or "pov"
     std::string format;
     int bits = 8;
     std::string startRow, endRow, startCol, endCol;
@@ -230,6 +231,7 @@ int Run(const RenderOptions& o, const CLI::App& command) {
         LoadSceneAtSize(o.input, settings.width, settings.height, sources, diags);
     double parseSeconds = SecondsSince(parseStart);
     if (!scene) return kSceneError;
+    if (o.isosurfaceMethod == "pov") scene->globals.isosurfaceMethod = scene::IsosurfaceMethod::Pov;
 
     render::TraceOptions traceOptions;
     traceOptions.textureFilter = TextureFilterFromName(o.textureFilter);
@@ -402,6 +404,11 @@ void RegisterRenderCommand(CLI::App& app, CommandState& state) {
                      "none | distance | differentials (default: the scene's global_settings, "
                      "else differentials)")
         ->check(CLI::IsMember({"none", "distance", "differentials"}));
+    render
+        ->add_option("--isosurface-method", o->isosurfaceMethod,
+                     "certified (default: interval root isolation, no max_gradient needed) | "
+                     "pov (POV-Ray's max_gradient bisection)")
+        ->check(CLI::IsMember({"certified", "pov"}));
     render
         ->add_option("--format", o->format,
                      "png | exr | ppm | tiff (default: from the output's extension, else png)")

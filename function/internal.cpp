@@ -105,8 +105,9 @@ constexpr double kNoiseLipschitz = 2 * kNoiseGradientMeasured;
 /// half-diagonal, within [0, 1].
 Interval NoiseOver(IA a, NoiseGenerator g) {
     glm::dvec3 c(a[0].Mid(), a[1].Mid(), a[2].Mid());
-    double r = std::sqrt(Sqr(Interval(a[0].Width() * 0.5)).hi + Sqr(Interval(a[1].Width() * 0.5)).hi +
-                         Sqr(Interval(a[2].Width() * 0.5)).hi);
+    double r =
+        std::sqrt(Sqr(Interval(a[0].Width() * 0.5)).hi + Sqr(Interval(a[1].Width() * 0.5)).hi +
+                  Sqr(Interval(a[2].Width() * 0.5)).hi);
     double n = Noise(c, g);
     double d = kNoiseLipschitz * r * (1 + 1e-12) + 1e-12;
     return {std::max(0.0, n - d), std::min(1.0, n + d)};

@@ -73,8 +73,7 @@ Interval Cos(const Interval& a) {
 
 Interval Tan(const Interval& a) {
     if (!std::isfinite(a.lo) || !std::isfinite(a.hi) || a.Width() >= std::numbers::pi ||
-        HitsPhase(a.lo, a.hi, std::numbers::pi / 2) ||
-        HitsPhase(a.lo, a.hi, -std::numbers::pi / 2))
+        HitsPhase(a.lo, a.hi, std::numbers::pi / 2) || HitsPhase(a.lo, a.hi, -std::numbers::pi / 2))
         return Interval::Entire();
     return Out2(std::tan(a.lo), std::tan(a.hi));
 }

@@ -92,9 +92,7 @@ struct I {
         T r = a.lo < 0 ? Hull(b, c) : c;
         return a.hi > 0 ? Hull(r, d) : r;
     }
-    static T Cond(T a, T b, T c) {
-        return SurelyNonZero(a) ? b : SurelyZero(a) ? c : Hull(b, c);
-    }
+    static T Cond(T a, T b, T c) { return SurelyNonZero(a) ? b : SurelyZero(a) ? c : Hull(b, c); }
     static T Sqr(T a) { return fn::Sqr(a); }
     static T Min(T a, T b) { return fn::Min(a, b); }
     static T Max(T a, T b) { return fn::Max(a, b); }
@@ -112,17 +110,25 @@ struct I {
     static T Tan(T a) { return fn::Tan(a); }
     static T Asin(T a) { return fn::Asin(a); }
     static T Acos(T a) { return fn::Acos(a); }
-    static T Atan(T a) { return Increasing(a, [](double v) { return std::atan(v); }); }
+    static T Atan(T a) {
+        return Increasing(a, [](double v) { return std::atan(v); });
+    }
     static T Atan2(T a, T b) { return fn::Atan2(a, b); }
-    static T Sinh(T a) { return Increasing(a, [](double v) { return std::sinh(v); }); }
+    static T Sinh(T a) {
+        return Increasing(a, [](double v) { return std::sinh(v); });
+    }
     static T Cosh(T a) {
         T m = fn::Abs(a);
         T r = Increasing(m, [](double v) { return std::cosh(v); });
         r.lo = std::max(r.lo, 1.0);
         return r;
     }
-    static T Tanh(T a) { return Increasing(a, [](double v) { return std::tanh(v); }); }
-    static T Asinh(T a) { return Increasing(a, [](double v) { return std::asinh(v); }); }
+    static T Tanh(T a) {
+        return Increasing(a, [](double v) { return std::tanh(v); });
+    }
+    static T Asinh(T a) {
+        return Increasing(a, [](double v) { return std::asinh(v); });
+    }
     static T Acosh(T a) {
         if (a.lo < 1) return T::Entire();
         return Increasing(a, [](double v) { return std::acosh(v); });
@@ -165,58 +171,150 @@ typename A::T Run(const Program& prog, const typename A::T* params) {
     for (const Instr& in : prog.code) {
         const T& a = s[in.a];
         switch (in.op) {
-            case Op::Const: *out = T(prog.constants[static_cast<std::size_t>(in.a)]); break;
-            case Op::Add: *out = a + s[in.b]; break;
-            case Op::Sub: *out = a - s[in.b]; break;
-            case Op::Mul: *out = a * s[in.b]; break;
-            case Op::Div: *out = a / s[in.b]; break;
-            case Op::Neg: *out = -a; break;
-            case Op::Sqr: *out = A::Sqr(a); break;
-            case Op::Less: *out = A::Less(a, s[in.b]); break;
-            case Op::LessEqual: *out = A::LessEqual(a, s[in.b]); break;
-            case Op::Greater: *out = A::Greater(a, s[in.b]); break;
-            case Op::GreaterEqual: *out = A::GreaterEqual(a, s[in.b]); break;
-            case Op::Equal: *out = A::Equal(a, s[in.b]); break;
-            case Op::NotEqual: *out = A::NotEqual(a, s[in.b]); break;
-            case Op::And: *out = A::And(a, s[in.b]); break;
-            case Op::Or: *out = A::Or(a, s[in.b]); break;
-            case Op::Not: *out = A::Not(a); break;
-            case Op::Select3: *out = A::Select3(a, s[in.b], s[in.c]); break;
-            case Op::Select4: *out = A::Select4(a, s[in.b], s[in.c], s[in.d]); break;
-            case Op::Cond: *out = A::Cond(a, s[in.b], s[in.c]); break;
-            case Op::Min: *out = A::Min(a, s[in.b]); break;
-            case Op::Max: *out = A::Max(a, s[in.b]); break;
-            case Op::Abs: *out = A::Abs(a); break;
-            case Op::Sqrt: *out = A::Sqrt(a); break;
-            case Op::Exp: *out = A::Exp(a); break;
-            case Op::Log: *out = A::Log(a); break;
-            case Op::Log10: *out = A::Log10(a); break;
-            case Op::Pow: *out = A::Pow(a, s[in.b]); break;
+            case Op::Const:
+                *out = T(prog.constants[static_cast<std::size_t>(in.a)]);
+                break;
+            case Op::Add:
+                *out = a + s[in.b];
+                break;
+            case Op::Sub:
+                *out = a - s[in.b];
+                break;
+            case Op::Mul:
+                *out = a * s[in.b];
+                break;
+            case Op::Div:
+                *out = a / s[in.b];
+                break;
+            case Op::Neg:
+                *out = -a;
+                break;
+            case Op::Sqr:
+                *out = A::Sqr(a);
+                break;
+            case Op::Less:
+                *out = A::Less(a, s[in.b]);
+                break;
+            case Op::LessEqual:
+                *out = A::LessEqual(a, s[in.b]);
+                break;
+            case Op::Greater:
+                *out = A::Greater(a, s[in.b]);
+                break;
+            case Op::GreaterEqual:
+                *out = A::GreaterEqual(a, s[in.b]);
+                break;
+            case Op::Equal:
+                *out = A::Equal(a, s[in.b]);
+                break;
+            case Op::NotEqual:
+                *out = A::NotEqual(a, s[in.b]);
+                break;
+            case Op::And:
+                *out = A::And(a, s[in.b]);
+                break;
+            case Op::Or:
+                *out = A::Or(a, s[in.b]);
+                break;
+            case Op::Not:
+                *out = A::Not(a);
+                break;
+            case Op::Select3:
+                *out = A::Select3(a, s[in.b], s[in.c]);
+                break;
+            case Op::Select4:
+                *out = A::Select4(a, s[in.b], s[in.c], s[in.d]);
+                break;
+            case Op::Cond:
+                *out = A::Cond(a, s[in.b], s[in.c]);
+                break;
+            case Op::Min:
+                *out = A::Min(a, s[in.b]);
+                break;
+            case Op::Max:
+                *out = A::Max(a, s[in.b]);
+                break;
+            case Op::Abs:
+                *out = A::Abs(a);
+                break;
+            case Op::Sqrt:
+                *out = A::Sqrt(a);
+                break;
+            case Op::Exp:
+                *out = A::Exp(a);
+                break;
+            case Op::Log:
+                *out = A::Log(a);
+                break;
+            case Op::Log10:
+                *out = A::Log10(a);
+                break;
+            case Op::Pow:
+                *out = A::Pow(a, s[in.b]);
+                break;
             case Op::PowInt:
                 if constexpr (std::is_same_v<T, double>)
                     *out = std::pow(a, static_cast<double>(in.b));
                 else
                     *out = fn::PowInt(a, in.b);
                 break;
-            case Op::Sin: *out = A::Sin(a); break;
-            case Op::Cos: *out = A::Cos(a); break;
-            case Op::Tan: *out = A::Tan(a); break;
-            case Op::Asin: *out = A::Asin(a); break;
-            case Op::Acos: *out = A::Acos(a); break;
-            case Op::Atan: *out = A::Atan(a); break;
-            case Op::Atan2: *out = A::Atan2(a, s[in.b]); break;
-            case Op::Sinh: *out = A::Sinh(a); break;
-            case Op::Cosh: *out = A::Cosh(a); break;
-            case Op::Tanh: *out = A::Tanh(a); break;
-            case Op::Asinh: *out = A::Asinh(a); break;
-            case Op::Acosh: *out = A::Acosh(a); break;
-            case Op::Atanh: *out = A::Atanh(a); break;
-            case Op::Floor: *out = A::Floor(a); break;
-            case Op::Ceil: *out = A::Ceil(a); break;
-            case Op::Int: *out = A::Int(a); break;
-            case Op::Mod: *out = A::Mod(a, s[in.b]); break;
-            case Op::Degrees: *out = a * T(180.0 / std::numbers::pi); break;
-            case Op::Radians: *out = a * T(std::numbers::pi / 180.0); break;
+            case Op::Sin:
+                *out = A::Sin(a);
+                break;
+            case Op::Cos:
+                *out = A::Cos(a);
+                break;
+            case Op::Tan:
+                *out = A::Tan(a);
+                break;
+            case Op::Asin:
+                *out = A::Asin(a);
+                break;
+            case Op::Acos:
+                *out = A::Acos(a);
+                break;
+            case Op::Atan:
+                *out = A::Atan(a);
+                break;
+            case Op::Atan2:
+                *out = A::Atan2(a, s[in.b]);
+                break;
+            case Op::Sinh:
+                *out = A::Sinh(a);
+                break;
+            case Op::Cosh:
+                *out = A::Cosh(a);
+                break;
+            case Op::Tanh:
+                *out = A::Tanh(a);
+                break;
+            case Op::Asinh:
+                *out = A::Asinh(a);
+                break;
+            case Op::Acosh:
+                *out = A::Acosh(a);
+                break;
+            case Op::Atanh:
+                *out = A::Atanh(a);
+                break;
+            case Op::Floor:
+                *out = A::Floor(a);
+                break;
+            case Op::Ceil:
+                *out = A::Ceil(a);
+                break;
+            case Op::Int:
+                *out = A::Int(a);
+                break;
+            case Op::Mod:
+                *out = A::Mod(a, s[in.b]);
+                break;
+            case Op::Degrees:
+                *out = a * T(180.0 / std::numbers::pi);
+                break;
+            case Op::Radians:
+                *out = a * T(std::numbers::pi / 180.0);
+                break;
             case Op::Internal: {
                 const InternalFunction* f = FindInternal(in.b);
                 T argv[16];
@@ -272,54 +370,96 @@ std::string Number(double v) {
 
 const char* CallName(Op op) {
     switch (op) {
-        case Op::Min: return "min";
-        case Op::Max: return "max";
-        case Op::Abs: return "abs";
-        case Op::Sqrt: return "sqrt";
-        case Op::Exp: return "exp";
-        case Op::Log: return "ln";
-        case Op::Log10: return "log";
-        case Op::Pow: return "pow";
-        case Op::Sin: return "sin";
-        case Op::Cos: return "cos";
-        case Op::Tan: return "tan";
-        case Op::Asin: return "asin";
-        case Op::Acos: return "acos";
-        case Op::Atan: return "atan";
-        case Op::Atan2: return "atan2";
-        case Op::Sinh: return "sinh";
-        case Op::Cosh: return "cosh";
-        case Op::Tanh: return "tanh";
-        case Op::Asinh: return "asinh";
-        case Op::Acosh: return "acosh";
-        case Op::Atanh: return "atanh";
-        case Op::Floor: return "floor";
-        case Op::Ceil: return "ceil";
-        case Op::Int: return "int";
-        case Op::Mod: return "mod";
-        case Op::Degrees: return "degrees";
-        case Op::Radians: return "radians";
+        case Op::Min:
+            return "min";
+        case Op::Max:
+            return "max";
+        case Op::Abs:
+            return "abs";
+        case Op::Sqrt:
+            return "sqrt";
+        case Op::Exp:
+            return "exp";
+        case Op::Log:
+            return "ln";
+        case Op::Log10:
+            return "log";
+        case Op::Pow:
+            return "pow";
+        case Op::Sin:
+            return "sin";
+        case Op::Cos:
+            return "cos";
+        case Op::Tan:
+            return "tan";
+        case Op::Asin:
+            return "asin";
+        case Op::Acos:
+            return "acos";
+        case Op::Atan:
+            return "atan";
+        case Op::Atan2:
+            return "atan2";
+        case Op::Sinh:
+            return "sinh";
+        case Op::Cosh:
+            return "cosh";
+        case Op::Tanh:
+            return "tanh";
+        case Op::Asinh:
+            return "asinh";
+        case Op::Acosh:
+            return "acosh";
+        case Op::Atanh:
+            return "atanh";
+        case Op::Floor:
+            return "floor";
+        case Op::Ceil:
+            return "ceil";
+        case Op::Int:
+            return "int";
+        case Op::Mod:
+            return "mod";
+        case Op::Degrees:
+            return "degrees";
+        case Op::Radians:
+            return "radians";
         case Op::Select3:
-        case Op::Select4: return "select";
-        default: return nullptr;
+        case Op::Select4:
+            return "select";
+        default:
+            return nullptr;
     }
 }
 
 const char* Infix(Op op) {
     switch (op) {
-        case Op::Add: return "+";
-        case Op::Sub: return "-";
-        case Op::Mul: return "*";
-        case Op::Div: return "/";
-        case Op::Less: return "<";
-        case Op::LessEqual: return "<=";
-        case Op::Greater: return ">";
-        case Op::GreaterEqual: return ">=";
-        case Op::Equal: return "=";
-        case Op::NotEqual: return "!=";
-        case Op::And: return "&";
-        case Op::Or: return "|";
-        default: return nullptr;
+        case Op::Add:
+            return "+";
+        case Op::Sub:
+            return "-";
+        case Op::Mul:
+            return "*";
+        case Op::Div:
+            return "/";
+        case Op::Less:
+            return "<";
+        case Op::LessEqual:
+            return "<=";
+        case Op::Greater:
+            return ">";
+        case Op::GreaterEqual:
+            return ">=";
+        case Op::Equal:
+            return "=";
+        case Op::NotEqual:
+            return "!=";
+        case Op::And:
+            return "&";
+        case Op::Or:
+            return "|";
+        default:
+            return nullptr;
     }
 }
 
@@ -328,8 +468,11 @@ const char* Infix(Op op) {
 std::string Program::ToPov() const {
     // Each slot's text, fully parenthesised (shared subexpressions print once per use).
     std::vector<std::string> text(static_cast<std::size_t>(SlotCount()));
-    for (int i = 0; i < ParamCount(); ++i) text[static_cast<std::size_t>(i)] = params[static_cast<std::size_t>(i)];
-    auto t = [&](std::int32_t slot) -> const std::string& { return text[static_cast<std::size_t>(slot)]; };
+    for (int i = 0; i < ParamCount(); ++i)
+        text[static_cast<std::size_t>(i)] = params[static_cast<std::size_t>(i)];
+    auto t = [&](std::int32_t slot) -> const std::string& {
+        return text[static_cast<std::size_t>(slot)];
+    };
     for (std::size_t k = 0; k < code.size(); ++k) {
         const Instr& in = code[k];
         std::string s;

@@ -16,14 +16,52 @@ namespace snell::fn {
 
 enum class Op : std::uint8_t {
     Const,  ///< slot = constants[a]
-    Add, Sub, Mul, Div, Neg, Sqr,
-    Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual, And, Or, Not,
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Neg,
+    Sqr,
+    Less,
+    LessEqual,
+    Greater,
+    GreaterEqual,
+    Equal,
+    NotEqual,
+    And,
+    Or,
+    Not,
     Select3,  ///< a < 0 ? b : c
     Select4,  ///< a < 0 ? b : a == 0 ? c : d
     Cond,     ///< a != 0 ? b : c (the ?: operator)
-    Min, Max, Abs, Sqrt, Exp, Log, Log10, Pow, PowInt,  ///< PowInt: a^b, b an integer constant
-    Sin, Cos, Tan, Asin, Acos, Atan, Atan2, Sinh, Cosh, Tanh, Asinh, Acosh, Atanh,
-    Floor, Ceil, Int, Mod, Degrees, Radians,
+    Min,
+    Max,
+    Abs,
+    Sqrt,
+    Exp,
+    Log,
+    Log10,
+    Pow,
+    PowInt,  ///< PowInt: a^b, b an integer constant
+    Sin,
+    Cos,
+    Tan,
+    Asin,
+    Acos,
+    Atan,
+    Atan2,
+    Sinh,
+    Cosh,
+    Tanh,
+    Asinh,
+    Acosh,
+    Atanh,
+    Floor,
+    Ceil,
+    Int,
+    Mod,
+    Degrees,
+    Radians,
     Internal,  ///< internal function `b` (functions.inc) on the slots args[a .. a + argc)
 };
 
@@ -47,7 +85,7 @@ struct InternalFunction {
 /// The internal function with POV-Ray's number `number`, or null.
 const InternalFunction* FindInternal(int number);
 
-class Program {
+class Program : public std::enable_shared_from_this<Program> {
   public:
     /// Parameter names (x, y, z by default).
     std::vector<std::string> params;

@@ -218,9 +218,11 @@ void Open(Interp& in, Stream&, BlockState& st, const Token& kw) {
         k->open = true;
     else if (auto* p = std::get_if<scene::Prism>(&shape))
         p->open = true;
+    else if (auto* iso = std::get_if<scene::Isosurface>(&shape))
+        iso->open = true;
     else
         in.Fail(kw.range,
-                fmt::format("'open' applies to cylinder, cone and prism, not {}", st.Name()));
+                fmt::format("'open' applies to cylinder, cone, prism and isosurface, not {}", st.Name()));
 }
 
 // sturm: the torus is solved with Sturm sequences (more robust, slower)
@@ -435,6 +437,17 @@ Value BuildTorus(Interp& in, Stream& s, const grammar::Expr& b, const BlockState
     return BuildShape<scene::Torus>(in, s, b, TorusArgs);
 }
 
+/// A shape of another file's family (build_implicit.cpp): its values go to `take` first.
+class FamilyShapeState : public ObjectState {
+  public:
+    FamilyShapeState(Interp& in, const grammar::Expr& block, ShapeValueFn take)
+        : ObjectState(in, block, false), take(take) {}
+    bool TakeValue(Interp& in, Stream& s, Token& t) override {
+        return (take && take(in, s, v.object, t)) || ObjectState::TakeValue(in, s, t);
+    }
+    ShapeValueFn take;
+};
+
 /// union | merge | intersection | difference { objects... [light_source...] [modifiers] }
 ///   union keeps every surface, merge drops inner ones, intersection keeps what is inside
 ///   all, difference is the first minus the others
@@ -536,5 +549,17 @@ const KeywordInfo kObjectKeywords[] = {
 }  // namespace
 
 std::span<const KeywordInfo> ObjectKeywords() { return kObjectKeywords; }
+
+Value BuildFamilyShape(Interp& in, Stream& s, const grammar::Expr& block, ShapeArgsFn args,
+                       ShapeValueFn take, ShapeCheckFn check) {
+    FamilyShapeState st(in, block, take);
+    s.consumer = &st;
+    if (args) args(in, s, st.v.object);
+    ReadBody(in, s, st);
+    if (check) check(in, st.v.object, block);
+    return st.Complete(in);
+}
+
+scene::Object& ObjectOf(BlockState& state) { return static_cast<ObjectState&>(state).v.object; }
 
 }  // namespace snell::interp

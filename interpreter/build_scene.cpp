@@ -406,7 +406,7 @@ constexpr std::string_view kUnsupportedBlocks[] = {
     "normal_map",    "texture_map",   "slope_map",      "warp",
     "spline",        "mesh",          "mesh2",          "triangle",     "smooth_triangle",
     "polygon",       "height_field",  "lathe",        "sor",
-    "blob",          "superellipsoid", "isosurface",   "parametric",
+    "blob",          "superellipsoid", "parametric",
     "julia_fractal", "bicubic_patch", "quadric",        "poly",         "cubic",
     "quartic",       "ovus",          "lemon",          "sphere_sweep", "light_group",
 };

@@ -93,6 +93,17 @@ bool IsLiteral(const grammar::Expr* e, double value);
 /// `object { L ... }` of a declared light: the rest of the body as light modifiers.
 Value ContinueLight(Interp& in, Stream& s, const grammar::Expr& block, scene::Light base);
 
+/// Shape families in files of their own (build_implicit.cpp) build through the object
+/// builder: `args` reads leading arguments and sets the shape, `take` gets body values first
+/// (true: used), `check` runs at the end. Any may be null.
+using ShapeArgsFn = void (*)(Interp& in, Stream& s, scene::Object& object);
+using ShapeValueFn = bool (*)(Interp& in, Stream& s, scene::Object& object, Token& t);
+using ShapeCheckFn = void (*)(Interp& in, scene::Object& object, const grammar::Expr& block);
+Value BuildFamilyShape(Interp& in, Stream& s, const grammar::Expr& block, ShapeArgsFn args,
+                       ShapeValueFn take, ShapeCheckFn check);
+/// The object an object-context modifier applies to.
+scene::Object& ObjectOf(BlockState& state);
+
 /// Runs `#default { ... }`: changes the default texture for the objects that follow.
 void RunDefault(Interp& in, const grammar::Item& item);
 

@@ -37,15 +37,15 @@ struct BuiltinOp {
 };
 
 constexpr BuiltinOp kBuiltins[] = {
-    {"abs", Op::Abs, 1, 1},       {"acos", Op::Acos, 1, 1},   {"acosh", Op::Acosh, 1, 1},
-    {"asin", Op::Asin, 1, 1},     {"asinh", Op::Asinh, 1, 1}, {"atan", Op::Atan, 1, 1},
-    {"atan2", Op::Atan2, 2, 2},   {"atanh", Op::Atanh, 1, 1}, {"ceil", Op::Ceil, 1, 1},
-    {"cos", Op::Cos, 1, 1},       {"cosh", Op::Cosh, 1, 1},   {"degrees", Op::Degrees, 1, 1},
-    {"exp", Op::Exp, 1, 1},       {"floor", Op::Floor, 1, 1}, {"int", Op::Int, 1, 1},
-    {"ln", Op::Log, 1, 1},        {"log", Op::Log10, 1, 1},   {"max", Op::Max, 2, -1},
-    {"min", Op::Min, 2, -1},      {"mod", Op::Mod, 2, 2},     {"pow", Op::Pow, 2, 2},
+    {"abs", Op::Abs, 1, 1},         {"acos", Op::Acos, 1, 1},      {"acosh", Op::Acosh, 1, 1},
+    {"asin", Op::Asin, 1, 1},       {"asinh", Op::Asinh, 1, 1},    {"atan", Op::Atan, 1, 1},
+    {"atan2", Op::Atan2, 2, 2},     {"atanh", Op::Atanh, 1, 1},    {"ceil", Op::Ceil, 1, 1},
+    {"cos", Op::Cos, 1, 1},         {"cosh", Op::Cosh, 1, 1},      {"degrees", Op::Degrees, 1, 1},
+    {"exp", Op::Exp, 1, 1},         {"floor", Op::Floor, 1, 1},    {"int", Op::Int, 1, 1},
+    {"ln", Op::Log, 1, 1},          {"log", Op::Log10, 1, 1},      {"max", Op::Max, 2, -1},
+    {"min", Op::Min, 2, -1},        {"mod", Op::Mod, 2, 2},        {"pow", Op::Pow, 2, 2},
     {"radians", Op::Radians, 1, 1}, {"select", Op::Select3, 3, 4}, {"sin", Op::Sin, 1, 1},
-    {"sinh", Op::Sinh, 1, 1},     {"sqrt", Op::Sqrt, 1, 1},   {"tan", Op::Tan, 1, 1},
+    {"sinh", Op::Sinh, 1, 1},       {"sqrt", Op::Sqrt, 1, 1},      {"tan", Op::Tan, 1, 1},
     {"tanh", Op::Tanh, 1, 1},
 };
 
@@ -66,8 +66,7 @@ class Compiler {
             return;
         }
         for (const auto& a : block.args) {
-            if (a->kind != K::Ident)
-                names.Fail(a->range, "a function parameter must be a name");
+            if (a->kind != K::Ident) names.Fail(a->range, "a function parameter must be a name");
             if (slots.count(a->text))
                 names.Fail(a->range, fmt::format("parameter '{}' is listed twice", a->text));
             slots[a->text] = static_cast<std::int32_t>(p.params.size());
@@ -104,8 +103,9 @@ class Compiler {
                                               "(pattern, pigment and transform functions)",
                                               e.text));
             default:
-                names.Fail(e.range, "this cannot be used inside a function (only float "
-                                    "expressions: numbers, parameters, operators and calls)");
+                names.Fail(e.range,
+                           "this cannot be used inside a function (only float "
+                           "expressions: numbers, parameters, operators and calls)");
         }
     }
 
@@ -113,7 +113,9 @@ class Compiler {
     std::int32_t Inline(const fn::Program& callee, const std::vector<std::int32_t>& argv) {
         std::int32_t np = callee.ParamCount();
         std::int32_t base = static_cast<std::int32_t>(p.ParamCount() + p.code.size());
-        auto map = [&](std::int32_t s) { return s < np ? argv[static_cast<std::size_t>(s)] : base + (s - np); };
+        auto map = [&](std::int32_t s) {
+            return s < np ? argv[static_cast<std::size_t>(s)] : base + (s - np);
+        };
         for (const Instr& in : callee.code) {
             Instr out = in;
             switch (in.op) {
@@ -187,21 +189,43 @@ class Compiler {
         std::int32_t b = Compile(*e.args[1]);
         Op op = Op::Add;
         switch (e.binaryOp) {
-            case B::Add: op = Op::Add; break;
-            case B::Sub: op = Op::Sub; break;
+            case B::Add:
+                op = Op::Add;
+                break;
+            case B::Sub:
+                op = Op::Sub;
+                break;
             case B::Mul:
                 if (a == b) return Emit({Op::Sqr, 0, a});
                 op = Op::Mul;
                 break;
-            case B::Div: op = Op::Div; break;
-            case B::Less: op = Op::Less; break;
-            case B::LessEqual: op = Op::LessEqual; break;
-            case B::Greater: op = Op::Greater; break;
-            case B::GreaterEqual: op = Op::GreaterEqual; break;
-            case B::Equal: op = Op::Equal; break;
-            case B::NotEqual: op = Op::NotEqual; break;
-            case B::And: op = Op::And; break;
-            case B::Or: op = Op::Or; break;
+            case B::Div:
+                op = Op::Div;
+                break;
+            case B::Less:
+                op = Op::Less;
+                break;
+            case B::LessEqual:
+                op = Op::LessEqual;
+                break;
+            case B::Greater:
+                op = Op::Greater;
+                break;
+            case B::GreaterEqual:
+                op = Op::GreaterEqual;
+                break;
+            case B::Equal:
+                op = Op::Equal;
+                break;
+            case B::NotEqual:
+                op = Op::NotEqual;
+                break;
+            case B::And:
+                op = Op::And;
+                break;
+            case B::Or:
+                op = Op::Or;
+                break;
         }
         return Emit({op, 0, a, b});
     }
@@ -249,15 +273,14 @@ class Compiler {
         if (slots.count(e.text))
             names.Fail(at, fmt::format("'{}' is a parameter, not a function", e.text));
         Value v = names.Lookup(e);
-        if (v.Is(ValueKind::None))
-            names.Fail(at, fmt::format("unknown function '{}'", e.text));
+        if (v.Is(ValueKind::None)) names.Fail(at, fmt::format("unknown function '{}'", e.text));
         if (!v.Is(ValueKind::Function))
             names.Fail(at, fmt::format("'{}' is {}, not a function", e.text, Describe(v)));
         const auto& callee = v.Payload<fn::Program>();
         if (n != callee.ParamCount())
-            names.Fail(at, fmt::format("function '{}' takes {} argument{}, not {}", e.text,
-                                       callee.ParamCount(), callee.ParamCount() == 1 ? "" : "s",
-                                       n));
+            names.Fail(at,
+                       fmt::format("function '{}' takes {} argument{}, not {}", e.text,
+                                   callee.ParamCount(), callee.ParamCount() == 1 ? "" : "s", n));
         std::vector<std::int32_t> a;
         for (const auto& arg : e.args) a.push_back(Compile(*arg));
         return Inline(callee, a);
@@ -266,15 +289,16 @@ class Compiler {
     std::int32_t Member(const Expr& e) {
         const Expr& base = *e.args[0];
         if (base.kind != K::Ident || slots.count(base.text))
-            names.Unsupported(e.range, "vector functions ('.x' of a function value) are not "
-                                       "supported yet");
+            names.Unsupported(e.range,
+                              "vector functions ('.x' of a function value) are not "
+                              "supported yet");
         Value v = names.Lookup(base);
         if (!v.Is(ValueKind::Vector) && !v.Is(ValueKind::Colour))
             names.Fail(e.range, fmt::format("'.{}' needs a vector, '{}' is {}", e.text, base.text,
                                             Describe(v)));
         static const std::unordered_map<std::string_view, int> kIndex = {
-            {"x", 0}, {"u", 0}, {"red", 0}, {"y", 1}, {"v", 1}, {"green", 1}, {"z", 2},
-            {"blue", 2}, {"t", 3}, {"filter", 3}, {"transmit", 4}};
+            {"x", 0}, {"u", 0},    {"red", 0}, {"y", 1},      {"v", 1},       {"green", 1},
+            {"z", 2}, {"blue", 2}, {"t", 3},   {"filter", 3}, {"transmit", 4}};
         auto it = kIndex.find(e.text);
         if (it == kIndex.end() || it->second >= v.Dims())
             names.Fail(e.range, fmt::format("'{}' has no component '{}'", base.text, e.text));
@@ -314,16 +338,18 @@ std::shared_ptr<const fn::Program> CompileFunction(const grammar::Expr& block,
     const grammar::Expr* body = nullptr;
     for (const grammar::Item& item : block.body) {
         if (item.kind != grammar::Item::Kind::Expr || !item.expr)
-            names.Fail(item.range, "a function body is one expression (directives and "
-                                   "keywords are not allowed here)");
+            names.Fail(item.range,
+                       "a function body is one expression (directives and "
+                       "keywords are not allowed here)");
         if (body) names.Fail(item.range, "a function body is one expression; this is a second");
         body = item.expr.get();
     }
     if (!body) names.Fail(block.range, "the function has no body");
     if (CompileInternal(*body, *p, names)) {
         if (!block.args.empty())
-            names.Fail(block.args[0]->range, "internal functions take x, y, z and their own "
-                                             "parameters");
+            names.Fail(block.args[0]->range,
+                       "internal functions take x, y, z and their own "
+                       "parameters");
         return p;
     }
     Compiler c(*p, names);
@@ -334,7 +360,8 @@ std::shared_ptr<const fn::Program> CompileFunction(const grammar::Expr& block,
     return p;
 }
 
-// ------------------------------------------------------------------------------ the interpreter's side
+// ------------------------------------------------------------------------------ the interpreter's
+// side
 
 namespace {
 
@@ -387,8 +414,7 @@ Value CallFunctionValue(Interp& in, const grammar::Expr& call, const Value& func
     support::SourceRange at = call.nameRange.IsValid() ? call.nameRange : call.range;
     if (static_cast<int>(call.args.size()) != p.ParamCount())
         in.Fail(at, fmt::format("function '{}' takes {} argument{}, not {}", call.text,
-                                p.ParamCount(), p.ParamCount() == 1 ? "" : "s",
-                                call.args.size()));
+                                p.ParamCount(), p.ParamCount() == 1 ? "" : "s", call.args.size()));
     std::vector<double> args;
     args.reserve(call.args.size());
     for (const auto& a : call.args)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "function/program.h"
+
 #include "grammar/ast.h"
 #include "interpreter/value.h"
 #include "support/source.h"
@@ -40,8 +41,7 @@ class NameResolver {
 };
 
 /// Compiles `block` (Kind::Block, text "function"; args = the parameters, default x, y, z).
-std::shared_ptr<const fn::Program> CompileFunction(const grammar::Expr& block,
-                                                   NameResolver& names);
+std::shared_ptr<const fn::Program> CompileFunction(const grammar::Expr& block, NameResolver& names);
 
 class Interp;
 /// `F(a, b, c)` in a scene expression, F a declared function: evaluates the arguments as

@@ -97,5 +97,6 @@ std::span<const KeywordInfo> MaterialKeywords();
 std::span<const KeywordInfo> SceneKeywords();
 std::span<const KeywordInfo> TransformKeywords();
 std::span<const KeywordInfo> FunctionKeywords();
+std::span<const KeywordInfo> ImplicitKeywords();
 
 }  // namespace snell::interp

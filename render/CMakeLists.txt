@@ -24,11 +24,12 @@ add_library(snell_render STATIC
     shapes/prism.cpp
     shapes/sphere.cpp
     shapes/torus.cpp
+    shapes/isosurface.cpp
 )
 target_include_directories(snell_render PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Freetype REQUIRED)  # text { ttf } (Debian libfreetype-dev)
 target_link_libraries(snell_render
-    PUBLIC snell_scene snell_support snell_texture glm::glm Threads::Threads
+    PUBLIC snell_scene snell_function snell_support snell_texture glm::glm Threads::Threads
     PRIVATE snell_options Freetype::Freetype)
 
 # The render driver's sources (film, sampler, image output) are listed by their owner.

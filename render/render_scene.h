@@ -9,6 +9,7 @@
 #include "render/shapes/cone.h"
 #include "render/shapes/cylinder.h"
 #include "render/shapes/disc.h"
+#include "render/shapes/isosurface.h"
 #include "render/shapes/plane.h"
 #include "render/shapes/prism.h"
 #include "render/shapes/sphere.h"
@@ -70,6 +71,7 @@ struct RenderScene {
     std::deque<Torus> tori;
     std::deque<Profile> profiles;  ///< of prisms and text glyphs
     std::deque<Prism> prisms;
+    std::deque<Isosurface> isosurfaces;
     std::deque<CsgNode> csgNodes;
     std::deque<Affine> affines;
     std::vector<Material> materials;

@@ -40,7 +40,7 @@ std::size_t RenderScene::MemoryBytes() const {
              boxes.size() * sizeof(Box) + cylinders.size() * sizeof(Cylinder) +
              cones.size() * sizeof(Cone) + discs.size() * sizeof(Disc) +
              tori.size() * sizeof(Torus) + affines.size() * sizeof(Affine) +
-             prisms.size() * sizeof(Prism);
+             prisms.size() * sizeof(Prism) + isosurfaces.size() * sizeof(Isosurface);
     for (const Profile& p : profiles)
         bytes += sizeof(Profile) + p.Segments().capacity() * sizeof(ProfileSegment);
     for (const CsgNode& c : csgNodes)
@@ -376,6 +376,13 @@ Shape* Builder::MakeShape(const Object& o, const Transform& worldFromObject) {
             profile.Finish();
             const Profile* stored = &out.profiles.emplace_back(std::move(profile));
             Shape* sh = &out.prisms.emplace_back(stored, p.height1, p.height2, p.conic, p.open);
+            sh->worldFromObject = affine();
+            return sh;
+        }
+        case scene::ShapeKind::Isosurface: {
+            const auto& s = std::get<scene::Isosurface>(o.shape);
+            if (!s.function) return degenerate("isosurface");
+            Shape* sh = &out.isosurfaces.emplace_back(s, in.globals.isosurfaceMethod);
             sh->worldFromObject = affine();
             return sh;
         }

@@ -18,6 +18,10 @@
 #include "support/page_allocator.h"
 #include "support/source.h"
 
+namespace snell::fn {
+class Program;  // function/program.h: a compiled function (the scene only holds it)
+}
+
 /// The evaluated scene: plain data, no behaviour beyond small helpers. The interpreter writes
 /// it, the renderer, the dumper and the POV-Ray exporter read it. Every node keeps the source
 /// range of the statement that made it, so later stages can report errors at the right place.
@@ -297,6 +301,26 @@ struct Prism {
     std::vector<glm::dvec2> points;
 };
 
+/// `isosurface { function { ... } contained_by { box | sphere } threshold accuracy
+/// max_gradient evaluate open max_trace all_intersections }`: the points where the function is
+/// below the threshold, inside the container.
+struct Isosurface {
+    std::shared_ptr<const fn::Program> function;
+    std::string functionText;  ///< the function as a POV-Ray expression (printers, export)
+    bool sphereContainer = false;
+    glm::dvec3 corner1{-1.0}, corner2{1.0};  ///< box container
+    glm::dvec3 center{0.0};                  ///< sphere container
+    double radius = 1.0;
+    double threshold = 0.0;
+    double accuracy = 0.001;
+    double maxGradient = 1.1;
+    bool evaluate = false;
+    glm::dvec3 evaluateParams{0.0};
+    bool open = false;
+    int maxTrace = 1;
+    bool allIntersections = false;
+};
+
 enum class CsgOp { Union, Merge, Intersection, Difference };
 
 struct Object;
@@ -387,11 +411,24 @@ struct Csg {
     ObjectList children;
 };
 
-enum class ShapeKind { Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg };
+enum class ShapeKind {
+    Sphere,
+    Plane,
+    Box,
+    Cylinder,
+    Cone,
+    Disc,
+    Torus,
+    Text,
+    Prism,
+    Csg,
+    Isosurface
+};
 
 /// One node of the object tree: a primitive or a CSG of children.
 struct Object {
-    std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg> shape;
+    std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg, Isosurface>
+        shape;
     /// Maps this object's own coordinates to its parent's (the world for top-level objects).
     Transform parentFromObject;
     /// Null: inherit from the enclosing CSG, or POV-Ray's default texture at the top.
@@ -466,6 +503,10 @@ struct Light {
 /// other two reproduce naive ray tracers on purpose (teaching: self-shadowing acne).
 enum class RayOffsetMode { Robust, Fixed };
 
+/// How isosurfaces are intersected (`--isosurface-method`): Certified isolates the first root
+/// with interval arithmetic (no max_gradient needed); Pov is POV-Ray's max_gradient bisection.
+enum class IsosurfaceMethod { Certified, Pov };
+
 /// Texture filtering over the ray footprint (`--texture-filter`, global_settings extension).
 enum class TextureFilter { Default, None, Distance, Differentials };
 /// The filter's name as scene files and the command line spell it ("default" for Default).
@@ -481,6 +522,7 @@ struct GlobalSettings {
     RayOffsetMode rayOffset = RayOffsetMode::Robust;
     double rayOffsetEpsilon = 0.0;  ///< for RayOffsetMode::Fixed; 0 = no offset at all
     TextureFilter textureFilter = TextureFilter::Default;
+    IsosurfaceMethod isosurfaceMethod = IsosurfaceMethod::Certified;
     support::SourceRange range;
 };
 

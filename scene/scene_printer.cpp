@@ -157,6 +157,13 @@ class TextPrinter {
                 s = "disc center " + Vec(x.center) + " normal " + Vec(x.normal) + " radius " +
                     Num(x.radius) + (x.holeRadius != 0 ? " hole " + Num(x.holeRadius) : "");
             }
+            void operator()(const Isosurface& x) {
+                s = "isosurface function { " + x.functionText + " } contained_by " +
+                    (x.sphereContainer ? "sphere " + Vec(x.center) + " " + Num(x.radius)
+                                       : "box " + Vec(x.corner1) + " " + Vec(x.corner2)) +
+                    " threshold " + Num(x.threshold) + " accuracy " + Num(x.accuracy) +
+                    " max_gradient " + Num(x.maxGradient) + (x.open ? " open" : "");
+            }
             void operator()(const Torus& x) {
                 s = "torus major " + Num(x.major) + " minor " + Num(x.minor) +
                     (x.sturm ? " sturm" : "");
@@ -352,6 +359,12 @@ class JsonWriter {
             void operator()(const Disc& x) {
                 s += "\"kind\":\"disc\",\"center\":" + V(x.center) + ",\"normal\":" + V(x.normal) +
                      ",\"radius\":" + N(x.radius) + ",\"holeRadius\":" + N(x.holeRadius);
+            }
+            void operator()(const Isosurface& x) {
+                s += "\"kind\":\"isosurface\",\"function\":" + Quote(x.functionText) +
+                     ",\"container\":" + Quote(x.sphereContainer ? "sphere" : "box") +
+                     ",\"threshold\":" + N(x.threshold) + ",\"accuracy\":" + N(x.accuracy) +
+                     ",\"maxGradient\":" + N(x.maxGradient) + ",\"open\":" + B(x.open);
             }
             void operator()(const Torus& x) {
                 s += "\"kind\":\"torus\",\"major\":" + N(x.major) + ",\"minor\":" + N(x.minor) +

@@ -1,6 +1,7 @@
 // The interval extension is sound: for random boxes and random points inside them, every
 // operation's point value lies in its interval value. Also the noise Lipschitz bound.
 #include "function/interval.h"
+
 #include "function/noise.h"
 #include "function/program.h"
 
@@ -20,14 +21,20 @@ struct Case {
 
 TEST(Interval, EveryOperationEnclosesItsPointValues) {
     const Case cases[] = {
-        {"add", [](double a, double b) { return a + b; }, [](Interval a, Interval b) { return a + b; }},
-        {"sub", [](double a, double b) { return a - b; }, [](Interval a, Interval b) { return a - b; }},
-        {"mul", [](double a, double b) { return a * b; }, [](Interval a, Interval b) { return a * b; }},
-        {"div", [](double a, double b) { return a / b; }, [](Interval a, Interval b) { return a / b; }},
-        {"sqr", [](double a, double) { return a * a; }, [](Interval a, Interval) { return Sqr(a); }},
+        {"add", [](double a, double b) { return a + b; },
+         [](Interval a, Interval b) { return a + b; }},
+        {"sub", [](double a, double b) { return a - b; },
+         [](Interval a, Interval b) { return a - b; }},
+        {"mul", [](double a, double b) { return a * b; },
+         [](Interval a, Interval b) { return a * b; }},
+        {"div", [](double a, double b) { return a / b; },
+         [](Interval a, Interval b) { return a / b; }},
+        {"sqr", [](double a, double) { return a * a; },
+         [](Interval a, Interval) { return Sqr(a); }},
         {"sqrt", [](double a, double) { return std::sqrt(std::abs(a)); },
          [](Interval a, Interval) { return Sqrt(Abs(a)); }},
-        {"exp", [](double a, double) { return std::exp(a); }, [](Interval a, Interval) { return Exp(a); }},
+        {"exp", [](double a, double) { return std::exp(a); },
+         [](Interval a, Interval) { return Exp(a); }},
         {"log", [](double a, double) { return std::log(std::abs(a) + 1e-3); },
          [](Interval a, Interval) { return Log(Abs(a) + Interval(1e-3)); }},
         {"pow", [](double a, double b) { return std::pow(std::abs(a), b); },
@@ -40,7 +47,8 @@ TEST(Interval, EveryOperationEnclosesItsPointValues) {
          [](Interval a, Interval b) { return Sin(a * b); }},
         {"cos", [](double a, double b) { return std::cos(a * b); },
          [](Interval a, Interval b) { return Cos(a * b); }},
-        {"tan", [](double a, double) { return std::tan(a); }, [](Interval a, Interval) { return Tan(a); }},
+        {"tan", [](double a, double) { return std::tan(a); },
+         [](Interval a, Interval) { return Tan(a); }},
         {"atan2", [](double a, double b) { return std::atan2(a, b); },
          [](Interval a, Interval b) { return Atan2(a, b); }},
         {"asin", [](double a, double) { return std::asin(std::tanh(a)); },
@@ -53,9 +61,12 @@ TEST(Interval, EveryOperationEnclosesItsPointValues) {
          }},
         {"mod", [](double a, double b) { return std::fmod(a, b); },
          [](Interval a, Interval b) { return Mod(a, b); }},
-        {"min", [](double a, double b) { return std::min(a, b); }, [](Interval a, Interval b) { return Min(a, b); }},
-        {"max", [](double a, double b) { return std::max(a, b); }, [](Interval a, Interval b) { return Max(a, b); }},
-        {"floor", [](double a, double) { return std::floor(a); }, [](Interval a, Interval) { return Floor(a); }},
+        {"min", [](double a, double b) { return std::min(a, b); },
+         [](Interval a, Interval b) { return Min(a, b); }},
+        {"max", [](double a, double b) { return std::max(a, b); },
+         [](Interval a, Interval b) { return Max(a, b); }},
+        {"floor", [](double a, double) { return std::floor(a); },
+         [](Interval a, Interval) { return Floor(a); }},
     };
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> centre(-10, 10), logWidth(-12, 1), t(0, 1);
@@ -72,10 +83,10 @@ TEST(Interval, EveryOperationEnclosesItsPointValues) {
                 double v = c.point(pa, pb);
                 if (std::isnan(v)) continue;
                 ++checked;
-                ASSERT_TRUE(r.Contains(v)) << c.name << " at " << pa << ", " << pb << " = " << v
-                                           << " not in [" << r.lo << ", " << r.hi << "] of ["
-                                           << a.lo << ", " << a.hi << "] x [" << b.lo << ", "
-                                           << b.hi << "]";
+                ASSERT_TRUE(r.Contains(v))
+                    << c.name << " at " << pa << ", " << pb << " = " << v << " not in [" << r.lo
+                    << ", " << r.hi << "] of [" << a.lo << ", " << a.hi << "] x [" << b.lo << ", "
+                    << b.hi << "]";
             }
         }
         EXPECT_GT(checked, 1000) << c.name;

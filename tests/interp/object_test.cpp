@@ -201,7 +201,7 @@ TEST(Object, LightsInsideCsgMoveWithIt) {
 TEST(Object, OpenAppliesToCylindersConesAndPrisms) {
     Eval e("sphere { 0, 1 open }\n");
     EXPECT_EQ(e.Headlines(),
-              "test.pov:1:15: error: 'open' applies to cylinder, cone and prism, not sphere\n");
+              "test.pov:1:15: error: 'open' applies to cylinder, cone, prism and isosurface, not sphere\n");
 }
 
 TEST(Object, ObjectsCannotNestOutsideCsg) {

@@ -110,6 +110,16 @@ add_test(NAME povray.manifest_complete
     COMMAND ${CMAKE_COMMAND} -DSCENES=${SNELL_PARITY_SCENES} "-DNAMES=${manifest_names}"
         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_manifest.cmake)
 
+# Beyond POV-Ray: a thin steep isosurface shell that POV-Ray's default max_gradient misses.
+add_test(NAME povray.beyond.iso_thin_shell
+    COMMAND ${CMAKE_COMMAND} -DSNELL=$<TARGET_FILE:snell>
+        -DSCENE=${CMAKE_CURRENT_SOURCE_DIR}/beyond/iso_thin_shell.pov
+        -DOUT=${SNELL_POVRAY_OUT}/beyond/iso_thin_shell -DPOVRAY=${SNELL_POVRAY_EXECUTABLE}
+        -DRIGHT=MaxGradient=40 -DMIN_PSNR=43 -DMAX_DEFAULT_PSNR=30
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/run_beyond.cmake)
+set_tests_properties(povray.beyond.iso_thin_shell PROPERTIES
+    ENVIRONMENT "HOME=${SNELL_POVRAY_TEST_HOME}" TIMEOUT 300 LABELS povray)
+
 # The command-line paths of compare/export-pov that the scene suite does not take, and the
 # export round trip of an example that uses an extension (fresnel schlick).
 add_test(NAME povray.compare_cli
