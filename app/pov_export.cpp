@@ -160,6 +160,7 @@ public:
             AppendColour(out, scene.background);
             out += " }\n";
         }
+        WriteAtmosphere();
         out += '\n';
         DeclareSharedTextures();
         for (const scene::Object& object : scene.objects) WriteObject(object, 0);
@@ -167,6 +168,41 @@ public:
     }
 
 private:
+    void WriteAtmosphere() {
+        if (const scene::SkySphere* sky = scene.skySphere.get()) {
+            out += "sky_sphere {\n";
+            for (const scene::Pigment& p : sky->pigments) {
+                out += "  ";
+                WritePigment(p);
+                out += '\n';
+            }
+            if (sky->emission != glm::dvec3(1.0)) {
+                out += "  emission ";
+                AppendColour(out, scene::Colour{sky->emission, 0, 0});
+                out += '\n';
+            }
+            WriteTransformLine(sky->worldFromSky, 1);
+            out += "}\n";
+        }
+        for (const scene::Fog& f : scene.fogs) {
+            out += "fog { fog_type ";
+            AppendNumber(out, f.type);
+            out += " distance ";
+            AppendNumber(out, f.distance);
+            out += ' ';
+            AppendColour(out, f.colour);
+            if (f.type == 2) {
+                out += " fog_offset ";
+                AppendNumber(out, f.offset);
+                out += " fog_alt ";
+                AppendNumber(out, f.alt);
+                out += " up ";
+                AppendVector(out, f.up);
+            }
+            out += " }\n";
+        }
+    }
+
     void Warn(std::string message) {
         if (warned.insert(message).second) warnings.push_back(std::move(message));
     }
@@ -214,7 +250,8 @@ private:
         // look_at or angle POV-Ray uses location/direction/right/up exactly as written, so a
         // left- or right-handed basis survives as the sign of `right`.
         const scene::Camera& c = scene.camera;
-        out += "camera {\n  perspective\n  location ";
+        out += c.orthographic ? "camera {\n  orthographic\n  location "
+                              : "camera {\n  perspective\n  location ";
         AppendVector(out, c.location);
         out += "\n  direction ";
         AppendVector(out, c.direction);

@@ -14,6 +14,7 @@ add_library(snell_interpreter STATIC
     build_materials.cpp
     build_patterns.cpp
     build_scene.cpp
+    build_atmosphere.cpp
     function_compiler.cpp
     build_implicit.cpp
 )

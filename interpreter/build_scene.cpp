@@ -124,6 +124,10 @@ void CamAngle(Interp& in, Stream& s, BlockState& st, const Token& kw) {
 void CamPerspective(Interp& in, Stream&, BlockState& st, const Token& kw) {
     Cam(st).Setting(in, kw);
 }
+void CamOrthographic(Interp& in, Stream&, BlockState& st, const Token& kw) {
+    Cam(st).Setting(in, kw);
+    Cam(st).camera.orthographic = true;
+}
 void CamOtherType(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     Cam(st).Setting(in, kw);
     Cam(st).otherType = kw.name;
@@ -174,6 +178,14 @@ Value BuildCamera(Interp& in, Stream& s, const grammar::Expr& block, const Block
             c.up = glm::cross(d, r) * upLength;
             c.direction = d * dirLength;
             c.right = r * (handedness > 0 ? rightLength : -rightLength);
+        }
+        if (c.orthographic && (st.angle || (!st.right && !st.up))) {
+            // POV-Ray (measured): with an angle, or with the default right and up, the
+            // orthographic view covers what the perspective one shows at the look_at distance.
+            double dist = st.lookAt ? glm::length(*st.lookAt - c.location) : glm::length(c.direction);
+            double k = dist / glm::length(c.direction);
+            c.right *= k;
+            c.up *= k;
         }
     }
     c.location = st.transform.ApplyPoint(c.location);
@@ -396,7 +408,7 @@ Value UnsupportedBlock(Interp& in, Stream&, const grammar::Expr& block, const Bl
 }
 
 constexpr std::string_view kIgnoredBlocks[] = {
-    "sky_sphere", "fog",        "rainbow",          "media",      "photons",
+    "rainbow",    "media",      "photons",
     "radiosity",  "subsurface", "bounded_by",       "looks_like", "projected_through",
     "irid",       "bokeh",      "interior_texture", "density",
 };
@@ -434,7 +446,8 @@ const KeywordInfo kSceneKeywords[] = {
     {"look_at", kCam, CamLookAt, nullptr, "look_at <v>", "aims the camera at a point"},
     {"angle", kCam, CamAngle, nullptr, "angle F", "horizontal field of view in degrees"},
     {"perspective", kCam, CamPerspective, nullptr, "perspective", "the perspective camera"},
-    {"orthographic", kCam, CamOtherType, nullptr, "orthographic", "(rendered as perspective)"},
+    {"orthographic", kCam, CamOrthographic, nullptr, "orthographic",
+     "parallel rays; right and up give the view's size"},
     {"fisheye", kCam, CamOtherType, nullptr, "fisheye", "(rendered as perspective)"},
     {"ultra_wide_angle", kCam, CamOtherType, nullptr, "ultra_wide_angle",
      "(rendered as perspective)"},
@@ -560,6 +573,8 @@ std::span<const KeywordInfo> SceneKeywords() {
     static const std::vector<KeywordInfo> rows = [] {
         std::vector<KeywordInfo> r(std::begin(kSceneKeywords), std::end(kSceneKeywords));
         r.insert(r.end(), std::begin(kDefaultKeywords), std::end(kDefaultKeywords));
+        std::span<const KeywordInfo> atmosphere = AtmosphereKeywords();
+        r.insert(r.end(), atmosphere.begin(), atmosphere.end());
         for (std::string_view name : kIgnoredBlocks)
             r.push_back({name, 0, nullptr, IgnoredBlock, name,
                          "a POV-Ray feature snell leaves out (a warning)"});

@@ -40,9 +40,11 @@ constexpr CtxSet Material = 1u << 11;
 constexpr CtxSet Background = 1u << 12;
 constexpr CtxSet Default = 1u << 13;
 constexpr CtxSet Normal = 1u << 14;
+constexpr CtxSet SkySphere = 1u << 15;
+constexpr CtxSet Fog = 1u << 16;
 /// Blocks that take translate/rotate/scale/matrix/transform.
 constexpr CtxSet Transformable =
-    Object | Texture | Pigment | Camera | Light | Transform | Material | Normal;
+    Object | Texture | Pigment | Camera | Light | Transform | Material | Normal | SkySphere | Fog;
 }  // namespace ctx
 
 /// Reads a modifier's arguments from the stream and applies it to the block being built.
@@ -95,6 +97,7 @@ std::string KeywordHelp(std::string_view name);
 std::span<const KeywordInfo> ObjectKeywords();
 std::span<const KeywordInfo> MaterialKeywords();
 std::span<const KeywordInfo> SceneKeywords();
+std::span<const KeywordInfo> AtmosphereKeywords();  ///< sky_sphere, fog (in SceneKeywords)
 std::span<const KeywordInfo> TransformKeywords();
 std::span<const KeywordInfo> FunctionKeywords();
 std::span<const KeywordInfo> ImplicitKeywords();

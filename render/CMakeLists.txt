@@ -2,6 +2,7 @@
 # driver adds its film/sampler/output sources to this library below.
 add_library(snell_render STATIC
     affine.cpp
+    atmosphere.cpp
     aov.cpp
     bvh.cpp
     camera.cpp

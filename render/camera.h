@@ -19,6 +19,11 @@ class PerspectiveCamera {
                      RayDifferential* ray) const;
 
   private:
+    bool Orthographic(double u, double v, double du, double dv, bool differentials,
+                      RayDifferential* ray) const;
+    dvec3 Origin(double u, double v) const {
+        return camera.location + (u - 0.5) * camera.right + (0.5 - v) * camera.up;
+    }
     dvec3 Direction(double u, double v) const {
         return camera.direction + (u - 0.5) * camera.right + (0.5 - v) * camera.up;
     }

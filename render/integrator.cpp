@@ -86,11 +86,12 @@ dvec3 WhittedIntegrator::Li(const RayDifferential& ray, double weight, int level
     int newLevel = continued ? level : level + 1;
     stats.maxDepth = std::max(stats.maxDepth, newLevel);
     if (!found) {
+        dvec3 bg = Background(ray, stats);
         if (rec) {
-            rec->Current().local = scene.background;
-            rec->EndRay(RayEnd::Miss, scene.background);
+            rec->Current().local = bg;
+            rec->EndRay(RayEnd::Miss, bg);
         }
-        return scene.background;
+        return bg;
     }
     SurfaceInteraction si = hit.shape->Interact(ray, hit, ray.hasDifferentials);
     // The teaching mode reproduces a naive tracer: its hit point is o + t d, not the point
@@ -102,7 +103,7 @@ dvec3 WhittedIntegrator::Li(const RayDifferential& ray, double weight, int level
         TransferDifferentials(ray, &si);
     }
     if (stats.aovs) RecordHitFootprint(si, stats.aovs);
-    if (!rec) return Shade(ray, si, weight, newLevel, interiors, stats);
+    if (!rec) return Fogged(ray, hit.t, Shade(ray, si, weight, newLevel, interiors, stats));
     RayNode& node = rec->Current();
     node.t = hit.t;
     node.point = si.p;
@@ -111,9 +112,30 @@ dvec3 WhittedIntegrator::Li(const RayDifferential& ray, double weight, int level
     node.hasFootprint = ray.hasDifferentials;
     node.dpdx = si.dpdx;
     node.dpdy = si.dpdy;
-    dvec3 c = Shade(ray, si, weight, newLevel, interiors, stats);
+    dvec3 c = Fogged(ray, hit.t, Shade(ray, si, weight, newLevel, interiors, stats));
     rec->EndRay(RayEnd::Hit, c);
     return c;
+}
+
+dvec3 WhittedIntegrator::Background(const Ray& ray, RayStats& stats) const {
+    if (!scene.sky && scene.fogs.empty()) return scene.background;
+    double len = glm::length(ray.d);
+    dvec3 d = len > 0 ? ray.d / len : ray.d;
+    dvec3 c = scene.background;
+    if (scene.sky) {
+        TextureStats ts;
+        c = scene.sky->Colour(d, scene.background, scene.textures.get(), ts);
+        stats.textureLookups += ts.lookups;
+    }
+    if (!scene.fogs.empty()) c = ApplyFogs(scene.fogs, c, ray.o, d, kFogMissDepth);
+    return c;
+}
+
+dvec3 WhittedIntegrator::Fogged(const Ray& ray, double t, const dvec3& colour) const {
+    if (scene.fogs.empty()) return colour;
+    double len = glm::length(ray.d);
+    if (!(len > 0)) return colour;
+    return ApplyFogs(scene.fogs, colour, ray.o, ray.d / len, t * len);
 }
 
 double WhittedIntegrator::RelativeIor(const InteriorStack& interiors, std::uint32_t id,

@@ -41,6 +41,10 @@ class WhittedIntegrator {
     dvec3 Refract(const RayDifferential& ray, const SurfaceInteraction& si, const dvec3& n,
                   double weight, int level, const InteriorStack& interiors, bool* tir,
                   RayStats& stats) const;
+    /// What a ray that hits nothing sees: the sky_sphere over the background, then fog.
+    dvec3 Background(const Ray& ray, RayStats& stats) const;
+    /// The colour of a hit at parameter t seen through the scene's fogs.
+    dvec3 Fogged(const Ray& ray, double t, const dvec3& colour) const;
     /// POV-Ray's ComputeRelativeIOR for Fresnel reflection.
     double RelativeIor(const InteriorStack& interiors, std::uint32_t id, double ior) const;
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "render/atmosphere.h"
 #include "render/affine.h"
 #include "render/bvh.h"
 #include "render/csg.h"
@@ -82,6 +83,9 @@ struct RenderScene {
     scene::Camera camera;
     std::vector<RenderLight> lights;
     dvec3 background{0.0};
+    /// The sky_sphere (null: rays that hit nothing see the background) and the fogs.
+    std::unique_ptr<RenderSky> sky;
+    std::vector<scene::Fog> fogs;
     int maxTraceLevel = 5;
     double adcBailout = 1.0 / 255.0;
     dvec3 ambientLight{1.0};

@@ -502,6 +502,8 @@ bool Builder::Run() {
     else if (in.versionSet && in.version < 3.7)
         out.gamma.legacy = true;
     out.background = in.background.rgb;
+    if (in.skySphere) out.sky = std::make_unique<RenderSky>(RenderSky::From(*in.skySphere));
+    out.fogs = in.fogs;
     out.camera = in.camera;
     out.offset.robust = g.rayOffset == scene::RayOffsetMode::Robust;
     out.offset.epsilon = std::max(0.0, g.rayOffsetEpsilon);
@@ -514,7 +516,11 @@ bool Builder::Run() {
 
     // Loads every image_map now (a missing file is an error at its range, not black pixels),
     // while the object tree that names them is still there.
-    if (AnyPattern(in.objects)) {
+    bool skyPattern = false;
+    if (in.skySphere)
+        for (const scene::Pigment& p : in.skySphere->pigments)
+            skyPattern = skyPattern || p.kind != scene::PigmentKind::Solid;
+    if (skyPattern || AnyPattern(in.objects)) {
         out.textures = TextureEvaluator::Create(in, diags);
         if (!out.textures) return false;
     }
@@ -560,7 +566,9 @@ bool Builder::Run() {
     }
     out.transparentShadows = out.shadows && out.transparency;
     out.textureFilter = EffectiveTextureFilter(options.textureFilter, in.globals.textureFilter);
-    if (!f.textures) out.textures.reset();  // no material kept a pattern
+    f.sky = out.sky != nullptr;
+    f.fog = !out.fogs.empty();
+    if (!f.textures && !skyPattern) out.textures.reset();  // no material kept a pattern
     // Only rays that can meet a filtered pattern pay for differentials (or path lengths).
     out.differentials = false;
     for (const Material& m : out.materials) {

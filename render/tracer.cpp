@@ -44,6 +44,8 @@ std::vector<std::string> FeatureReport::Names() const {
     add(csg, "csg");
     add(textures, "textures");
     add(normals, "normals");
+    add(sky, "sky_sphere");
+    add(fog, "fog");
     add(differentials && !differentialsForAov, "differentials");
     add(differentialsForAov, "differentials-for-aov");
     return names;

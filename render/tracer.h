@@ -89,6 +89,8 @@ struct FeatureReport {
     bool differentialsForAov = false;  ///< ... only because the footprint AOV needs them
     bool filteredTextures = false;  ///< some pattern lookup is filtered (distance or differentials)
     bool normals = false;           ///< some texture perturbs the normal (normal { })
+    bool sky = false;               ///< a sky_sphere colours the rays that hit nothing
+    bool fog = false;               ///< some fog { }
     std::size_t boundedPrimitives = 0;
     std::size_t unboundedPrimitives = 0;
     std::size_t bvhNodes = 0;

@@ -489,6 +489,9 @@ struct Camera {
     glm::dvec3 direction{0, 0, 1};
     glm::dvec3 right{1.33, 0, 0};
     glm::dvec3 up{0, 1, 0};
+    /// Orthographic: parallel rays along `direction` from location + (u - 0.5) right +
+    /// (0.5 - v) up (right and up span the whole image).
+    bool orthographic = false;
     support::SourceRange range;
 };
 
@@ -496,6 +499,25 @@ struct Light {
     glm::dvec3 position{0.0};
     glm::dvec3 colour{1.0};
     bool shadowless = false;
+    support::SourceRange range;
+};
+
+/// `sky_sphere { pigment { }... emission C transforms }`: what rays that hit nothing see.
+struct SkySphere {
+    std::vector<Pigment> pigments;  ///< layers, the first at the bottom
+    glm::dvec3 emission{1.0};
+    Transform worldFromSky;
+    support::SourceRange range;
+};
+
+/// `fog { }`: constant (type 1) or ground fog (type 2) by depth.
+struct Fog {
+    int type = 1;
+    double distance = 0.0;
+    Colour colour;
+    double offset = 0.0;         ///< ground fog: full density up to this height
+    double alt = 0.0;            ///< ground fog: density 1/4 at offset + alt
+    glm::dvec3 up{0, 1, 0};      ///< unit, transforms applied
     support::SourceRange range;
 };
 
@@ -538,6 +560,8 @@ struct Scene {
     bool hasCamera = false;
     std::vector<Light> lights;
     Colour background;  ///< POV-Ray default: black
+    std::shared_ptr<const SkySphere> skySphere;  ///< null: the background colour
+    std::vector<Fog> fogs;
     GlobalSettings globals;
     ObjectList objects;
     Features features;

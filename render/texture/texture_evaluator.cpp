@@ -127,6 +127,9 @@ std::unique_ptr<TextureEvaluator> TextureEvaluator::Create(const scene::Scene& s
             for (const scene::Object& child : csg->children) self(child, self);
     };
     for (const scene::Object& object : scene.objects) visit(object, visit);
+    if (scene.skySphere)
+        for (const scene::Pigment& p : scene.skySphere->pigments)
+            if (p.kind == scene::PigmentKind::ImageMap && p.image) maps.push_back(p.image.get());
     if (maps.empty()) return evaluator;
 
     ImageTextureOptions imageOptions;

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
 #include <cmath>
 
 namespace snell::interp::testing {
@@ -129,11 +132,28 @@ TEST(Camera, SkewedVectorsWarn) {
 }
 
 TEST(Camera, OtherProjectionsWarn) {
-    Eval e("camera { orthographic location <0, 0, -3> }\n");
+    Eval e("camera { fisheye location <0, 0, -3> }\n");
     EXPECT_TRUE(e.Ok());
     EXPECT_EQ(e.Headlines(),
-              "test.pov:1:10: warning: the 'orthographic' camera is not supported by snell; "
+              "test.pov:1:10: warning: the 'fisheye' camera is not supported by snell; "
               "rendered as perspective\n");
+}
+
+TEST(Camera, OrthographicSizesAsPovRay) {
+    // Default right and up with look_at: the perspective view's size at the look_at distance.
+    Eval a("camera { orthographic location <0, 0, -5> look_at 0 }\n");
+    ASSERT_TRUE(a.Ok()) << a.Messages();
+    EXPECT_TRUE(a.scene->camera.orthographic);
+    EXPECT_NEAR(glm::length(a.scene->camera.right), 1.33 * 5, 1e-12);
+    EXPECT_NEAR(glm::length(a.scene->camera.up), 5, 1e-12);
+    // Explicit right and up are the view's size.
+    Eval b("camera { orthographic location <0, 0, -5> right 4*x up 3*y look_at 0 }\n");
+    ASSERT_TRUE(b.Ok());
+    EXPECT_NEAR(glm::length(b.scene->camera.right), 4, 1e-12);
+    // An angle sets the width to 2 d tan(angle / 2) whatever right says.
+    Eval c("camera { orthographic location <0, 0, -5> right 2*x look_at 0 angle 40 }\n");
+    ASSERT_TRUE(c.Ok());
+    EXPECT_NEAR(glm::length(c.scene->camera.right), 10 * std::tan(glm::radians(20.0)), 1e-12);
 }
 
 TEST(Camera, ASecondCameraReplacesTheFirst) {

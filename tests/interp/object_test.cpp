@@ -223,11 +223,29 @@ TEST(Object, UnsupportedObjectsAreErrors) {
 }
 
 TEST(Object, IgnoredFeaturesWarn) {
-    Eval e("sky_sphere { pigment { gradient y } }\nsphere { 0, 1 no_image }\n");
+    Eval e("rainbow { angle 42 }\nsphere { 0, 1 no_image }\n");
     EXPECT_TRUE(e.Ok()) << e.Messages();
     EXPECT_EQ(e.Headlines(),
-              "test.pov:1:1: warning: 'sky_sphere' is not supported by snell; ignored\n"
+              "test.pov:1:1: warning: 'rainbow' is not supported by snell; ignored\n"
               "test.pov:2:15: warning: 'no_image' is not supported by snell; ignored\n");
+}
+
+TEST(Object, SkySphereAndFogsAreKept) {
+    Eval e(
+        "sky_sphere { pigment { gradient y } pigment { rgbt 1 } emission 0.5 rotate 10*x }\n"
+        "fog { distance 10 rgbf <1, 0.5, 0, 0.2> }\n"
+        "fog { fog_type 2 distance 3 rgb 1 fog_offset 0.5 fog_alt 0.4 up z rotate 90*x }\n"
+        "fog { distance 0 rgb 1 }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    ASSERT_NE(e.scene->skySphere, nullptr);
+    EXPECT_EQ(e.scene->skySphere->pigments.size(), 2u);
+    EXPECT_DOUBLE_EQ(e.scene->skySphere->emission.y, 0.5);
+    ASSERT_EQ(e.scene->fogs.size(), 2u);  // distance 0 is no fog (warned)
+    EXPECT_DOUBLE_EQ(e.scene->fogs[0].colour.filter, 0.2);
+    EXPECT_EQ(e.scene->fogs[1].type, 2);
+    EXPECT_NEAR(e.scene->fogs[1].up.y, -1.0, 1e-12);  // z rotated by 90 about x
+    EXPECT_EQ(e.Headlines(),
+              "test.pov:4:1: warning: a fog without a positive distance has no effect\n");
 }
 
 TEST(Object, MisspeltModifierSuggestsTheKeyword) {

@@ -177,6 +177,28 @@ TEST(CoreFeatures, NormalsArePerturbedOnlyWhenATextureHasOne) {
     EXPECT_GT(RenderAll(*bumpy).normalPerturbations, 0u);
 }
 
+TEST(CoreFeatures, SkyAndFogOnlyWhenTheSceneHasThem) {
+    auto plain = BuildTracer(Spheres(3));
+    EXPECT_FALSE(plain->Features().sky);
+    EXPECT_FALSE(plain->Features().fog);
+    scene::Scene s = Spheres(3);
+    auto sky = std::make_shared<scene::SkySphere>();
+    scene::Pigment p;
+    p.colour.rgb = dvec3(0.2, 0.4, 0.8);
+    sky->pigments.push_back(p);
+    s.skySphere = sky;
+    scene::Fog fog;
+    fog.distance = 5;
+    fog.colour.rgb = dvec3(1);
+    s.fogs.push_back(fog);
+    auto t = BuildTracer(s);
+    EXPECT_TRUE(t->Features().sky);
+    EXPECT_TRUE(t->Features().fog);
+    std::vector<std::string> names = t->Features().Names();
+    EXPECT_NE(std::find(names.begin(), names.end(), "sky_sphere"), names.end());
+    EXPECT_NE(std::find(names.begin(), names.end(), "fog"), names.end());
+}
+
 TEST(CoreFeatures, CsgIsReportedWhenItIsTraced) {
     scene::Scene s = Spheres(0);
     scene::Csg d;
