@@ -268,6 +268,20 @@ private:
         out += ", ";
         AppendRgb(out, light.colour);
         if (light.shadowless) out += " shadowless";
+        if (light.spotlight) {
+            out += " spotlight radius ";
+            AppendNumber(out, light.radius);
+            out += " falloff ";
+            AppendNumber(out, light.falloff);
+            AppendIfSet(out, "tightness", light.tightness, 0.0);
+        }
+        if (light.parallel) out += " parallel";
+        if (light.spotlight || light.parallel) {
+            out += " point_at ";
+            AppendVector(out, light.pointAt);
+        }
+        AppendIfSet(out, "fade_distance", light.fadeDistance, 0.0);
+        AppendIfSet(out, "fade_power", light.fadePower, 0.0);
         out += " }\n";
     }
 

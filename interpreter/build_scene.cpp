@@ -206,14 +206,21 @@ Value BuildCamera(Interp& in, Stream& s, const grammar::Expr& block, const Block
 
 // ------------------------------------------------------------------------------ light
 
-/// light_source { <position>, colour [shadowless] [transforms] }   or  { Ident [modifiers] }
-///   spotlight, cylinder, parallel, area_light, fade_* and friends are accepted and the
-///   light is treated as a point light, with a warning.
+/// light_source { <position>, colour [shadowless] [spotlight] [parallel] [point_at <v>]
+///                [radius F] [falloff F] [tightness F] [fade_distance F] [fade_power F]
+///                [transforms] }   or  { Ident [modifiers] }
+///   spotlight   intensity cos^tightness times a cubic from 1 inside `radius` degrees to 0 at
+///               `falloff` degrees around point_at (30, 45, 0)
+///   parallel    light along location - point_at everywhere, shadow rays to infinity
+///   fade_*      intensity 2 / (1 + (d / fade_distance)^fade_power)
+///   cylinder, area_light and their settings are accepted and the light is treated as a
+///   point light, with a warning.
 class LightState : public BlockState {
   public:
     using BlockState::BlockState;
     void ApplyTransform(Interp&, const scene::Transform& t, support::SourceRange) override {
         light.position = t.ApplyPoint(light.position);
+        light.pointAt = t.ApplyPoint(light.pointAt);
     }
     bool TakeValue(Interp& in, Stream&, Token& t) override {
         if (t.value.Is(ValueKind::Object)) {
@@ -240,6 +247,22 @@ void LightType(Interp& in, Stream& s, BlockState&, const Token& kw) {
     in.Warn(kw.range, fmt::format("'{}' lights are not supported by snell; treated as a point "
                                   "light",
                                   kw.name));
+}
+scene::Light& LightOf(BlockState& st) { return static_cast<LightState&>(st).light; }
+void Spotlight(Interp&, Stream&, BlockState& st, const Token&) { LightOf(st).spotlight = true; }
+void Parallel(Interp&, Stream&, BlockState& st, const Token&) { LightOf(st).parallel = true; }
+void PointAt(Interp& in, Stream& s, BlockState& st, const Token&) {
+    LightOf(st).pointAt = ReadVector(in, s, "the point_at point (a vector)");
+}
+// radius, falloff, tightness, fade_distance, fade_power
+void LightAmount(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    double v = ReadFloat(in, s, fmt::format("the {} (a float)", kw.name));
+    scene::Light& l = LightOf(st);
+    if (kw.name == "radius") l.radius = v;
+    if (kw.name == "falloff") l.falloff = v;
+    if (kw.name == "tightness") l.tightness = v;
+    if (kw.name == "fade_distance") l.fadeDistance = v;
+    if (kw.name == "fade_power") l.fadePower = v;
 }
 void LightIgnored(Interp& in, Stream& s, BlockState&, const Token& kw) {
     SkipArguments(s);
@@ -463,17 +486,20 @@ const KeywordInfo kSceneKeywords[] = {
 
     {"shadowless", kLight, Shadowless, nullptr, "shadowless", "the light casts no shadows"},
     {"no_shadow", kLight, LightNoShadow, nullptr, "no_shadow", "(no effect on lights)"},
-    {"spotlight", kLight, LightType, nullptr, "spotlight", "(treated as a point light)"},
+    {"spotlight", kLight, Spotlight, nullptr, "spotlight",
+     "a cone of light towards point_at (radius 30, falloff 45, tightness 0)"},
     {"cylinder", kLight, LightType, nullptr, "cylinder", "(treated as a point light)"},
-    {"parallel", kLight, LightType, nullptr, "parallel", "(treated as a point light)"},
+    {"parallel", kLight, Parallel, nullptr, "parallel",
+     "every light ray along location - point_at"},
     {"area_light", kLight, LightType, nullptr, "area_light <v>, <v>, N, M",
      "(treated as a point light)"},
-    {"point_at", kLight, LightIgnored, nullptr, "point_at <v>", "(ignored)"},
-    {"radius", kLight, LightIgnored, nullptr, "radius F", "(ignored)"},
-    {"falloff", kLight, LightIgnored, nullptr, "falloff F", "(ignored)"},
-    {"tightness", kLight, LightIgnored, nullptr, "tightness F", "(ignored)"},
-    {"fade_distance", kLight, LightIgnored, nullptr, "fade_distance F", "(ignored)"},
-    {"fade_power", kLight, LightIgnored, nullptr, "fade_power F", "(ignored)"},
+    {"point_at", kLight, PointAt, nullptr, "point_at <v>", "where a spot or parallel light aims"},
+    {"radius", kLight, LightAmount, nullptr, "radius F", "spotlight: full cone, degrees (30)"},
+    {"falloff", kLight, LightAmount, nullptr, "falloff F", "spotlight: dark beyond, degrees (45)"},
+    {"tightness", kLight, LightAmount, nullptr, "tightness F", "spotlight: cos^F across (0)"},
+    {"fade_distance", kLight, LightAmount, nullptr, "fade_distance F",
+     "intensity 2 / (1 + (d / F)^fade_power)"},
+    {"fade_power", kLight, LightAmount, nullptr, "fade_power F", "see fade_distance (0: none)"},
     {"adaptive", kLight, LightIgnored, nullptr, "adaptive F", "(ignored)"},
     {"jitter", kLight, LightIgnored, nullptr, "jitter", "(ignored)"},
     {"circular", kLight, LightIgnored, nullptr, "circular", "(ignored)"},

@@ -9,6 +9,7 @@ add_library(snell_render STATIC
     csg.cpp
     differentials.cpp
     integrator.cpp
+    light.cpp
     material.cpp
     polynomial.cpp
     ray_tree.cpp

@@ -218,17 +218,35 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
     if (fin.diffuse != 0 || fin.specular != 0 || fin.phong != 0) {
         for (std::size_t li = 0; li < scene.lights.size(); ++li) {
             const RenderLight& light = scene.lights[li];
-            dvec3 toLight = light.position - si.p;
-            double dist = glm::length(toLight);
-            if (!(dist > 0) || !std::isfinite(dist)) continue;
-            dvec3 l = toLight / dist;
+            dvec3 l;
+            double dist;
+            if (light.parallel) {
+                // Parallel light arrives along one direction; shadow rays end at the plane
+                // through the light perpendicular to it, and points beyond that plane are lit
+                // unshadowed (measured).
+                l = -light.axis;
+                dist = glm::dot(light.position - si.p, l);
+            } else {
+                dvec3 toLight = light.position - si.p;
+                dist = glm::length(toLight);
+                if (!(dist > 0) || !std::isfinite(dist)) continue;
+                l = toLight / dist;
+            }
             double cosL = glm::dot(n, l);
             if (cosL < kPovEpsilon) {  // light behind the surface
                 if (rec) RecordUntracedLight(li, si, l, dist, light.colour, RayEnd::Behind, rec);
                 continue;
             }
             dvec3 lc = light.colour;
-            if (scene.shadows && !light.shadowless)
+            if (light.spot || light.fadePower > 0) {
+                double a = light.Attenuation(l, dist);
+                if (!(a > 0)) {  // outside the spotlight's cone: no light, no shadow ray
+                    if (rec) RecordUntracedLight(li, si, l, dist, dvec3(0.0), RayEnd::Behind, rec);
+                    continue;
+                }
+                lc *= a;
+            }
+            if (scene.shadows && !light.shadowless && dist > 0)
                 lc = LightThrough(si, l, dist, lc, li, stats);
             else if (rec)
                 RecordUntracedLight(li, si, l, dist, lc, RayEnd::Unshadowed, rec);

@@ -57,6 +57,19 @@ struct RenderLight {
     dvec3 position{0.0};
     dvec3 colour{1.0};
     bool shadowless = false;
+    bool spot = false;
+    bool parallel = false;
+    dvec3 axis{0, 0, 1};     ///< unit, from the light towards point_at
+    double cosRadius = 1.0;  ///< spotlight: full intensity above this cosine
+    double cosFalloff = 0.0;  ///< spotlight: dark below it
+    double tightness = 0.0;
+    double fadeDistance = 0.0;  ///< fading when both are positive
+    double fadePower = 0.0;
+
+    static RenderLight From(const scene::Light& l);
+    /// The share of the light that reaches a point at `dist` along unit `toLight` from it
+    /// (spotlight cone, distance fading); 1 for a plain point light.
+    double Attenuation(const dvec3& toLight, double dist) const;
 };
 
 /// Everything the core traces: owns the render-side shapes (stored by type in deques so

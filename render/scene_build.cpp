@@ -508,7 +508,7 @@ bool Builder::Run() {
     out.offset.robust = g.rayOffset == scene::RayOffsetMode::Robust;
     out.offset.epsilon = std::max(0.0, g.rayOffsetEpsilon);
     for (const scene::Light& l : in.lights)
-        out.lights.push_back(RenderLight{l.position, l.colour, l.shadowless});
+        out.lights.push_back(RenderLight::From(l));
 
     // Interior identities only matter when rays can enter objects.
     needInteriorIds = AnyTransparent(in.objects);

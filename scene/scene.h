@@ -495,10 +495,21 @@ struct Camera {
     support::SourceRange range;
 };
 
+/// A light_source: a point light, optionally a spotlight (a cone around point_at with
+/// POV-Ray's radius/falloff/tightness) and/or parallel (every ray along location - point_at),
+/// dimmed with distance by fade_distance/fade_power.
 struct Light {
     glm::dvec3 position{0.0};
     glm::dvec3 colour{1.0};
     bool shadowless = false;
+    bool spotlight = false;
+    bool parallel = false;
+    glm::dvec3 pointAt{0, 0, 1};  ///< transforms applied, as the position
+    double radius = 30.0;         ///< degrees: full intensity inside
+    double falloff = 45.0;        ///< degrees: dark outside
+    double tightness = 0.0;       ///< cos^tightness across the cone
+    double fadeDistance = 0.0;    ///< 0: no fading
+    double fadePower = 0.0;
     support::SourceRange range;
 };
 

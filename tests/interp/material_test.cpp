@@ -416,15 +416,30 @@ TEST(Material, Lights) {
     EXPECT_TRUE(e.scene->lights[1].shadowless);
     EXPECT_EQ(e.scene->lights[1].colour, glm::dvec3(0.5, 0.5, 1));
     EXPECT_EQ(e.scene->lights[2].position, glm::dvec3(0, 3, 0));
+    EXPECT_TRUE(e.scene->lights[3].spotlight);
+    EXPECT_DOUBLE_EQ(e.scene->lights[3].radius, 10.0);
+    EXPECT_DOUBLE_EQ(e.scene->lights[3].falloff, 45.0);
     EXPECT_EQ(e.Headlines(),
-              "test.pov:4:21: warning: 'spotlight' lights are not supported by snell; treated as "
-              "a point light\n"
-              "test.pov:4:31: warning: 'point_at' is not supported by snell; the light is treated "
-              "as a point light\n"
-              "test.pov:4:50: warning: 'radius' is not supported by snell; the light is treated as "
-              "a point light\n"
               "test.pov:5:21: warning: 'no_shadow' has no effect on a light source; 'shadowless' "
               "makes it cast no shadows\n");
+}
+
+TEST(Material, SpotParallelAndFadingLights) {
+    Eval e(
+        "light_source { <0, 5, 0>, 1 spotlight point_at <0, 0, 1> tightness 3 falloff 20 "
+        "translate x }\n"
+        "light_source { <0, 5, 0>, 1 parallel point_at 0 fade_distance 2 fade_power 1 }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    const scene::Light& spot = e.scene->lights[0];
+    EXPECT_EQ(spot.pointAt, glm::dvec3(1, 0, 1));  // moved with the light
+    EXPECT_DOUBLE_EQ(spot.tightness, 3.0);
+    EXPECT_DOUBLE_EQ(spot.falloff, 20.0);
+    const scene::Light& par = e.scene->lights[1];
+    EXPECT_TRUE(par.parallel);
+    EXPECT_FALSE(par.spotlight);
+    EXPECT_DOUBLE_EQ(par.fadeDistance, 2.0);
+    EXPECT_DOUBLE_EQ(par.fadePower, 1.0);
+    EXPECT_EQ(e.diags.WarningCount(), 0u);
 }
 
 }  // namespace
