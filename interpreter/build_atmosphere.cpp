@@ -22,7 +22,8 @@ support::SourceRange NameOf(const grammar::Expr& block) {
 ///               (a point on the unit sphere, after the inverse of the sky's transforms)
 ///   emission C  scales the sky's colour (1); the background shows through what the
 ///               layers transmit, unscaled
-/// The last sky_sphere of a scene is the one rendered.
+/// The last sky_sphere of a scene is the one rendered; `#declare S = sky_sphere { }` keeps one
+/// for `sky_sphere { S ... }`.
 class SkySphereState : public BlockState {
   public:
     explicit SkySphereState(const grammar::Expr& block) : BlockState(ctx::SkySphere, block) {
@@ -32,6 +33,11 @@ class SkySphereState : public BlockState {
         sky.worldFromSky = t * sky.worldFromSky;
     }
     bool TakeValue(Interp&, Stream&, Token& t) override {
+        if (t.value.Is(ValueKind::SkySphere)) {  // a declared sky to start from
+            sky = t.value.Payload<scene::SkySphere>();
+            sky.range = block.range;
+            return true;
+        }
         if (!t.value.Is(ValueKind::Pigment)) return false;
         sky.pigments.push_back(t.value.Payload<scene::Pigment>());
         return true;
@@ -52,8 +58,8 @@ Value BuildSkySphere(Interp& in, Stream& s, const grammar::Expr& block, const Bl
         in.Warn(NameOf(block), "a sky_sphere without a pigment has no effect");
         return {};
     }
-    in.scene.skySphere = std::make_shared<const scene::SkySphere>(std::move(st.sky));
-    return {};
+    // A value: declared, or placed in the scene by the top level (the last one counts).
+    return Value::Block(ValueKind::SkySphere, std::make_shared<scene::SkySphere>(std::move(st.sky)));
 }
 
 // ------------------------------------------------------------------------------ fog

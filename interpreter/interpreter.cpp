@@ -125,6 +125,9 @@ void Interp::AddTopLevel(Token& t) {
         case ValueKind::Light:
             scene.lights.push_back(t.value.Payload<scene::Light>());
             return;
+        case ValueKind::SkySphere:  // the last one counts
+            scene.skySphere = std::make_shared<scene::SkySphere>(t.value.Payload<scene::SkySphere>());
+            return;
         case ValueKind::Camera:
             if (scene.hasCamera) {
                 support::Diagnostic d{

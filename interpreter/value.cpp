@@ -36,6 +36,8 @@ std::string_view KindName(ValueKind kind) {
             return "color_map";
         case ValueKind::SlopeMap:
             return "slope_map";
+        case ValueKind::SkySphere:
+            return "sky_sphere";
         case ValueKind::Finish:
             return "finish";
         case ValueKind::Normal:

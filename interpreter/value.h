@@ -50,6 +50,7 @@ enum class ValueKind : std::uint8_t {
     ColourMap,   ///< `color_map { [v colour] ... }` (payload scene::ColourMap)
     Function,    ///< `function { ... }` (payload const fn::Program, function/program.h)
     SlopeMap,    ///< `slope_map { [v <height, slope>] ... }` (payload SlopeMapValue)
+    SkySphere,   ///< `sky_sphere { ... }` (payload scene::SkySphere)
 };
 
 /// "float", "vector", "object"... for messages.

@@ -248,6 +248,21 @@ TEST(Object, SkySphereAndFogsAreKept) {
               "test.pov:4:1: warning: a fog without a positive distance has no effect\n");
 }
 
+TEST(Object, DeclaredSkySpheresAreValues) {
+    Eval e(
+        "#declare S = sky_sphere { pigment { rgb 1 } pigment { rgbt 0.5 } }\n"
+        "sphere { 0, 1 }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    EXPECT_EQ(e.scene->skySphere, nullptr);  // declaring is not placing
+    Eval f(
+        "#declare S = sky_sphere { pigment { rgb 1 } pigment { rgbt 0.5 } }\n"
+        "sky_sphere { S emission 2 }\n");
+    ASSERT_TRUE(f.Ok()) << f.Messages();
+    ASSERT_NE(f.scene->skySphere, nullptr);
+    EXPECT_EQ(f.scene->skySphere->pigments.size(), 2u);
+    EXPECT_DOUBLE_EQ(f.scene->skySphere->emission.x, 2.0);
+}
+
 TEST(Object, MisspeltModifierSuggestsTheKeyword) {
     Eval e("sphere { 0, 1 tranlsate x }\n");
     EXPECT_EQ(e.Messages(),
