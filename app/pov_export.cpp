@@ -604,6 +604,30 @@ private:
                 out += ", ";
                 AppendVector(out, t.data->offset);
             }
+            /// `N, <u, v>, ...` (after a comma when the shape has parameters before it).
+            void AppendPoints(const std::vector<glm::dvec2>& points, bool comma = false) {
+                out += (comma ? ", " : "") + std::to_string(points.size());
+                for (const glm::dvec2& q : points) {
+                    out += ", <";
+                    AppendNumber(out, q.x);
+                    out += ", ";
+                    AppendNumber(out, q.y);
+                    out += '>';
+                }
+            }
+            void operator()(const scene::Lathe& l) {
+                static const char* kSplines[] = {"linear_spline", "quadratic_spline",
+                                                 "cubic_spline", "bezier_spline"};
+                out += "lathe { ";
+                out += kSplines[static_cast<int>(l.spline)];
+                out += ' ';
+                AppendPoints(l.points);
+            }
+            void operator()(const scene::Sor& s) {
+                out += "sor { ";
+                AppendPoints(s.points);
+                if (s.open) out += " open";
+            }
             void operator()(const scene::Prism& p) {
                 static const char* kSplines[] = {"linear_spline", "quadratic_spline",
                                                  "cubic_spline", "bezier_spline"};
@@ -621,14 +645,7 @@ private:
                 AppendNumber(out, p.height1);
                 out += ", ";
                 AppendNumber(out, p.height2);
-                out += ", " + std::to_string(p.points.size());
-                for (const glm::dvec2& q : p.points) {
-                    out += ", <";
-                    AppendNumber(out, q.x);
-                    out += ", ";
-                    AppendNumber(out, q.y);
-                    out += '>';
-                }
+                AppendPoints(p.points, true);
                 if (p.open) out += " open";
             }
             void operator()(const scene::Isosurface& s) {
@@ -654,13 +671,16 @@ private:
         if (o.inverse) out += " inverse";
         if (o.noShadow) out += " no_shadow";
         if (o.hollow) out += " hollow";
+        if (o.noImage) out += " no_image";
+        if (o.noReflection) out += " no_reflection";
+        if (o.doubleIlluminate) out += " double_illuminate";
     }
 
     void WriteObject(const scene::Object& o, int depth) {
         Indent(depth);
         WriteShapeHead(o);
         const scene::Csg* csg = o.AsCsg();
-        bool simple = !csg && !o.texture && !o.interior;
+        bool simple = !csg && !o.texture && !o.interior && !o.clipping;
         if (simple) {
             // One line per plain primitive keeps 600k-sphere scenes compact.
             AppendTransform(out, o.parentFromObject);
@@ -675,8 +695,22 @@ private:
         // with the object, which is what objectFromTexture is relative to.
         if (o.texture) WriteTexture(o, depth + 1);
         if (o.interior) WriteInterior(*o.interior, depth + 1);
+        // In the object's coordinates: before the transform, which then moves them along.
+        if (o.clipping) {
+            for (int bounded = 0; bounded < 2; ++bounded) {
+                const scene::ObjectList& list =
+                    bounded ? o.clipping->boundedBy : o.clipping->clippedBy;
+                if (list.empty()) continue;
+                Indent(depth + 1);
+                out += bounded ? "bounded_by {\n" : "clipped_by {\n";
+                for (const scene::Object& c : list) WriteObject(c, depth + 2);
+                Indent(depth + 1);
+                out += "}\n";
+            }
+        }
         WriteTransformLine(o.parentFromObject, depth + 1);
-        if (o.inverse || o.noShadow || o.hollow) {
+        if (o.inverse || o.noShadow || o.hollow || o.noImage || o.noReflection ||
+            o.doubleIlluminate) {
             Indent(depth);
             WriteFlags(o);
             out += '\n';

@@ -21,6 +21,15 @@ std::uint64_t TreeSize(const scene::Object& o) {
     return n;
 }
 
+/// `clipped_by { objects }`, `clipped_by { bounded_by }`, `bounded_by { objects }` and
+/// `bounded_by { clipped_by }`: the objects, or that the other list is meant.
+struct ClipValue {
+    bool bounded = false;      ///< bounded_by (else clipped_by)
+    bool useOther = false;     ///< the body named the other list
+    scene::ObjectList objects;
+    support::SourceRange range;
+};
+
 /// The object being built. Texture rules (POV-Ray's):
 ///   - pigment/finish/normal directly in an object edit the object's texture (a copy of the
 ///     default texture if it has none yet);
@@ -122,8 +131,34 @@ class ObjectState : public BlockState {
         }
     }
 
+    /// clipped_by / bounded_by: the objects move into this object's coordinates as they are
+    /// now (transforms given later apply to both, as POV-Ray does).
+    void AttachClip(Interp& in, ClipValue clip) {
+        if (!clipping) clipping = std::make_shared<scene::Clipping>();
+        scene::ObjectList& list = clip.bounded ? clipping->boundedBy : clipping->clippedBy;
+        (clip.bounded ? clipping->boundRange : clipping->clipRange) = clip.range;
+        if (clip.useOther) {
+            (clip.bounded ? boundByClip : clipByBound) = true;
+            return;
+        }
+        scene::Transform objectFromParent = v.object.parentFromObject.Inverted();
+        for (scene::Object& o : clip.objects) {
+            o.parentFromObject = objectFromParent * o.parentFromObject;
+            list.push_back(std::move(o));
+        }
+    }
+
     /// Ends the object: commits the texture and the finish's ior, counts the object.
     Value Complete(Interp& in) {
+        if (clipping) {
+            if (clipByBound) clipping->clippedBy = clipping->boundedBy;
+            if (boundByClip) clipping->boundedBy = clipping->clippedBy;
+            if ((clipByBound && clipping->boundedBy.empty()) ||
+                (boundByClip && clipping->clippedBy.empty()))
+                in.Warn(clipByBound ? clipping->clipRange : clipping->boundRange,
+                        "this names the other list, which has no objects: it has no effect");
+            v.object.clipping = std::move(clipping);
+        }
         if (csg) std::get<scene::Csg>(v.object.shape).children = std::move(children);
         if (tex) v.object.texture = std::move(tex);
         if (finishIor) {
@@ -148,6 +183,8 @@ class ObjectState : public BlockState {
     support::SourceRange editedAt;  ///< where a pigment/finish made this object's texture
     /// Chunked: a 600k-sphere union grows without holding old and new storage at once.
     scene::ObjectList children;
+    std::shared_ptr<scene::Clipping> clipping;
+    bool clipByBound = false, boundByClip = false;
 };
 
 bool ObjectState::TakeValue(Interp& in, Stream& s, Token& t) {
@@ -185,6 +222,9 @@ bool ObjectState::TakeValue(Interp& in, Stream& s, Token& t) {
             children.push_back(std::move(child.object));
             return true;
         }
+        case ValueKind::Clip:
+            AttachClip(in, t.value.TakePayload<ClipValue>());
+            return true;
         case ValueKind::Light:
             if (!csg) in.Fail(t.range, fmt::format("a light_source cannot be inside {}", Name()));
             v.lights.push_back(t.value.Payload<scene::Light>());
@@ -220,9 +260,12 @@ void Open(Interp& in, Stream&, BlockState& st, const Token& kw) {
         p->open = true;
     else if (auto* iso = std::get_if<scene::Isosurface>(&shape))
         iso->open = true;
+    else if (auto* r = std::get_if<scene::Sor>(&shape))
+        r->open = true;
     else
         in.Fail(kw.range,
-                fmt::format("'open' applies to cylinder, cone, prism and isosurface, not {}", st.Name()));
+                fmt::format("'open' applies to cylinder, cone, prism, isosurface and sor, not {}",
+                            st.Name()));
 }
 
 // sturm: the torus is solved with Sturm sequences (more robust, slower)
@@ -230,10 +273,24 @@ void Sturm(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     OptionalBool(in, s);
     if (auto* t = std::get_if<scene::Torus>(&Obj(st).v.object.shape))
         t->sturm = true;
-    else if (std::holds_alternative<scene::Prism>(Obj(st).v.object.shape))
-        return;  // snell's prism roots are bracketed on monotone pieces already
+    else if (std::holds_alternative<scene::Prism>(Obj(st).v.object.shape) ||
+             std::holds_alternative<scene::Lathe>(Obj(st).v.object.shape) ||
+             std::holds_alternative<scene::Sor>(Obj(st).v.object.shape))
+        return;  // their roots are bracketed on monotone pieces already
     else
         in.Warn(kw.range, fmt::format("'sturm' has no effect on {}", st.Name()));
+}
+
+// no_image | no_reflection | double_illuminate [bool]
+void ObjectFlag(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    bool on = OptionalBool(in, s);
+    scene::Object& o = Obj(st).v.object;
+    if (kw.name == "no_image")
+        o.noImage = on;
+    else if (kw.name == "no_reflection")
+        o.noReflection = on;
+    else
+        o.doubleIlluminate = on;
 }
 
 void IgnoredObjectFlag(Interp& in, Stream& s, BlockState&, const Token& kw) {
@@ -375,37 +432,88 @@ void TextArgs(Interp& in, Stream& s, scene::Text& text, const grammar::Expr& blo
 ///   scales it by y towards the apex at the origin. Sub-profiles close where a point repeats
 ///   the first; quadratic and cubic splines add a control point before (and cubic one after)
 ///   each sub-profile, bezier takes four points per piece.
-void PrismArgs(Interp& in, Stream& s, scene::Prism& p, const grammar::Expr& block) {
+/// Reads `linear_spline | quadratic_spline | cubic_spline | bezier_spline` and, when `conic`
+/// is given, `linear_sweep | conic_sweep`, in any order.
+void SplineWords(Stream& s, scene::PrismSpline* spline, bool* conic) {
     for (;;) {
         const Token& t = s.Peek();
-        if (t.IsKeyword("linear_spline")) p.spline = scene::PrismSpline::Linear;
-        else if (t.IsKeyword("quadratic_spline")) p.spline = scene::PrismSpline::Quadratic;
-        else if (t.IsKeyword("cubic_spline")) p.spline = scene::PrismSpline::Cubic;
-        else if (t.IsKeyword("bezier_spline")) p.spline = scene::PrismSpline::Bezier;
-        else if (t.IsKeyword("linear_sweep")) p.conic = false;
-        else if (t.IsKeyword("conic_sweep")) p.conic = true;
+        if (t.IsKeyword("linear_spline")) *spline = scene::PrismSpline::Linear;
+        else if (t.IsKeyword("quadratic_spline")) *spline = scene::PrismSpline::Quadratic;
+        else if (t.IsKeyword("cubic_spline")) *spline = scene::PrismSpline::Cubic;
+        else if (t.IsKeyword("bezier_spline")) *spline = scene::PrismSpline::Bezier;
+        else if (conic && t.IsKeyword("linear_sweep")) *conic = false;
+        else if (conic && t.IsKeyword("conic_sweep")) *conic = true;
         else break;
         s.Take();
     }
+}
+
+/// `N, <u, v> * N`: the count (at least `minimum`, a multiple of `multiple`) and the points.
+std::vector<glm::dvec2> ReadPoints(Interp& in, Stream& s, std::string_view shape, int minimum,
+                                   int multiple) {
+    support::SourceRange at;
+    double count = ReadFloat(in, s, fmt::format("the number of points of the {}", shape), &at);
+    if (!(count >= minimum) || count != std::floor(count) || count > 1e7)
+        in.Fail(at, fmt::format("this {} needs a whole number of points, at least {}, not {}",
+                                shape, minimum, count));
+    if (static_cast<long>(count) % multiple != 0)
+        in.Fail(at, fmt::format("a bezier_spline {} takes four points per piece", shape));
+    std::vector<glm::dvec2> points;
+    points.reserve(static_cast<std::size_t>(count));
+    std::string what = fmt::format("a point of the {} (a 2-vector)", shape);
+    for (long i = 0; i < static_cast<long>(count); ++i) {
+        glm::dvec3 q = ReadVector(in, s, what);
+        points.emplace_back(q.x, q.y);
+    }
+    return points;
+}
+
+void PrismArgs(Interp& in, Stream& s, scene::Prism& p, const grammar::Expr& block) {
+    SplineWords(s, &p.spline, &p.conic);
     p.height1 = ReadFloat(in, s, "the first height of the prism (a float)");
     p.height2 = ReadFloat(in, s, "the second height of the prism (a float)");
-    support::SourceRange at;
-    double count = ReadFloat(in, s, "the number of points of the prism", &at);
     static constexpr int kMinPoints[] = {3, 5, 6, 4};
-    int minimum = kMinPoints[static_cast<int>(p.spline)];
-    if (!(count >= minimum) || count != std::floor(count) || count > 1e7)
-        in.Fail(at, fmt::format("this prism needs a whole number of points, at least {}, not {}",
-                                minimum, count));
-    if (p.spline == scene::PrismSpline::Bezier && static_cast<long>(count) % 4 != 0)
-        in.Fail(at, "a bezier_spline prism takes four points per piece");
-    p.points.reserve(static_cast<std::size_t>(count));
-    for (long i = 0; i < static_cast<long>(count); ++i) {
-        glm::dvec3 q = ReadVector(in, s, "a point of the prism (a 2-vector)");
-        p.points.emplace_back(q.x, q.y);
-    }
+    bool bezier = p.spline == scene::PrismSpline::Bezier;
+    p.points = ReadPoints(in, s, "prism", kMinPoints[static_cast<int>(p.spline)], bezier ? 4 : 1);
     if (p.height1 == p.height2)
         in.Warn(block.nameRange.IsValid() ? block.nameRange : block.range,
                 "the prism's two heights are equal: it has no volume");
+}
+
+/// lathe { [linear_spline | quadratic_spline | cubic_spline | bezier_spline] N, <r, y>...
+///         [sturm] [modifiers] }
+///   the profile (r = distance from the y axis) turned around the y axis; quadratic adds a
+///   control point before the first piece, cubic one at either end, bezier takes four
+///   points per piece; inside is decided by the even-odd rule on the profile
+void LatheArgs(Interp& in, Stream& s, scene::Lathe& l, const grammar::Expr&) {
+    SplineWords(s, &l.spline, nullptr);
+    static constexpr int kMinPoints[] = {2, 3, 4, 4};
+    bool bezier = l.spline == scene::PrismSpline::Bezier;
+    l.points = ReadPoints(in, s, "lathe", kMinPoints[static_cast<int>(l.spline)], bezier ? 4 : 1);
+}
+
+/// sor { N, <r, y>... [open] [sturm] [modifiers] }
+///   r^2 is a cubic in y between consecutive points (y increasing); the first and last point
+///   only shape the slopes at the ends; base and cap discs unless open
+void SorArgs(Interp& in, Stream& s, scene::Sor& sor, const grammar::Expr&) {
+    support::SourceRange at = s.Peek().range;
+    sor.points = ReadPoints(in, s, "sor", 4, 1);
+    // The pieces run between the inner points, which must go up; the outer two only need to
+    // differ in y from the point two along (POV-Ray's slope estimate divides by it).
+    const std::size_t n = sor.points.size();
+    for (std::size_t i = 0; i + 1 < n; ++i)
+        if (i >= 1 && i + 2 < n ? !(sor.points[i + 1].y > sor.points[i].y)
+                                : i + 2 < n && sor.points[i + 2].y == sor.points[i].y)
+            in.Fail(at, fmt::format("the points of a sor must go up in y: point {} is at y = {} "
+                                    "and point {} at y = {}",
+                                    i + 1, sor.points[i].y, i + 2, sor.points[i + 1].y));
+}
+
+Value BuildLathe(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::Lathe>(in, s, b, LatheArgs);
+}
+Value BuildSor(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::Sor>(in, s, b, SorArgs);
 }
 
 Value BuildText(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
@@ -480,6 +588,10 @@ class ObjectCopyState : public ObjectState {
         // A declared object stays shared: copying it creates new objects.
         bool copied = !t.value.Unique();
         v = t.value.TakePayload<ObjectValue>();
+        if (v.object.clipping) {
+            clipping = std::make_shared<scene::Clipping>(*v.object.clipping);
+            v.object.clipping.reset();
+        }
         if (copied) in.CountObjects(TreeSize(v.object) - 1, t.range);
         v.object.range = block.range;
         hasBase = true;
@@ -504,6 +616,37 @@ Value BuildObject(Interp& in, Stream& s, const grammar::Expr& block, const Block
     return st.Complete(in);
 }
 
+/// clipped_by { objects | bounded_by }  /  bounded_by { objects | clipped_by }
+///   clipped_by keeps the object's surface only inside all the objects (it is no longer a
+///   closed solid); bounded_by is a bounding hint (snell renders the object whole)
+Value BuildClip(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
+    ClipValue clip;
+    clip.bounded = block.text == "bounded_by";
+    clip.range = block.nameRange.IsValid() ? block.nameRange : block.range;
+    if (!context || !(context->where & ctx::Object))
+        in.Fail(clip.range, fmt::format("{} belongs inside an object", block.text));
+    std::string_view other = clip.bounded ? "clipped_by" : "bounded_by";
+    while (!s.AtEnd()) {
+        Token t = s.Take();
+        if (t.IsKeyword(other)) {
+            clip.useOther = true;
+        } else if (t.IsValue(ValueKind::Object)) {
+            ObjectValue o = t.value.TakePayload<ObjectValue>();
+            if (!o.lights.empty())
+                in.Warn(t.range, fmt::format("light sources inside {} are ignored", block.text));
+            clip.objects.push_back(std::move(o.object));
+        } else if (t.IsValue(ValueKind::Error)) {
+            continue;
+        } else {
+            in.Fail(t.range, fmt::format("{} takes objects or '{}', not {}", block.text, other,
+                                         Describe(t)));
+        }
+    }
+    if (clip.objects.empty() && !clip.useOther)
+        in.Warn(clip.range, fmt::format("{} has no objects", block.text));
+    return Value::Block(ValueKind::Clip, std::make_shared<ClipValue>(std::move(clip)));
+}
+
 constexpr CtxSet kObj = ctx::Object;
 
 const KeywordInfo kObjectKeywords[] = {
@@ -524,6 +667,10 @@ const KeywordInfo kObjectKeywords[] = {
     {"prism", 0, nullptr, BuildPrism,
      "prism { [spline] [sweep] height1, height2, N, <u,v>... [open] }",
      "a 2D profile swept along y"},
+    {"lathe", 0, nullptr, BuildLathe, "lathe { [spline] N, <r,y>... }",
+     "a 2D profile turned around the y axis"},
+    {"sor", 0, nullptr, BuildSor, "sor { N, <r,y>... [open] }",
+     "a surface of revolution: r^2 cubic in y"},
     {"union", 0, nullptr, BuildCsg, "union { objects... }", "all objects, inner surfaces kept"},
     {"merge", 0, nullptr, BuildCsg, "merge { objects... }", "all objects, inner surfaces removed"},
     {"intersection", 0, nullptr, BuildCsg, "intersection { objects... }",
@@ -536,14 +683,18 @@ const KeywordInfo kObjectKeywords[] = {
     {"no_shadow", kObj, NoShadow, nullptr, "no_shadow", "the object casts no shadow"},
     {"hollow", kObj, Hollow, nullptr, "hollow [bool]", "the object is hollow (for media)"},
     {"inverse", kObj, Inverse, nullptr, "inverse", "swaps inside and outside"},
-    {"open", kObj, Open, nullptr, "open", "no end caps (cylinder, cone, prism)"},
+    {"open", kObj, Open, nullptr, "open", "no end caps (cylinder, cone, prism, sor)"},
     {"sturm", kObj, Sturm, nullptr, "sturm", "robust root solver (torus)"},
-    {"no_image", kObj, IgnoredObjectFlag, nullptr, "no_image", "(not supported, ignored)"},
-    {"no_reflection", kObj, IgnoredObjectFlag, nullptr, "no_reflection",
-     "(not supported, ignored)"},
+    {"no_image", kObj, ObjectFlag, nullptr, "no_image [bool]", "not seen by camera rays"},
+    {"no_reflection", kObj, ObjectFlag, nullptr, "no_reflection [bool]",
+     "not seen in reflections"},
     {"no_radiosity", kObj, IgnoredObjectFlag, nullptr, "no_radiosity", "(not supported, ignored)"},
-    {"double_illuminate", kObj, IgnoredObjectFlag, nullptr, "double_illuminate",
-     "(not supported, ignored)"},
+    {"double_illuminate", kObj, ObjectFlag, nullptr, "double_illuminate [bool]",
+     "lit on the side away from the light as well"},
+    {"clipped_by", 0, nullptr, BuildClip, "clipped_by { objects | bounded_by }",
+     "keeps the surface only inside the objects"},
+    {"bounded_by", 0, nullptr, BuildClip, "bounded_by { objects | clipped_by }",
+     "a bounding hint (snell renders the object whole)"},
 };
 
 }  // namespace

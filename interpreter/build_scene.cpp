@@ -432,15 +432,15 @@ Value UnsupportedBlock(Interp& in, Stream&, const grammar::Expr& block, const Bl
 
 constexpr std::string_view kIgnoredBlocks[] = {
     "rainbow",    "media",      "photons",
-    "radiosity",  "subsurface", "bounded_by",       "looks_like", "projected_through",
+    "radiosity",  "subsurface", "looks_like",       "projected_through",
     "irid",       "bokeh",      "interior_texture", "density",
 };
 
 constexpr std::string_view kUnsupportedBlocks[] = {
-    "clipped_by",    "material_map",  "color_map",      "colour_map",   "pigment_map",
+    "material_map",  "color_map",      "colour_map",   "pigment_map",
     "normal_map",    "texture_map",   "slope_map",      "warp",
     "spline",        "mesh",          "mesh2",          "triangle",     "smooth_triangle",
-    "polygon",       "height_field",  "lathe",        "sor",
+    "polygon",       "height_field",
     "blob",          "superellipsoid", "parametric",
     "julia_fractal", "bicubic_patch", "quadric",        "poly",         "cubic",
     "quartic",       "ovus",          "lemon",          "sphere_sweep", "light_group",

@@ -51,6 +51,7 @@ enum class ValueKind : std::uint8_t {
     Function,    ///< `function { ... }` (payload const fn::Program, function/program.h)
     SlopeMap,    ///< `slope_map { [v <height, slope>] ... }` (payload SlopeMapValue)
     SkySphere,   ///< `sky_sphere { ... }` (payload scene::SkySphere)
+    Clip,        ///< `clipped_by { }` / `bounded_by { }` in an object (build_objects.cpp)
 };
 
 /// "float", "vector", "object"... for messages.

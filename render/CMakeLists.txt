@@ -6,6 +6,7 @@ add_library(snell_render STATIC
     aov.cpp
     bvh.cpp
     camera.cpp
+    clip.cpp
     csg.cpp
     differentials.cpp
     integrator.cpp
@@ -22,6 +23,7 @@ add_library(snell_render STATIC
     shapes/cylinder.cpp
     shapes/disc.cpp
     shapes/font.cpp
+    shapes/lathe.cpp
     shapes/plane.cpp
     shapes/prism.cpp
     shapes/sphere.cpp

@@ -102,30 +102,14 @@ bool CsgNode::FirstSurface(const Ray& ray, double tMax, bool shadowQuery, Bounda
     if (bounded && !SlabTest(ray).Hits(bounds, tMax)) return false;
     SpanList spans;
     Spans(ray, tMax, &spans);
-    auto usable = [&](const Boundary& b) {
-        return b.surface && b.t > 0 && b.t < tMax && !(shadowQuery && b.shape->noShadow);
-    };
-    for (const Span& s : spans) {
-        if (s.in.t >= tMax) break;
-        if (usable(s.in)) {
-            *found = s.in;
-            return true;
-        }
-        if (usable(s.out)) {
-            *found = s.out;
-            return true;
-        }
-    }
-    return false;
+    return FirstVisibleBoundary(spans, ray, tMax, shadowQuery, [](const Boundary&) { return true; },
+                                found);
 }
 
 bool CsgNode::Intersect(const Ray& ray, Hit* hit, bool shadowQuery) const {
     Boundary b;
     if (!FirstSurface(ray, hit->t, shadowQuery, &b)) return false;
-    hit->t = b.t;
-    hit->shape = b.shape;
-    hit->part = b.part;
-    hit->flip = b.flip;
+    SetHit(b, hit);
     return true;
 }
 

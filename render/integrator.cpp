@@ -82,7 +82,12 @@ dvec3 WhittedIntegrator::Li(const RayDifferential& ray, double weight, int level
     }
     Hit hit;
     hit.t = ray.tMax;
-    bool found = scene.aggregate.Intersect(ray, &hit, false, stats);
+    // no_image objects are not seen by camera rays, no_reflection ones not in reflections.
+    Ray probe = ray;
+    if (kind == RayKind::Camera) probe.hidden = Shape::kHiddenFromCamera;
+    if (kind == RayKind::Reflected || kind == RayKind::TotalInternal)
+        probe.hidden = Shape::kHiddenFromReflection;
+    bool found = scene.aggregate.Intersect(probe, &hit, false, stats);
     int newLevel = continued ? level : level + 1;
     stats.maxDepth = std::max(stats.maxDepth, newLevel);
     if (!found) {
@@ -233,6 +238,12 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
                 l = toLight / dist;
             }
             double cosL = glm::dot(n, l);
+            // double_illuminate: a light behind the surface lights it as if from the front.
+            dvec3 nl = n;
+            if (cosL < -kPovEpsilon && si.shape->doubleIlluminate) {
+                nl = -n;
+                cosL = -cosL;
+            }
             if (cosL < kPovEpsilon) {  // light behind the surface
                 if (rec) RecordUntracedLight(li, si, l, dist, light.colour, RayEnd::Behind, rec);
                 continue;
@@ -257,9 +268,9 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
             // POV-Ray's shadowless lights are fill lights: no highlights.
             double highlight = 0;
             if (!light.shadowless && fin.phong > 0)
-                highlight += PhongIntensity(fin.phong, fin.phongSize, ray.d, n, l);
+                highlight += PhongIntensity(fin.phong, fin.phongSize, ray.d, nl, l);
             if (!light.shadowless && fin.specular > 0)
-                highlight += SpecularIntensity(fin.specular, mat.specularExponent, ray.d, n, l);
+                highlight += SpecularIntensity(fin.specular, mat.specularExponent, ray.d, nl, l);
             if (highlight > 0) {
                 if (fin.metallic > 0) {
                     double f = MetallicFresnel(cosL);

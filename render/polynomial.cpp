@@ -16,7 +16,7 @@ namespace {
 
 /// A root of a polynomial that is monotone on [a, b] with a sign change there.
 double RefineRoot(const double* c, int degree, double a, double b, double fa) {
-    double dc[4];
+    double dc[8];
     for (int i = 1; i <= degree; ++i) dc[i - 1] = i * c[i];
     double x = 0.5 * (a + b);
     for (int iter = 0; iter < 100; ++iter) {
@@ -55,11 +55,11 @@ int RealRoots(const double* c, int degree, double lo, double hi, double* roots, 
         return 1;
     }
     // Critical points split [lo, hi] into monotone pieces.
-    double dc[4];
+    double dc[8];
     for (int i = 1; i <= degree; ++i) dc[i - 1] = i * c[i];
-    double crit[4];
+    double crit[8];
     int nCrit = RealRoots(dc, degree - 1, lo, hi, crit);
-    double cuts[6];
+    double cuts[10];
     int nCuts = 0;
     cuts[nCuts++] = lo;
     for (int i = 0; i < nCrit; ++i)
@@ -93,6 +93,37 @@ int RealRoots(const double* c, int degree, double lo, double hi, double* roots, 
         fa = fb;
     }
     return n;
+}
+
+int SignChangeRoots(const double* c, int degree, double lo, double hi, double fLo, double fHi,
+                    double* roots) {
+    while (degree > 0 && c[degree] == 0) --degree;
+    if (!(lo <= hi)) return 0;
+    double cuts[8], values[8];
+    int n = 0;
+    cuts[n] = lo;
+    values[n++] = fLo;
+    if (degree >= 2) {
+        double dc[8], crit[8];
+        for (int i = 1; i <= degree; ++i) dc[i - 1] = i * c[i];
+        int nc = RealRoots(dc, degree - 1, lo, hi, crit);
+        for (int i = 0; i < nc; ++i) {
+            if (crit[i] <= cuts[n - 1] || crit[i] >= hi) continue;
+            cuts[n] = crit[i];
+            values[n++] = EvaluatePolynomial(c, degree, crit[i]);
+        }
+    }
+    cuts[n] = hi;
+    values[n++] = fHi;
+    int count = 0;
+    for (int i = 0; i + 1 < n; ++i) {
+        bool negLo = values[i] < 0, negHi = values[i + 1] < 0;
+        if (negLo == negHi) continue;
+        roots[count++] = degree >= 1 ? RefineRoot(c, degree, cuts[i], cuts[i + 1],
+                                                  negLo ? -1.0 : 1.0)
+                                     : cuts[i];
+    }
+    return count;
 }
 
 }  // namespace snell::render

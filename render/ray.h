@@ -4,6 +4,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstdint>
+
 namespace snell::render {
 
 /// A ray o + t d for t in (0, tMax). Directions of rays the integrator shoots are unit length
@@ -13,6 +15,8 @@ struct Ray {
     dvec3 o{0.0};
     dvec3 d{0, 0, 1};
     double tMax = kInfinity;
+    /// Which objects cannot see this ray (Shape::kHiddenFrom* bits: camera, reflection rays).
+    std::uint8_t hidden = 0;
 
     Ray() = default;
     Ray(const dvec3& origin, const dvec3& direction, double tMax = kInfinity)

@@ -3,6 +3,7 @@
 #include "render/atmosphere.h"
 #include "render/affine.h"
 #include "render/bvh.h"
+#include "render/clip.h"
 #include "render/csg.h"
 #include "render/interaction.h"
 #include "render/material.h"
@@ -11,6 +12,7 @@
 #include "render/shapes/cylinder.h"
 #include "render/shapes/disc.h"
 #include "render/shapes/isosurface.h"
+#include "render/shapes/lathe.h"
 #include "render/shapes/plane.h"
 #include "render/shapes/prism.h"
 #include "render/shapes/sphere.h"
@@ -86,7 +88,10 @@ struct RenderScene {
     std::deque<Profile> profiles;  ///< of prisms and text glyphs
     std::deque<Prism> prisms;
     std::deque<Isosurface> isosurfaces;
+    std::deque<Lathe> lathes;
+    std::deque<Sor> sors;
     std::deque<CsgNode> csgNodes;
+    std::deque<ClippedPrimitive> clipped;  ///< clipped_by
     std::deque<Affine> affines;
     std::vector<Material> materials;
     /// Interior records by id (index = InteriorEntry::id).

@@ -40,7 +40,8 @@ std::size_t RenderScene::MemoryBytes() const {
              boxes.size() * sizeof(Box) + cylinders.size() * sizeof(Cylinder) +
              cones.size() * sizeof(Cone) + discs.size() * sizeof(Disc) +
              tori.size() * sizeof(Torus) + affines.size() * sizeof(Affine) +
-             prisms.size() * sizeof(Prism) + isosurfaces.size() * sizeof(Isosurface);
+             prisms.size() * sizeof(Prism) + isosurfaces.size() * sizeof(Isosurface) +
+             lathes.size() * sizeof(Lathe) + sors.size() * sizeof(Sor);
     for (const Profile& p : profiles)
         bytes += sizeof(Profile) + p.Segments().capacity() * sizeof(ProfileSegment);
     for (const CsgNode& c : csgNodes)
@@ -93,6 +94,8 @@ struct Context {
     std::shared_ptr<const scene::Interior> interior;
     std::uint32_t interiorId = 0;
     bool noShadow = false;
+    std::uint8_t hiddenFrom = 0;  ///< no_image / no_reflection (Shape::hiddenFrom)
+    bool doubleIlluminate = false;
     std::uint32_t objectId = 0;  ///< the top-level object (Shape::objectId)
 };
 
@@ -167,7 +170,12 @@ class Builder {
     /// Adds the primitives of `o` to prims (with their interior ids). Unions are flattened
     /// only outside CSG nodes: inside one, a union is a member whose solid matters.
     void Visit(const Object& o, const Transform& worldFromParent, Context ctx, bool inCsg,
-               std::vector<const Primitive*>* prims, std::vector<std::uint32_t>* ids);
+               std::vector<const Primitive*>* prims, std::vector<std::uint32_t>* ids,
+               bool clip = true);
+    /// clipped_by / bounded_by: the object's primitives, each kept only inside the clip.
+    void VisitClipped(const Object& o, const Transform& worldFromParent, const Context& ctx,
+                      bool inCsg, std::vector<const Primitive*>* prims,
+                      std::vector<std::uint32_t>* ids);
     /// Calls visit on each object of the list in order, releasing them if consuming.
     template <class F>
     void ForEach(const scene::ObjectList& list, F&& visit);
@@ -379,6 +387,24 @@ Shape* Builder::MakeShape(const Object& o, const Transform& worldFromObject) {
             sh->worldFromObject = affine();
             return sh;
         }
+        case scene::ShapeKind::Lathe: {
+            const auto& l = std::get<scene::Lathe>(o.shape);
+            Profile profile;
+            AddSplineChain(static_cast<SplineKind>(l.spline), l.points, &profile);
+            if (profile.Empty()) return degenerate("lathe");
+            profile.Finish();
+            const Profile* stored = &out.profiles.emplace_back(std::move(profile));
+            Shape* sh = &out.lathes.emplace_back(stored);
+            sh->worldFromObject = affine();
+            return sh;
+        }
+        case scene::ShapeKind::Sor: {
+            const auto& r = std::get<scene::Sor>(o.shape);
+            if (r.points.size() < 4) return degenerate("sor");
+            Shape* sh = &out.sors.emplace_back(r.points, r.open);
+            sh->worldFromObject = affine();
+            return sh;
+        }
         case scene::ShapeKind::Isosurface: {
             const auto& s = std::get<scene::Isosurface>(o.shape);
             if (!s.function) return degenerate("isosurface");
@@ -394,7 +420,9 @@ Shape* Builder::MakeShape(const Object& o, const Transform& worldFromObject) {
 }
 
 void Builder::Visit(const Object& o, const Transform& worldFromParent, Context ctx, bool inCsg,
-                    std::vector<const Primitive*>* prims, std::vector<std::uint32_t>* ids) {
+                    std::vector<const Primitive*>* prims, std::vector<std::uint32_t>* ids,
+                    bool clip) {
+    if (o.clipping && clip) return VisitClipped(o, worldFromParent, ctx, inCsg, prims, ids);
     Transform worldFromObject = worldFromParent * o.parentFromObject;
     if (!o.parentFromObject.IsIdentity() && !Transform::Invertible(worldFromObject.Matrix())) {
         diags.Error(o.range, "singular transform (a scale of 0?): the object cannot be rendered");
@@ -409,6 +437,9 @@ void Builder::Visit(const Object& o, const Transform& worldFromParent, Context c
         ctx.interiorId = NewInterior(o.interior->ior);
     }
     ctx.noShadow = ctx.noShadow || o.noShadow;
+    if (o.noImage) ctx.hiddenFrom |= Shape::kHiddenFromCamera;
+    if (o.noReflection) ctx.hiddenFrom |= Shape::kHiddenFromReflection;
+    ctx.doubleIlluminate = ctx.doubleIlluminate || o.doubleIlluminate;
     if (const scene::Csg* csg = o.AsCsg()) {
         if (csg->op == scene::CsgOp::Union && !o.inverse && !inCsg) {
             // A union keeps all its members' surfaces: its members simply join the parent.
@@ -446,11 +477,59 @@ void Builder::Visit(const Object& o, const Transform& worldFromParent, Context c
     AddLeaf(shape, o, ctx, prims, ids);
 }
 
+void Builder::VisitClipped(const Object& o, const Transform& worldFromParent, const Context& ctx,
+                           bool inCsg, std::vector<const Primitive*>* prims,
+                           std::vector<std::uint32_t>* ids) {
+    const scene::Clipping& c = *o.clipping;
+    Transform worldFromObject = worldFromParent * o.parentFromObject;
+    std::vector<const Primitive*> own;
+    std::vector<std::uint32_t> ownIds;
+    Visit(o, worldFromParent, ctx, inCsg, &own, &ownIds, false);
+    if (own.empty()) return;
+    // The clipping and bounding objects are solids in the object's coordinates; as members
+    // of a CSG node (inCsg) unions among them count by their solid.
+    auto solids = [&](const scene::ObjectList& list) {
+        std::vector<const Primitive*> made;
+        std::vector<std::uint32_t> madeIds;
+        for (const Object& m : list) Visit(m, worldFromObject, ctx, true, &made, &madeIds);
+        return made;
+    };
+    // (With clipped_by as well, the clip does the cutting POV-Ray's bound would do.)
+    if (!c.boundedBy.empty() && c.clippedBy.empty()) {
+        Bounds3 bound, inner;
+        for (const Primitive* p : solids(c.boundedBy)) bound.Extend(p->Bounds());
+        for (const Primitive* p : own) inner.Extend(p->Bounds());
+        Bounds3 both = Intersection(bound, inner);
+        if (inner.IsFinite() && bound.IsFinite() &&
+            (both.min != inner.min || both.max != inner.max))
+            diags.Warning(c.boundRange, "bounded_by does not enclose the object: POV-Ray cuts "
+                                        "the object off where the bound ends, snell renders "
+                                        "all of it (use clipped_by to cut it)");
+    }
+    if (c.clippedBy.empty()) {
+        prims->insert(prims->end(), own.begin(), own.end());
+        ids->insert(ids->end(), ownIds.begin(), ownIds.end());
+        return;
+    }
+    std::vector<const Primitive*> clips = solids(c.clippedBy);
+    if (clips.empty()) return;  // nothing left to keep the surface inside
+    const Primitive* clip = clips.size() == 1
+                                ? clips[0]
+                                : &out.csgNodes.emplace_back(CsgKind::Intersection,
+                                                             std::move(clips), false);
+    for (std::size_t i = 0; i < own.size(); ++i) {
+        prims->push_back(&out.clipped.emplace_back(own[i], clip));
+        ids->push_back(ownIds[i]);
+    }
+}
+
 void Builder::AddLeaf(Shape* shape, const Object& o, const Context& ctx,
                       std::vector<const Primitive*>* prims, std::vector<std::uint32_t>* ids) {
     shape->material = MaterialFor(ctx);
     shape->interiorId = ctx.interiorId;
     shape->noShadow = ctx.noShadow;
+    shape->hiddenFrom = ctx.hiddenFrom;
+    shape->doubleIlluminate = ctx.doubleIlluminate;
     shape->objectId = ctx.objectId;
     if (options.keepSources) out.sources.emplace(shape, o.range);
     anyShadowCaster = anyShadowCaster || !ctx.noShadow;

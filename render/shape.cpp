@@ -9,7 +9,7 @@ Bounds3 Shape::Bounds() const {
 }
 
 bool Shape::Intersect(const Ray& ray, Hit* hit, bool shadowQuery) const {
-    if (shadowQuery && noShadow) return false;
+    if ((shadowQuery && noShadow) || (hiddenFrom & ray.hidden)) return false;
     double t;
     std::uint32_t part;
     // Most shapes have their transform folded in: no copy of the ray for them.

@@ -69,6 +69,10 @@ class Shape : public Primitive {
     std::uint32_t interiorId = 0;  ///< identity of the object's interior (POV-Ray's stack)
     bool inverse = false;
     bool noShadow = false;
+    /// no_image / no_reflection: the rays (Ray::hidden) that pass through this leaf.
+    static constexpr std::uint8_t kHiddenFromCamera = 1, kHiddenFromReflection = 2;
+    std::uint8_t hiddenFrom = 0;
+    bool doubleIlluminate = false;  ///< lit from behind as well
     /// The top-level scene object (1-based, in scene order) this leaf belongs to: the object
     /// id AOV and trace-pixel name it. Fits the padding after the flags.
     std::uint32_t objectId = 0;
@@ -97,6 +101,36 @@ class Shape : public Primitive {
         return worldFromObject ? worldFromObject->InverseRay(r) : r;
     }
 };
+
+/// The first boundary of sorted spans that a closest-hit (or shadow) query sees: a surface with
+/// t in (0, tMax), casting shadows if `shadowQuery`, not hidden from this ray, and accepted by
+/// `keep` (CSG and clipped_by share it).
+template <class Keep>
+bool FirstVisibleBoundary(const SpanList& spans, const Ray& ray, double tMax, bool shadowQuery,
+                          Keep&& keep, Boundary* found) {
+    auto usable = [&](const Boundary& b) {
+        return b.surface && b.t > 0 && b.t < tMax && !(shadowQuery && b.shape->noShadow) &&
+               !(b.shape->hiddenFrom & ray.hidden) && keep(b);
+    };
+    for (const Span& s : spans) {
+        if (s.in.t >= tMax) break;
+        for (const Boundary* b : {&s.in, &s.out}) {
+            if (usable(*b)) {
+                *found = *b;
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+/// The hit a boundary stands for.
+inline void SetHit(const Boundary& b, Hit* hit) {
+    hit->t = b.t;
+    hit->shape = b.shape;
+    hit->part = b.part;
+    hit->flip = b.flip;
+}
 
 /// Span algebra for CSG, on sorted disjoint lists over the whole line.
 /// The nearer of a solid's two boundaries that is a visible surface with 0 < t < tMax: the

@@ -321,6 +321,19 @@ struct Isosurface {
     bool allIntersections = false;
 };
 
+/// `lathe { [spline] N, <r, y>... }`: the profile (r = distance from the y axis) turned
+/// around the y axis; the spline types read the points as POV-Ray does (an open chain).
+struct Lathe {
+    PrismSpline spline = PrismSpline::Linear;
+    std::vector<glm::dvec2> points;
+};
+/// `sor { N, <r, y>... [open] }`: r^2 a cubic in y through the points (y increasing), the
+/// first and last point only shaping the end slopes; closed by discs unless open.
+struct Sor {
+    std::vector<glm::dvec2> points;
+    bool open = false;
+};
+
 enum class CsgOp { Union, Merge, Intersection, Difference };
 
 struct Object;
@@ -411,6 +424,17 @@ struct Csg {
     ObjectList children;
 };
 
+/// `clipped_by { }` and `bounded_by { }` of an object. The objects are in the coordinates of
+/// the object they clip (the interpreter folded in the transforms given before them).
+struct Clipping {
+    /// The surface is kept only inside all of these; the object is no longer closed.
+    ObjectList clippedBy;
+    /// A bounding hint: snell renders the object whole (a warning says when POV-Ray would
+    /// cut it).
+    ObjectList boundedBy;
+    support::SourceRange clipRange, boundRange;
+};
+
 enum class ShapeKind {
     Sphere,
     Plane,
@@ -422,12 +446,15 @@ enum class ShapeKind {
     Text,
     Prism,
     Csg,
-    Isosurface
+    Isosurface,
+    Lathe,
+    Sor
 };
 
 /// One node of the object tree: a primitive or a CSG of children.
 struct Object {
-    std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg, Isosurface>
+    std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg, Isosurface,
+                 Lathe, Sor>
         shape;
     /// Maps this object's own coordinates to its parent's (the world for top-level objects).
     Transform parentFromObject;
@@ -441,6 +468,11 @@ struct Object {
     bool inverse = false;
     bool noShadow = false;
     bool hollow = false;
+    bool noImage = false;           ///< not seen by camera rays
+    bool noReflection = false;      ///< not seen in reflections
+    bool doubleIlluminate = false;  ///< lit from behind as well
+    /// Null unless the object has clipped_by or bounded_by.
+    std::shared_ptr<const Clipping> clipping;
     support::SourceRange range;
 
     ShapeKind Kind() const { return static_cast<ShapeKind>(shape.index()); }

@@ -172,6 +172,14 @@ class TextPrinter {
                 s = "text font \"" + x.data->font + "\" string \"" + x.data->string +
                     "\" thickness " + Num(x.data->thickness) + " offset " + Vec(x.data->offset);
             }
+            void operator()(const Lathe& x) {
+                static const char* kSplines[] = {"linear", "quadratic", "cubic", "bezier"};
+                s = std::string("lathe ") + kSplines[static_cast<int>(x.spline)] + " points " +
+                    std::to_string(x.points.size());
+            }
+            void operator()(const Sor& x) {
+                s = "sor points " + std::to_string(x.points.size()) + (x.open ? " open" : "");
+            }
             void operator()(const Prism& x) {
                 static const char* kSplines[] = {"linear", "quadratic", "cubic", "bezier"};
                 s = std::string("prism ") + kSplines[static_cast<int>(x.spline)] +
@@ -189,6 +197,9 @@ class TextPrinter {
         if (o.inverse) s += " inverse";
         if (o.noShadow) s += " no_shadow";
         if (o.hollow) s += " hollow";
+        if (o.noImage) s += " no_image";
+        if (o.noReflection) s += " no_reflection";
+        if (o.doubleIlluminate) s += " double_illuminate";
         Line(depth, s);
         if (!o.parentFromObject.IsIdentity())
             Line(depth + 1, "parentFromObject " + Matrix(o.parentFromObject));
@@ -207,6 +218,16 @@ class TextPrinter {
         }
         if (const Csg* c = o.AsCsg())
             for (const Object& child : c->children) PrintObject(depth + 1, child);
+        if (o.clipping) {
+            for (const Object& c : o.clipping->clippedBy) {
+                Line(depth + 1, "clipped_by");
+                PrintObject(depth + 2, c);
+            }
+            for (const Object& c : o.clipping->boundedBy) {
+                Line(depth + 1, "bounded_by");
+                PrintObject(depth + 2, c);
+            }
+        }
     }
 
     void Print(const Scene& scene) {
@@ -375,14 +396,24 @@ class JsonWriter {
                      ",\"string\":" + Quote(x.data->string) +
                      ",\"thickness\":" + N(x.data->thickness) + ",\"offset\":" + V(x.data->offset);
             }
+            void operator()(const Lathe& x) {
+                s += "\"kind\":\"lathe\",\"spline\":" + N(static_cast<int>(x.spline)) +
+                     ",\"points\":" + Points(x.points);
+            }
+            void operator()(const Sor& x) {
+                s += "\"kind\":\"sor\",\"open\":" + B(x.open) + ",\"points\":" + Points(x.points);
+            }
+            std::string Points(const std::vector<glm::dvec2>& points) {
+                std::string r = "[";
+                for (std::size_t i = 0; i < points.size(); ++i)
+                    r += (i ? "," : "") + V(glm::dvec3(points[i], 0.0));
+                return r + "]";
+            }
             void operator()(const Prism& x) {
                 s += "\"kind\":\"prism\",\"spline\":" + N(static_cast<int>(x.spline)) +
                      ",\"conic\":" + B(x.conic) + ",\"open\":" + B(x.open) +
                      ",\"height1\":" + N(x.height1) + ",\"height2\":" + N(x.height2) +
-                     ",\"points\":[";
-                for (std::size_t i = 0; i < x.points.size(); ++i)
-                    s += (i ? "," : "") + V(glm::dvec3(x.points[i], 0.0));
-                s += "]";
+                     ",\"points\":" + Points(x.points);
             }
             void operator()(const Csg& x) {
                 s += "\"kind\":" + Quote(CsgName(x.op)) + ",\"children\":[";

@@ -9,69 +9,27 @@ namespace snell::render {
 
 namespace {
 
-/// Effective degree of e[0] + e[1] w + ... + e[3] w^3 (leading zeros dropped).
-int Degree(const double* e) {
-    int n = 3;
-    while (n > 0 && e[n] == 0) --n;
-    return n;
-}
-
-/// Safeguarded Newton-bisection for a root of the polynomial in [lo, hi], where the signs at
-/// the ends differ (`negativeLo`: the sign at lo).
-double RefineRoot(const double* e, int degree, double lo, double hi, bool negativeLo) {
-    double de[3] = {e[1], 2 * e[2], 3 * e[3]};
-    double w = 0.5 * (lo + hi);
-    for (int iter = 0; iter < 100; ++iter) {
-        double f = EvaluatePolynomial(e, degree, w);
-        if (f == 0) return w;
-        if ((f < 0) == negativeLo)
-            lo = w;
-        else
-            hi = w;
-        if (hi - lo <= 4 * kMachineEpsilon * std::max(1.0, std::abs(hi))) break;
-        double next = 0.5 * (lo + hi);
-        double df = degree > 0 ? EvaluatePolynomial(de, degree - 1, w) : 0.0;
-        if (df != 0) {
-            double newton = w - f / df;
-            if (newton > lo && newton < hi) next = newton;
-        }
-        if (next == w) break;
-        w = next;
-    }
-    return 0.5 * (lo + hi);
-}
-
-/// The crossings of f(w) = e[0] + ... + e[3] w^3 with zero on [0, 1], where f(0) = f0 and
-/// f(1) = f1 are given (computed from the exact end points, so that the pieces meeting at a
-/// point agree on its sign). The curve is split at the critical points of f; each monotone
-/// part holds a crossing exactly when the signs at its ends differ (zero counts as positive).
+/// The crossings of a piece's polynomial with zero on [0, 1] (see SignChangeRoots).
 int Crossings01(const double* e, double f0, double f1, double* roots) {
-    int degree = Degree(e);
-    double cuts[4], values[4];
-    int n = 0;
-    cuts[n] = 0.0;
-    values[n++] = f0;
-    if (degree >= 2) {
-        double de[3] = {e[1], 2 * e[2], 3 * e[3]};
-        double crit[2];
-        int nc = RealRoots(de, degree - 1, 0.0, 1.0, crit);
-        for (int i = 0; i < nc; ++i) {
-            if (crit[i] <= cuts[n - 1] || crit[i] >= 1.0) continue;
-            cuts[n] = crit[i];
-            values[n++] = EvaluatePolynomial(e, degree, crit[i]);
-        }
-    }
-    cuts[n] = 1.0;
-    values[n++] = f1;
-    int count = 0;
-    for (int i = 0; i + 1 < n; ++i) {
-        bool negLo = values[i] < 0, negHi = values[i + 1] < 0;
-        if (negLo == negHi) continue;
-        roots[count++] = degree == 1 && i == 0
-                             ? std::clamp(-e[0] / e[1], 0.0, 1.0)
-                             : RefineRoot(e, degree, cuts[i], cuts[i + 1], negLo);
-    }
-    return count;
+    return SignChangeRoots(e, 3, 0.0, 1.0, f0, f1, roots);
+}
+
+// POV-Ray's spline pieces (prism and lathe use the same forms).
+ProfileSegment LinearPiece(const dvec2& p0, const dvec2& p1) {
+    return ProfileSegment::Make(dvec2(0.0), dvec2(0.0), p1 - p0, p0, p1);
+}
+/// From p1 to p2; p0 shapes the start tangent.
+ProfileSegment QuadraticPiece(const dvec2& p0, const dvec2& p1, const dvec2& p2) {
+    return ProfileSegment::Make(dvec2(0.0), 0.5 * p0 - p1 + 0.5 * p2, 0.5 * (p2 - p0), p1, p2);
+}
+/// Catmull-Rom from p1 to p2 with the neighbours p0 and p3.
+ProfileSegment CubicPiece(const dvec2& p0, const dvec2& p1, const dvec2& p2, const dvec2& p3) {
+    return ProfileSegment::Make(-0.5 * p0 + 1.5 * p1 - 1.5 * p2 + 0.5 * p3,
+                                p0 - 2.5 * p1 + 2.0 * p2 - 0.5 * p3, 0.5 * (p2 - p0), p1, p2);
+}
+ProfileSegment BezierPiece(const dvec2& p0, const dvec2& p1, const dvec2& p2, const dvec2& p3) {
+    return ProfileSegment::Make(-p0 + 3.0 * p1 - 3.0 * p2 + p3, 3.0 * p0 - 6.0 * p1 + 3.0 * p2,
+                                3.0 * (p1 - p0), p0, p3);
 }
 
 /// f of a piece along the 2D line k . p + k0 = 0.
@@ -146,6 +104,9 @@ void Profile::Finish() {
                 prev = p;
             }
         }
+        // An open chain (a lathe profile) counts as closed by the chord back to its start.
+        dvec2 first = segments[begin].start;
+        area += prev.x * first.y - first.x * prev.y;
         // Nesting parity: whether a point of this contour is inside the others.
         dvec2 probe = segments[begin].At(0.5);
         int crossings = 0;
@@ -167,9 +128,6 @@ void Profile::Finish() {
 void AddSplineContours(SplineKind kind, const std::vector<dvec2>& p, Profile* profile) {
     const std::size_t n = p.size();
     std::vector<ProfileSegment> contour;
-    auto piece = [&](dvec2 a, dvec2 b, dvec2 c, dvec2 start, dvec2 end) {
-        contour.push_back(ProfileSegment::Make(a, b, c, start, end));
-    };
     auto close = [&]() {
         profile->AddContour(std::move(contour));
         contour.clear();
@@ -183,7 +141,7 @@ void AddSplineContours(SplineKind kind, const std::vector<dvec2>& p, Profile* pr
         switch (kind) {
             case SplineKind::Linear: {
                 if (i + 1 >= n) return close();
-                piece(dvec2(0.0), dvec2(0.0), p[i + 1] - p[i], p[i], p[i + 1]);
+                contour.push_back(LinearPiece(p[i], p[i + 1]));
                 if (p[i + 1] == first) {
                     close();
                     i += 2;
@@ -194,11 +152,8 @@ void AddSplineContours(SplineKind kind, const std::vector<dvec2>& p, Profile* pr
                 break;
             }
             case SplineKind::Quadratic: {
-                // From p[i+1] to p[i+2]; p[i] shapes the start tangent (POV-Ray's form).
                 if (i + 2 >= n) return close();
-                dvec2 b = 0.5 * p[i] - p[i + 1] + 0.5 * p[i + 2];
-                dvec2 c = 0.5 * (p[i + 2] - p[i]);
-                piece(dvec2(0.0), b, c, p[i + 1], p[i + 2]);
+                contour.push_back(QuadraticPiece(p[i], p[i + 1], p[i + 2]));
                 if (p[i + 2] == first) {
                     close();
                     i += 3;
@@ -209,12 +164,8 @@ void AddSplineContours(SplineKind kind, const std::vector<dvec2>& p, Profile* pr
                 break;
             }
             case SplineKind::Cubic: {
-                // Catmull-Rom from p[i+1] to p[i+2] with the neighbours p[i] and p[i+3].
                 if (i + 3 >= n) return close();
-                dvec2 a = -0.5 * p[i] + 1.5 * p[i + 1] - 1.5 * p[i + 2] + 0.5 * p[i + 3];
-                dvec2 b = p[i] - 2.5 * p[i + 1] + 2.0 * p[i + 2] - 0.5 * p[i + 3];
-                dvec2 c = 0.5 * (p[i + 2] - p[i]);
-                piece(a, b, c, p[i + 1], p[i + 2]);
+                contour.push_back(CubicPiece(p[i], p[i + 1], p[i + 2], p[i + 3]));
                 if (p[i + 2] == first) {
                     close();
                     i += 4;
@@ -226,9 +177,8 @@ void AddSplineContours(SplineKind kind, const std::vector<dvec2>& p, Profile* pr
             }
             case SplineKind::Bezier: {
                 if (i + 3 >= n) return close();
-                const dvec2 &p0 = p[i], &p1 = p[i + 1], &p2 = p[i + 2], &p3 = p[i + 3];
-                piece(-p0 + 3.0 * p1 - 3.0 * p2 + p3, 3.0 * p0 - 6.0 * p1 + 3.0 * p2,
-                      3.0 * (p1 - p0), p0, p3);
+                contour.push_back(BezierPiece(p[i], p[i + 1], p[i + 2], p[i + 3]));
+                const dvec2 p3 = p[i + 3];
                 i += 4;
                 if (p3 == first) {
                     close();
@@ -238,6 +188,29 @@ void AddSplineContours(SplineKind kind, const std::vector<dvec2>& p, Profile* pr
             }
         }
     }
+}
+
+void AddSplineChain(SplineKind kind, const std::vector<dvec2>& p, Profile* profile) {
+    std::vector<ProfileSegment> chain;
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (kind == SplineKind::Linear && i + 1 < n) chain.push_back(LinearPiece(p[i], p[i + 1]));
+        if (kind == SplineKind::Quadratic && i + 2 < n)
+            chain.push_back(QuadraticPiece(p[i], p[i + 1], p[i + 2]));
+        if (kind == SplineKind::Cubic && i + 3 < n)
+            chain.push_back(CubicPiece(p[i], p[i + 1], p[i + 2], p[i + 3]));
+        if (kind == SplineKind::Bezier && i % 4 == 0 && i + 3 < n)
+            chain.push_back(BezierPiece(p[i], p[i + 1], p[i + 2], p[i + 3]));
+    }
+    profile->AddContour(std::move(chain));
+}
+
+void SortCrossings(double* t, std::uint32_t* part, int n) {
+    for (int i = 1; i < n; ++i)
+        for (int j = i; j > 0 && t[j] < t[j - 1]; --j) {
+            std::swap(t[j], t[j - 1]);
+            std::swap(part[j], part[j - 1]);
+        }
 }
 
 // ------------------------------------------------------------------------------ prism
@@ -319,38 +292,13 @@ void Prism::ForEachCrossing(const Ray& r, Visit&& visit) const {
 }
 
 int Prism::Crossings(const Ray& r, double* t, std::uint32_t* part, int max) const {
-    int n = 0;
-    ForEachCrossing(r, [&](double tt, std::uint32_t p, double) {
-        if (n < max) {
-            t[n] = tt;
-            part[n] = p;
-            ++n;
-        }
-        return n < max;
-    });
-    // Insertion sort: the lists are short.
-    for (int i = 1; i < n; ++i)
-        for (int j = i; j > 0 && t[j] < t[j - 1]; --j) {
-            std::swap(t[j], t[j - 1]);
-            std::swap(part[j], part[j - 1]);
-        }
-    return n;
+    return SortedCrossings([&](auto&& visit) { ForEachCrossing(r, visit); }, t, part, max);
 }
 
 bool Prism::ObjectIntersect(const Ray& r, double tMax, double* t, std::uint32_t* part) const {
-    bool found = false;
-    double best = tMax;
-    ForEachCrossing(r, [&](double tt, std::uint32_t p, double) {
-        if (open && p < 2) return true;
-        if (tt > 0 && tt < best) {
-            best = tt;
-            *part = p;
-            found = true;
-        }
-        return true;
-    });
-    if (found) *t = best;
-    return found;
+    return NearestCrossing([&](auto&& visit) { ForEachCrossing(r, visit); }, tMax,
+                           [&](double, std::uint32_t p, double) { return !(open && p < 2); }, t,
+                           part);
 }
 
 void Prism::ObjectSpans(const Ray& r, SpanList* out) const {
@@ -358,18 +306,8 @@ void Prism::ObjectSpans(const Ray& r, SpanList* out) const {
     double t[kMax];
     std::uint32_t part[kMax];
     int n = Crossings(r, t, part, kMax);
-    // Classify the pieces between crossings by their midpoints: a crossing found twice (the
-    // joint of two pieces) or a grazing touch cannot break the parity.
-    for (int i = 0; i + 1 < n; ++i) {
-        if (!(t[i + 1] > t[i])) continue;
-        if (!ObjectInside(r(0.5 * (t[i] + t[i + 1])))) continue;
-        Boundary in{t[i], this, part[i], false, !(open && part[i] < 2)};
-        Boundary o{t[i + 1], this, part[i + 1], false, !(open && part[i + 1] < 2)};
-        if (!out->empty() && out->back().out.t == in.t)
-            out->back().out = o;
-        else
-            out->push_back(Span{in, o});
-    }
+    SpansFromCrossings(r, t, part, n, this, [&](const dvec3& p) { return ObjectInside(p); },
+                       [&](std::uint32_t p) { return !(open && p < 2); }, out);
 }
 
 bool Prism::ObjectInside(const dvec3& p) const {

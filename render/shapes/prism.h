@@ -62,12 +62,72 @@ class Profile {
     double scale = 0.0;
 };
 
+/// Sorts crossings (t with their parts) in place; the lists are short.
+void SortCrossings(double* t, std::uint32_t* part, int n);
+
+/// The nearest crossing with t in (0, tMax) among those forEach(visit) reports as
+/// visit(t, part, w) and `keep(t, part, w)` accepts.
+template <class ForEach, class Keep>
+bool NearestCrossing(ForEach&& forEach, double tMax, Keep&& keep, double* t,
+                     std::uint32_t* part) {
+    bool found = false;
+    double best = tMax;
+    forEach([&](double tt, std::uint32_t p, double w) {
+        if (tt > 0 && tt < best && keep(tt, p, w)) {
+            best = tt;
+            *part = p;
+            found = true;
+        }
+        return true;
+    });
+    if (found) *t = best;
+    return found;
+}
+
+/// Up to `max` crossings that forEach(visit) reports, sorted; returns the count.
+template <class ForEach>
+int SortedCrossings(ForEach&& forEach, double* t, std::uint32_t* part, int max) {
+    int n = 0;
+    forEach([&](double tt, std::uint32_t p, double) {
+        t[n] = tt;
+        part[n] = p;
+        return ++n < max;
+    });
+    SortCrossings(t, part, n);
+    return n;
+}
+
+/// The spans of a solid along a line from its sorted crossings: each piece between two
+/// crossings is inside or not by its midpoint, so a crossing found twice (the joint of two
+/// pieces) or a grazing touch cannot break the parity. `surface(part)` says which boundaries
+/// are visible (not the caps of an open prism).
+template <class InsideFn, class SurfaceFn>
+void SpansFromCrossings(const Ray& r, const double* t, const std::uint32_t* part, int n,
+                        const Shape* shape, InsideFn&& inside, SurfaceFn&& surface,
+                        SpanList* out) {
+    for (int i = 0; i + 1 < n; ++i) {
+        if (!(t[i + 1] > t[i])) continue;
+        if (!inside(r(0.5 * (t[i] + t[i + 1])))) continue;
+        Boundary in{t[i], shape, part[i], false, surface(part[i])};
+        Boundary o{t[i + 1], shape, part[i + 1], false, surface(part[i + 1])};
+        if (!out->empty() && out->back().out.t == in.t)
+            out->back().out = o;
+        else
+            out->push_back(Span{in, o});
+    }
+}
+
 /// The pieces of `points` as POV-Ray's prism and lathe read them: linear (consecutive points),
 /// quadratic and cubic (one/two control points around each sub-profile, POV-Ray's
 /// interpolating forms) and bezier (four points per piece). Sub-profiles end where a point
 /// repeats the sub-profile's first on-curve point. Appends contours to `profile`.
 enum class SplineKind { Linear, Quadratic, Cubic, Bezier };
 void AddSplineContours(SplineKind kind, const std::vector<dvec2>& points, Profile* profile);
+
+/// The pieces of `points` as POV-Ray's lathe reads them: one open chain (linear: consecutive
+/// points; quadratic: a control point first; cubic: one at either end; bezier: four points
+/// per piece), appended to `profile` as one contour.
+void AddSplineChain(SplineKind kind, const std::vector<dvec2>& points, Profile* profile);
 
 /// POV-Ray's prism: a profile in the xz plane (u = x, v = z) swept along y between two
 /// heights, either straight (linear sweep) or scaled by y towards the apex at the origin

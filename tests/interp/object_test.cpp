@@ -198,10 +198,11 @@ TEST(Object, LightsInsideCsgMoveWithIt) {
     ExpectNear(e.scene->lights[0].position, {1, 2, 0});
 }
 
-TEST(Object, OpenAppliesToCylindersConesAndPrisms) {
+TEST(Object, OpenAppliesToCylindersConesPrismsAndSors) {
     Eval e("sphere { 0, 1 open }\n");
     EXPECT_EQ(e.Headlines(),
-              "test.pov:1:15: error: 'open' applies to cylinder, cone, prism and isosurface, not sphere\n");
+              "test.pov:1:15: error: 'open' applies to cylinder, cone, prism, isosurface and sor, "
+              "not sphere\n");
 }
 
 TEST(Object, ObjectsCannotNestOutsideCsg) {
@@ -223,11 +224,48 @@ TEST(Object, UnsupportedObjectsAreErrors) {
 }
 
 TEST(Object, IgnoredFeaturesWarn) {
-    Eval e("rainbow { angle 42 }\nsphere { 0, 1 no_image }\n");
+    Eval e("rainbow { angle 42 }\nsphere { 0, 1 no_radiosity }\n");
     EXPECT_TRUE(e.Ok()) << e.Messages();
     EXPECT_EQ(e.Headlines(),
               "test.pov:1:1: warning: 'rainbow' is not supported by snell; ignored\n"
-              "test.pov:2:15: warning: 'no_image' is not supported by snell; ignored\n");
+              "test.pov:2:15: warning: 'no_radiosity' is not supported by snell; ignored\n");
+}
+
+TEST(Object, VisibilityFlagsAreKept) {
+    Eval e("sphere { 0, 1 no_image no_reflection double_illuminate }\n"
+           "sphere { 0, 1 no_image off }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    const scene::Object& a = e.scene->objects[0];
+    EXPECT_TRUE(a.noImage && a.noReflection && a.doubleIlluminate);
+    EXPECT_FALSE(e.scene->objects[1].noImage);
+}
+
+TEST(Object, ClippedByObjectsMoveWithTheLaterTransforms) {
+    // The clip given after `translate x` is where it is written; the later scale applies to
+    // both: in the sphere's own coordinates the box sits at -x/2 .. scaled by 1/2.
+    Eval e("sphere { 0, 1 translate x clipped_by { box { -1, 1 } } scale 2 }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    const scene::Object& o = e.scene->objects[0];
+    ASSERT_TRUE(o.clipping);
+    ASSERT_EQ(o.clipping->clippedBy.size(), 1u);
+    glm::dvec3 corner = (o.parentFromObject * o.clipping->clippedBy[0].parentFromObject)
+                            .ApplyPoint({1, 1, 1});
+    ExpectNear(corner, {2, 2, 2});
+}
+
+TEST(Object, ClippedByBoundedByUsesTheBound) {
+    Eval e("sphere { 0, 1 bounded_by { box { -1, 1 } } clipped_by { bounded_by } }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    const scene::Object& o = e.scene->objects[0];
+    ASSERT_TRUE(o.clipping);
+    EXPECT_EQ(o.clipping->clippedBy.size(), 1u);
+    EXPECT_EQ(o.clipping->boundedBy.size(), 1u);
+}
+
+TEST(Object, ClippedByTakesOnlyObjects) {
+    Eval e("sphere { 0, 1 clipped_by { 3 } }\n");
+    EXPECT_EQ(e.Headlines(),
+              "test.pov:1:28: error: clipped_by takes objects or 'bounded_by', not a float\n");
 }
 
 TEST(Object, SkySphereAndFogsAreKept) {

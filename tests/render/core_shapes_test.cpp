@@ -91,6 +91,25 @@ std::vector<ShapeCase> Cases() {
     conic.height2 = 1.0;
     c.push_back({"prism_conic", MakeObject(conic), true, false,
                  InBox({-1.1, 0.2, -1.1}, {1.1, 1.1, 1.1})});
+    scene::Lathe cup;  // a closed linear profile with a hollow
+    cup.points = {{0, 0}, {0.8, 0}, {0.9, 1.2}, {0.8, 1.2}, {0.7, 0.15}, {0, 0.15}, {0, 0}};
+    c.push_back({"lathe_linear", MakeObject(cup), true, false,
+                 InBox({-0.95, -0.05, -0.95}, {0.95, 1.25, 0.95})});
+    scene::Lathe vase;  // cubic, from the axis back to the axis
+    vase.spline = scene::PrismSpline::Cubic;
+    vase.points = {{0, -0.3}, {0, 0}, {0.6, 0.2}, {0.3, 1.0}, {0.5, 1.6}, {0.0, 1.7}, {0, 2}};
+    c.push_back({"lathe_cubic", MakeObject(vase), true, false,
+                 InBox({-0.7, -0.05, -0.7}, {0.7, 1.75, 0.7})});
+    scene::Lathe ring;  // two bezier pieces
+    ring.spline = scene::PrismSpline::Bezier;
+    ring.points = {{0.6, 0.3}, {1.0, 0.3}, {1.0, 0.9}, {0.6, 0.9},
+                   {0.6, 0.9}, {0.45, 0.9}, {0.45, 0.3}, {0.6, 0.3}};
+    c.push_back({"lathe_bezier", MakeObject(ring), true, false,
+                 InBox({-1.0, 0.25, -1.0}, {1.0, 0.95, 1.0})});
+    scene::Sor goblet;
+    goblet.points = {{0, 0}, {0.6, 0}, {0.25, 0.3}, {0.15, 0.8}, {0.5, 1.2}, {0.6, 1.3}};
+    c.push_back({"sor", MakeObject(goblet), true, false,
+                 InBox({-0.6, -0.05, -0.6}, {0.6, 1.25, 0.6})});
     auto glyph = std::make_shared<scene::TextData>();
     glyph->font = glyph->resolvedPath = "/usr/share/fonts/truetype/povray/timrom.ttf";
     glyph->string = "o";  // one glyph with a hole: quadratic pieces
@@ -261,6 +280,52 @@ std::string ScaleName(const ::testing::TestParamInfo<double>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Scales, ShapeProperties, ::testing::Values(1e-6, 1e-3, 1.0, 1e3, 1e6),
                          ScaleName);
+
+TEST(CoreClip, TheSurfaceIsKeptOnlyInsideTheClipAndTheInsideShows) {
+    // A unit sphere cut open above y = 0.3: rays from above through the opening meet the
+    // inside of the lower half, and no hit lies outside the clip.
+    scene::Object sphere = MakeObject(scene::Sphere{{0, 0, 0}, 1.0});
+    auto clipping = std::make_shared<scene::Clipping>();
+    clipping->clippedBy.push_back(MakeObject(scene::Box{{-2, -2, -2}, {2, 0.3, 2}}));
+    sphere.clipping = clipping;
+    for (double scale : {1e-6, 1.0, 1e6}) {
+        scene::Scene s;
+        scene::Object o = sphere;
+        o.parentFromObject = scene::Transform::Scale(glm::dvec3(scale));
+        s.objects.push_back(o);
+        auto core = testing::BuildCore(s);
+        auto all = core->aggregate.All();
+        ASSERT_EQ(all.size(), 1u);
+        std::mt19937_64 rng(5);
+        int inside = 0;
+        for (int i = 0; i < 300; ++i) {
+            double x = Uniform(rng, -1.2, 1.2), z = Uniform(rng, -1.2, 1.2);
+            Ray ray(scale * dvec3(x, 5, z), dvec3(0, -1, 0));
+            Hit hit;
+            bool found = all[0]->Intersect(ray, &hit, false);
+            double rr = x * x + z * z;
+            if (rr > 1.0001) {
+                EXPECT_FALSE(found) << x << " " << z;
+                continue;
+            }
+            if (rr > 0.9 && rr < 0.92) continue;  // near the rim of the opening
+            ASSERT_TRUE(found) << x << " " << z;
+            SurfaceInteraction si = hit.shape->Interact(ray, hit, false);
+            EXPECT_LE(si.p.y, 0.3 * scale * (1 + 1e-12));
+            EXPECT_NEAR(glm::length(si.p), scale, 1e-9 * scale);
+            if (rr < 0.9) {
+                // Through the opening: the lower half, seen from inside (outward normal down).
+                EXPECT_LT(si.p.y, 0);
+                EXPECT_GT(glm::dot(si.n, ray.d), 0);
+                ++inside;
+            }
+            // A point inside the sphere but above the cut is outside the clipped solid.
+            EXPECT_FALSE(all[0]->Inside(scale * dvec3(0, 0.6, 0)));
+            EXPECT_TRUE(all[0]->Inside(scale * dvec3(0, -0.5, 0)));
+        }
+        EXPECT_GT(inside, 50);
+    }
+}
 
 TEST(CoreSphere, DistantSphereHitsStayAccurate) {
     // numerics.md: a unit sphere 1e8 away. The naive quadratic loses ~0.87 of the radius;
