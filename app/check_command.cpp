@@ -30,6 +30,8 @@ const char* ShapeName(scene::ShapeKind kind, const scene::Object& o) {
         case scene::ShapeKind::Isosurface: return "isosurface";
         case scene::ShapeKind::Lathe: return "lathe";
         case scene::ShapeKind::Sor: return "sor";
+        case scene::ShapeKind::Mesh: return "mesh";
+        case scene::ShapeKind::Polygon: return "polygon";
         case scene::ShapeKind::Csg:
             switch (o.AsCsg()->op) {
                 case scene::CsgOp::Union: return "union";

@@ -623,6 +623,45 @@ private:
                 out += ' ';
                 AppendPoints(l.points);
             }
+            void operator()(const scene::PolygonShape& p) {
+                out += "polygon { " + std::to_string(p.points.size());
+                for (const glm::dvec3& q : p.points) {
+                    out += ", ";
+                    AppendVector(out, q);
+                }
+            }
+            void operator()(const scene::Mesh& m) {
+                const scene::MeshData& d = *m.data;
+                auto vectors = [&](const char* name, const std::vector<glm::dvec3>& list) {
+                    out += std::string(" ") + name + " { " + std::to_string(list.size());
+                    for (const glm::dvec3& v : list) {
+                        out += ", ";
+                        AppendVector(out, v);
+                    }
+                    out += " }";
+                };
+                auto indices = [&](const char* name,
+                                   const std::vector<std::array<std::uint32_t, 3>>& list) {
+                    out += std::string(" ") + name + " { " + std::to_string(list.size());
+                    for (const auto& f : list) {
+                        // A flat face of a mixed mesh: its first normal three times.
+                        std::uint32_t a = f[0] == 0xffffffffu ? 0 : f[0];
+                        out += ", <" + std::to_string(a) + ", " +
+                               std::to_string(f[0] == 0xffffffffu ? a : f[1]) + ", " +
+                               std::to_string(f[0] == 0xffffffffu ? a : f[2]) + ">";
+                    }
+                    out += " }";
+                };
+                out += "mesh2 {";
+                vectors("vertex_vectors", d.vertices);
+                if (!d.normals.empty()) vectors("normal_vectors", d.normals);
+                indices("face_indices", d.faces);
+                if (!d.normalIndices.empty()) indices("normal_indices", d.normalIndices);
+                if (d.insideVector != glm::dvec3(0.0)) {
+                    out += " inside_vector ";
+                    AppendVector(out, d.insideVector);
+                }
+            }
             void operator()(const scene::Sor& s) {
                 out += "sor { ";
                 AppendPoints(s.points);

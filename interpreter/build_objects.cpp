@@ -21,12 +21,15 @@ std::uint64_t TreeSize(const scene::Object& o) {
     return n;
 }
 
-/// `clipped_by { objects }`, `clipped_by { bounded_by }`, `bounded_by { objects }` and
-/// `bounded_by { clipped_by }`: the objects, or that the other list is meant.
-struct ClipValue {
-    bool bounded = false;      ///< bounded_by (else clipped_by)
-    bool useOther = false;     ///< the body named the other list
+/// A part of an object block that is a block itself: `clipped_by { objects | bounded_by }`,
+/// `bounded_by { objects | clipped_by }`, and mesh2's lists (`vertex_vectors { N, ... }`...).
+struct ObjectPart {
+    enum class Kind { Clip, Bound, List };
+    Kind kind = Kind::Clip;
+    bool useOther = false;  ///< clipped_by/bounded_by named the other list
     scene::ObjectList objects;
+    std::string name;                  ///< List: which one
+    std::vector<glm::dvec3> vectors;  ///< List: its entries
     support::SourceRange range;
 };
 
@@ -133,12 +136,13 @@ class ObjectState : public BlockState {
 
     /// clipped_by / bounded_by: the objects move into this object's coordinates as they are
     /// now (transforms given later apply to both, as POV-Ray does).
-    void AttachClip(Interp& in, ClipValue clip) {
+    void AttachClip(Interp& in, ObjectPart clip) {
         if (!clipping) clipping = std::make_shared<scene::Clipping>();
-        scene::ObjectList& list = clip.bounded ? clipping->boundedBy : clipping->clippedBy;
-        (clip.bounded ? clipping->boundRange : clipping->clipRange) = clip.range;
+        bool bounded = clip.kind == ObjectPart::Kind::Bound;
+        scene::ObjectList& list = bounded ? clipping->boundedBy : clipping->clippedBy;
+        (bounded ? clipping->boundRange : clipping->clipRange) = clip.range;
         if (clip.useOther) {
-            (clip.bounded ? boundByClip : clipByBound) = true;
+            (bounded ? boundByClip : clipByBound) = true;
             return;
         }
         scene::Transform objectFromParent = v.object.parentFromObject.Inverted();
@@ -222,9 +226,13 @@ bool ObjectState::TakeValue(Interp& in, Stream& s, Token& t) {
             children.push_back(std::move(child.object));
             return true;
         }
-        case ValueKind::Clip:
-            AttachClip(in, t.value.TakePayload<ClipValue>());
+        case ValueKind::ObjectPart: {
+            ObjectPart part = t.value.TakePayload<ObjectPart>();
+            if (part.kind == ObjectPart::Kind::List)
+                in.Fail(t.range, fmt::format("{} belongs inside mesh2", part.name));
+            AttachClip(in, std::move(part));
             return true;
+        }
         case ValueKind::Light:
             if (!csg) in.Fail(t.range, fmt::format("a light_source cannot be inside {}", Name()));
             v.lights.push_back(t.value.Payload<scene::Light>());
@@ -509,6 +517,23 @@ void SorArgs(Interp& in, Stream& s, scene::Sor& sor, const grammar::Expr&) {
                                     i + 1, sor.points[i].y, i + 2, sor.points[i + 1].y));
 }
 
+/// polygon { N, <p>... [modifiers] }
+///   coplanar points (2-vectors lie in z = 0); a sub-polygon closes where a point repeats its
+///   first one, and nested sub-polygons make holes
+void PolygonArgs(Interp& in, Stream& s, scene::PolygonShape& p, const grammar::Expr&) {
+    support::SourceRange at;
+    double count = ReadFloat(in, s, "the number of points of the polygon", &at);
+    if (!(count >= 3) || count != std::floor(count) || count > 1e7)
+        in.Fail(at, fmt::format("a polygon needs a whole number of points, at least 3, not {}",
+                                count));
+    for (long i = 0; i < static_cast<long>(count); ++i)
+        p.points.push_back(ReadVector(in, s, "a point of the polygon (a vector)"));
+}
+
+Value BuildPolygon(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::PolygonShape>(in, s, b, PolygonArgs);
+}
+
 Value BuildLathe(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
     return BuildShape<scene::Lathe>(in, s, b, LatheArgs);
 }
@@ -616,16 +641,217 @@ Value BuildObject(Interp& in, Stream& s, const grammar::Expr& block, const Block
     return st.Complete(in);
 }
 
+// ------------------------------------------------------------------------------ meshes
+
+constexpr std::uint32_t kFlat = 0xffffffffu;  ///< a face without normals (render kNoNormal)
+
+/// triangle { <a>, <b>, <c> [modifiers] }: one flat triangle (a surface, not a solid)
+void TriangleArgs(Interp& in, Stream& s, scene::Mesh& m, const grammar::Expr&) {
+    auto d = std::make_shared<scene::MeshData>();
+    for (const char* what : {"the first corner of the triangle (a vector)",
+                             "the second corner of the triangle (a vector)",
+                             "the third corner of the triangle (a vector)"})
+        d->vertices.push_back(ReadVector(in, s, what));
+    d->faces.push_back({0, 1, 2});
+    m.data = std::move(d);
+}
+
+/// smooth_triangle { <a>, <na>, <b>, <nb>, <c>, <nc> [modifiers] }: the normals are
+/// interpolated across the triangle for shading
+void SmoothTriangleArgs(Interp& in, Stream& s, scene::Mesh& m, const grammar::Expr&) {
+    auto d = std::make_shared<scene::MeshData>();
+    for (int i = 0; i < 3; ++i) {
+        d->vertices.push_back(ReadVector(in, s, "a corner of the smooth_triangle (a vector)"));
+        d->normals.push_back(ReadVector(in, s, "a normal of the smooth_triangle (a vector)"));
+    }
+    d->faces.push_back({0, 1, 2});
+    d->normalIndices.push_back({0, 1, 2});
+    m.data = std::move(d);
+}
+
+Value BuildTriangle(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::Mesh>(in, s, b, TriangleArgs);
+}
+Value BuildSmoothTriangle(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildShape<scene::Mesh>(in, s, b, SmoothTriangleArgs);
+}
+
+/// The mesh being built by mesh { } or mesh2 { }.
+class MeshState : public ObjectState {
+  public:
+    MeshState(Interp& in, const grammar::Expr& block)
+        : ObjectState(in, block, false), data(std::make_shared<scene::MeshData>()) {}
+
+    bool TakeValue(Interp& in, Stream& s, Token& t) override {
+        if (t.IsValue(ValueKind::Object)) {
+            const ObjectValue& o = t.value.Payload<ObjectValue>();
+            const scene::Mesh* tri = std::get_if<scene::Mesh>(&o.object.shape);
+            if (!tri || Name() != "mesh")
+                in.Fail(t.range, fmt::format("{} takes triangles and smooth_triangles, not {}",
+                                             Name(), Describe(t)));
+            if (o.object.texture)
+                WarnOnce(in, t.range, "per-triangle textures are not supported; the mesh's "
+                                      "texture applies");
+            AddTriangles(*tri->data, o.object.parentFromObject);
+            return true;
+        }
+        if (t.IsValue(ValueKind::ObjectPart)) {
+            const ObjectPart& part = t.value.Payload<ObjectPart>();
+            if (part.kind == ObjectPart::Kind::List) return TakeList(in, part), true;
+        }
+        return ObjectState::TakeValue(in, s, t);
+    }
+
+    void AddTriangles(const scene::MeshData& tri, const scene::Transform& t) {
+        auto base = static_cast<std::uint32_t>(data->vertices.size());
+        auto normalBase = static_cast<std::uint32_t>(data->normals.size());
+        for (const glm::dvec3& v : tri.vertices) data->vertices.push_back(t.ApplyPoint(v));
+        for (const glm::dvec3& n : tri.normals) data->normals.push_back(t.ApplyNormal(n));
+        for (std::size_t f = 0; f < tri.faces.size(); ++f) {
+            const auto& face = tri.faces[f];
+            data->faces.push_back({base + face[0], base + face[1], base + face[2]});
+            if (!tri.normalIndices.empty()) {
+                const auto& ni = tri.normalIndices[f];
+                // Earlier flat faces get the flat marker now that the mesh has normals.
+                data->normalIndices.resize(data->faces.size() - 1, {kFlat, kFlat, kFlat});
+                data->normalIndices.push_back(
+                    {normalBase + ni[0], normalBase + ni[1], normalBase + ni[2]});
+            } else if (!data->normalIndices.empty()) {
+                data->normalIndices.push_back({kFlat, kFlat, kFlat});
+            }
+        }
+    }
+
+    void TakeList(Interp& in, const ObjectPart& part) {
+        const std::string& n = part.name;
+        if (n == "vertex_vectors") data->vertices = part.vectors;
+        else if (n == "normal_vectors") data->normals = part.vectors;
+        else if (n == "face_indices") faceIndices = part;
+        else if (n == "normal_indices") normalIndices = part;
+        else WarnOnce(in, part.range, fmt::format("'{}' is not supported by snell; ignored", n));
+    }
+
+    /// mesh2: checks the indices against the lists and makes the faces.
+    void FinishMesh2(Interp& in) {
+        auto check = [&](const ObjectPart& list, std::size_t size, const char* what) {
+            for (const glm::dvec3& v : list.vectors)
+                for (int k = 0; k < 3; ++k)
+                    if (!(v[k] >= 0) || v[k] >= static_cast<double>(size) || v[k] != std::floor(v[k]))
+                        in.Fail(list.range, fmt::format("{} has an index {} outside the {} {} "
+                                                        "given",
+                                                        list.name, v[k], size, what));
+        };
+        check(faceIndices, data->vertices.size(), "vertex_vectors");
+        for (const glm::dvec3& v : faceIndices.vectors)
+            data->faces.push_back({static_cast<std::uint32_t>(v.x), static_cast<std::uint32_t>(v.y),
+                                   static_cast<std::uint32_t>(v.z)});
+        if (!normalIndices.vectors.empty()) {
+            check(normalIndices, data->normals.size(), "normal_vectors");
+            if (normalIndices.vectors.size() != faceIndices.vectors.size())
+                in.Fail(normalIndices.range, "normal_indices must have one entry per face");
+            for (const glm::dvec3& v : normalIndices.vectors)
+                data->normalIndices.push_back({static_cast<std::uint32_t>(v.x),
+                                               static_cast<std::uint32_t>(v.y),
+                                               static_cast<std::uint32_t>(v.z)});
+        } else if (data->normals.size() == data->vertices.size() && !data->normals.empty()) {
+            data->normalIndices = data->faces;  // POV-Ray: normals follow the vertex indices
+        }
+    }
+
+    void WarnOnce(Interp& in, support::SourceRange at, std::string message) {
+        if (warned) return;
+        warned = true;
+        in.Warn(at, std::move(message));
+    }
+
+    std::shared_ptr<scene::MeshData> data;
+    ObjectPart faceIndices, normalIndices;
+    glm::dvec3 insideVector{0.0};
+    bool warned = false;
+};
+
+/// mesh { triangle { } smooth_triangle { } ... [inside_vector <v>] [hierarchy] [modifiers] }
+/// mesh2 { vertex_vectors { N, <v>... } [normal_vectors { N, <n>... }]
+///         face_indices { N, <a, b, c>... } [normal_indices { N, <a, b, c>... }]
+///         [inside_vector <v>] [modifiers] }
+///   a surface of triangles (a solid for CSG when inside_vector is given); declared once and
+///   used by object { } many times, its triangles are shared
+Value BuildMesh(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
+    MeshState st(in, block);
+    st.v.object.shape = scene::Mesh{};
+    ReadBody(in, s, st);
+    if (block.text == "mesh2") st.FinishMesh2(in);
+    if (st.data->faces.empty())
+        in.Fail(block.nameRange.IsValid() ? block.nameRange : block.range,
+                fmt::format("{} has no triangles", block.text));
+    st.data->insideVector = st.insideVector;
+    std::get<scene::Mesh>(st.v.object.shape).data = std::move(st.data);
+    return st.Complete(in);
+}
+
+/// The part a mesh2 list block makes (it must be inside mesh2).
+ObjectPart MeshListPart(Interp& in, const grammar::Expr& block, const BlockState* context) {
+    ObjectPart part;
+    part.kind = ObjectPart::Kind::List;
+    part.name = std::string(block.text);
+    part.range = block.nameRange.IsValid() ? block.nameRange : block.range;
+    if (!context || context->Name() != "mesh2")
+        in.Fail(part.range, fmt::format("{} belongs inside mesh2", block.text));
+    return part;
+}
+
+/// vertex_vectors | normal_vectors | uv_vectors | face_indices | normal_indices | uv_indices
+/// { N, items... }: the lists of mesh2 (uv ones are read and ignored)
+Value BuildMeshList(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
+    ObjectPart part = MeshListPart(in, block, context);
+    support::SourceRange at;
+    double count = ReadFloat(in, s, fmt::format("the number of entries of {}", block.text), &at);
+    if (!(count >= 0) || count != std::floor(count) || count > 1e8)
+        in.Fail(at, fmt::format("{} needs a whole number of entries, not {}", block.text, count));
+    bool indices = part.name.find("indices") != std::string::npos;
+    part.vectors.reserve(static_cast<std::size_t>(count));
+    for (long i = 0; i < static_cast<long>(count); ++i) {
+        part.vectors.push_back(ReadVector(in, s, fmt::format("an entry of {}", block.text)));
+        // face_indices may name textures of texture_list after each face: skipped.
+        while (indices && s.Peek().IsValue(ValueKind::Float)) s.Take();
+    }
+    if (!s.AtEnd())
+        in.Fail(s.Peek().range, fmt::format("{} has more entries than the {} it announces",
+                                            block.text, count));
+    return Value::Block(ValueKind::ObjectPart, std::make_shared<ObjectPart>(std::move(part)));
+}
+
+/// texture_list { N, texture { }... }: read and ignored (per-triangle textures)
+Value BuildTextureList(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
+    ObjectPart part = MeshListPart(in, block, context);
+    while (!s.AtEnd()) s.Take();
+    return Value::Block(ValueKind::ObjectPart, std::make_shared<ObjectPart>(std::move(part)));
+}
+
+// inside_vector <v>: the mesh is a solid; inside is an odd number of crossings along v
+void InsideVector(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    support::SourceRange at;
+    glm::dvec3 v = ReadVector(in, s, "the inside_vector (a vector)", &at);
+    auto* mesh = dynamic_cast<MeshState*>(&st);
+    if (!mesh) in.Fail(kw.range, fmt::format("'inside_vector' applies to meshes, not {}", st.Name()));
+    if (glm::length(v) == 0) in.Fail(at, "the inside_vector is a zero vector");
+    mesh->insideVector = v;
+}
+
+// hierarchy [bool]: POV-Ray's switch for the mesh's bounding hierarchy (snell always has one)
+void Hierarchy(Interp& in, Stream& s, BlockState&, const Token&) { OptionalBool(in, s); }
+
 /// clipped_by { objects | bounded_by }  /  bounded_by { objects | clipped_by }
 ///   clipped_by keeps the object's surface only inside all the objects (it is no longer a
 ///   closed solid); bounded_by is a bounding hint (snell renders the object whole)
 Value BuildClip(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
-    ClipValue clip;
-    clip.bounded = block.text == "bounded_by";
+    ObjectPart clip;
+    bool bounded = block.text == "bounded_by";
+    clip.kind = bounded ? ObjectPart::Kind::Bound : ObjectPart::Kind::Clip;
     clip.range = block.nameRange.IsValid() ? block.nameRange : block.range;
     if (!context || !(context->where & ctx::Object))
         in.Fail(clip.range, fmt::format("{} belongs inside an object", block.text));
-    std::string_view other = clip.bounded ? "clipped_by" : "bounded_by";
+    std::string_view other = bounded ? "clipped_by" : "bounded_by";
     while (!s.AtEnd()) {
         Token t = s.Take();
         if (t.IsKeyword(other)) {
@@ -644,7 +870,7 @@ Value BuildClip(Interp& in, Stream& s, const grammar::Expr& block, const BlockSt
     }
     if (clip.objects.empty() && !clip.useOther)
         in.Warn(clip.range, fmt::format("{} has no objects", block.text));
-    return Value::Block(ValueKind::Clip, std::make_shared<ClipValue>(std::move(clip)));
+    return Value::Block(ValueKind::ObjectPart, std::make_shared<ObjectPart>(std::move(clip)));
 }
 
 constexpr CtxSet kObj = ctx::Object;
@@ -667,6 +893,33 @@ const KeywordInfo kObjectKeywords[] = {
     {"prism", 0, nullptr, BuildPrism,
      "prism { [spline] [sweep] height1, height2, N, <u,v>... [open] }",
      "a 2D profile swept along y"},
+    {"polygon", 0, nullptr, BuildPolygon, "polygon { N, <p>... }",
+     "a flat polygon, sub-polygons make holes"},
+    {"triangle", 0, nullptr, BuildTriangle, "triangle { <a>, <b>, <c> }", "a flat triangle"},
+    {"smooth_triangle", 0, nullptr, BuildSmoothTriangle,
+     "smooth_triangle { <a>, <na>, <b>, <nb>, <c>, <nc> }", "a triangle with vertex normals"},
+    {"mesh", 0, nullptr, BuildMesh, "mesh { triangles... [inside_vector <v>] }",
+     "triangles sharing one bounding hierarchy"},
+    {"mesh2", 0, nullptr, BuildMesh,
+     "mesh2 { vertex_vectors normal_vectors face_indices normal_indices }",
+     "an indexed triangle mesh"},
+    {"vertex_vectors", 0, nullptr, BuildMeshList, "vertex_vectors { N, <v>... }",
+     "mesh2: the vertices"},
+    {"normal_vectors", 0, nullptr, BuildMeshList, "normal_vectors { N, <n>... }",
+     "mesh2: the normals"},
+    {"uv_vectors", 0, nullptr, BuildMeshList, "uv_vectors { N, <u, v>... }",
+     "mesh2: texture coordinates (ignored)"},
+    {"face_indices", 0, nullptr, BuildMeshList, "face_indices { N, <a, b, c>... }",
+     "mesh2: the triangles"},
+    {"normal_indices", 0, nullptr, BuildMeshList, "normal_indices { N, <a, b, c>... }",
+     "mesh2: the normals of each triangle"},
+    {"uv_indices", 0, nullptr, BuildMeshList, "uv_indices { N, <a, b, c>... }",
+     "mesh2: texture coordinates per triangle (ignored)"},
+    {"texture_list", 0, nullptr, BuildTextureList, "texture_list { N, texture... }",
+     "mesh2: per-triangle textures (ignored)"},
+    {"inside_vector", kObj, InsideVector, nullptr, "inside_vector <v>",
+     "the mesh is a solid (for CSG)"},
+    {"hierarchy", kObj, Hierarchy, nullptr, "hierarchy [bool]", "(always on)"},
     {"lathe", 0, nullptr, BuildLathe, "lathe { [spline] N, <r,y>... }",
      "a 2D profile turned around the y axis"},
     {"sor", 0, nullptr, BuildSor, "sor { N, <r,y>... [open] }",

@@ -439,8 +439,8 @@ constexpr std::string_view kIgnoredBlocks[] = {
 constexpr std::string_view kUnsupportedBlocks[] = {
     "material_map",  "color_map",      "colour_map",   "pigment_map",
     "normal_map",    "texture_map",   "slope_map",      "warp",
-    "spline",        "mesh",          "mesh2",          "triangle",     "smooth_triangle",
-    "polygon",       "height_field",
+    "spline",
+    "height_field",
     "blob",          "superellipsoid", "parametric",
     "julia_fractal", "bicubic_patch", "quadric",        "poly",         "cubic",
     "quartic",       "ovus",          "lemon",          "sphere_sweep", "light_group",

@@ -58,8 +58,8 @@ std::string_view KindName(ValueKind kind) {
             return "unsupported value";
         case ValueKind::Function:
             return "function";
-        case ValueKind::Clip:
-            return "clipped_by";
+        case ValueKind::ObjectPart:
+            return "object part";
     }
     return "value";
 }

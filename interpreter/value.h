@@ -51,7 +51,7 @@ enum class ValueKind : std::uint8_t {
     Function,    ///< `function { ... }` (payload const fn::Program, function/program.h)
     SlopeMap,    ///< `slope_map { [v <height, slope>] ... }` (payload SlopeMapValue)
     SkySphere,   ///< `sky_sphere { ... }` (payload scene::SkySphere)
-    Clip,        ///< `clipped_by { }` / `bounded_by { }` in an object (build_objects.cpp)
+    ObjectPart,  ///< clipped_by, bounded_by, mesh2's lists: parts of an object block
 };
 
 /// "float", "vector", "object"... for messages.

@@ -24,6 +24,7 @@ add_library(snell_render STATIC
     shapes/disc.cpp
     shapes/font.cpp
     shapes/lathe.cpp
+    shapes/mesh.cpp
     shapes/plane.cpp
     shapes/prism.cpp
     shapes/sphere.cpp

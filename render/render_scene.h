@@ -13,6 +13,7 @@
 #include "render/shapes/disc.h"
 #include "render/shapes/isosurface.h"
 #include "render/shapes/lathe.h"
+#include "render/shapes/mesh.h"
 #include "render/shapes/plane.h"
 #include "render/shapes/prism.h"
 #include "render/shapes/sphere.h"
@@ -88,8 +89,11 @@ struct RenderScene {
     std::deque<Profile> profiles;  ///< of prisms and text glyphs
     std::deque<Prism> prisms;
     std::deque<Isosurface> isosurfaces;
+    std::deque<Polygon> polygons;
     std::deque<Lathe> lathes;
     std::deque<Sor> sors;
+    std::deque<TriangleMesh> meshes;  ///< shared by the instances in meshShapes
+    std::deque<MeshShape> meshShapes;
     std::deque<CsgNode> csgNodes;
     std::deque<ClippedPrimitive> clipped;  ///< clipped_by
     std::deque<Affine> affines;

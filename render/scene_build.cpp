@@ -42,6 +42,8 @@ std::size_t RenderScene::MemoryBytes() const {
              tori.size() * sizeof(Torus) + affines.size() * sizeof(Affine) +
              prisms.size() * sizeof(Prism) + isosurfaces.size() * sizeof(Isosurface) +
              lathes.size() * sizeof(Lathe) + sors.size() * sizeof(Sor);
+    for (const TriangleMesh& m : meshes) bytes += m.MemoryBytes();
+    bytes += meshShapes.size() * sizeof(MeshShape);
     for (const Profile& p : profiles)
         bytes += sizeof(Profile) + p.Segments().capacity() * sizeof(ProfileSegment);
     for (const CsgNode& c : csgNodes)
@@ -200,6 +202,9 @@ class Builder {
     RenderScene& out;
     bool needInteriorIds = false;
     std::unordered_map<std::string, std::uint32_t> materialIndex;
+    /// Meshes already made, by their scene data (kept alive: the scene may be consumed).
+    std::unordered_map<const scene::MeshData*, const TriangleMesh*> meshes;
+    std::vector<std::shared_ptr<const scene::MeshData>> meshOwners;
     // One-entry cache: consecutive leaves usually share their texture object. Owning, so a
     // consumed object's texture cannot be freed and its address reused by another.
     std::shared_ptr<const scene::Texture> lastTexture;
@@ -410,6 +415,55 @@ Shape* Builder::MakeShape(const Object& o, const Transform& worldFromObject) {
             if (!s.function) return degenerate("isosurface");
             Shape* sh = &out.isosurfaces.emplace_back(s, in.globals.isosurfaceMethod);
             sh->worldFromObject = affine();
+            return sh;
+        }
+        case scene::ShapeKind::Mesh: {
+            const auto& m = std::get<scene::Mesh>(o.shape);
+            // One TriangleMesh per declaration: instances share its triangles and BVH.
+            const TriangleMesh*& shared = meshes[m.data.get()];
+            if (!shared) {
+                const scene::MeshData& d = *m.data;
+                shared = &out.meshes.emplace_back(d.vertices, d.faces, d.normals, d.normalIndices,
+                                                  d.insideVector);
+                meshOwners.push_back(m.data);
+            }
+            Shape* sh = &out.meshShapes.emplace_back(shared);
+            sh->worldFromObject = affine();
+            return sh;
+        }
+        case scene::ShapeKind::Polygon: {
+            const auto& pts = std::get<scene::PolygonShape>(o.shape).points;
+            // Newell's normal of the points; the polygon's frame has it as local z.
+            dvec3 n(0.0);
+            for (std::size_t i = 0; i < pts.size(); ++i) {
+                const dvec3 &a = pts[i], &b = pts[(i + 1) % pts.size()];
+                n += dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x),
+                           (a.x - b.x) * (a.y + b.y));
+            }
+            double len = glm::length(n);
+            if (pts.size() < 3 || !(len > 0)) return degenerate("polygon");
+            dvec3 w = n / len, u, v;
+            double size = 0, off = 0;
+            for (const dvec3& p : pts) {
+                size = std::max(size, MaxAbsComponent(p - pts[0]));
+                off = std::max(off, std::abs(glm::dot(p - pts[0], w)));
+            }
+            if (off > 1e-9 * size) {
+                // As POV-Ray: a polygon whose points are not in one plane is left out.
+                diags.Warning(o.range, "the polygon's points are not in one plane; left out "
+                                       "(as POV-Ray does)");
+                return nullptr;
+            }
+            OrthonormalBasis(w, &u, &v);
+            std::vector<dvec2> flat;
+            for (const dvec3& p : pts) flat.emplace_back(glm::dot(p - pts[0], u), glm::dot(p - pts[0], v));
+            Profile profile;
+            AddSplineContours(SplineKind::Linear, flat, &profile);
+            if (profile.Empty()) return degenerate("polygon");
+            profile.Finish();
+            const Profile* stored = &out.profiles.emplace_back(std::move(profile));
+            Shape* sh = &out.polygons.emplace_back(stored);
+            sh->worldFromObject = LocalFrame(worldFromObject, pts[0], w);
             return sh;
         }
         case scene::ShapeKind::Text:  // VisitText

@@ -102,6 +102,19 @@ SurfaceInteraction Shape::Interact(const Ray& ray, const Hit& hit, bool derivati
     return si;
 }
 
+void FlatFaceGeometry(const Ray& r, double t, bool derivatives, LocalGeometry* g) {
+    dvec3 p = r(t);
+    p.z = 0;
+    g->p = p;
+    g->n = dvec3(0, 0, 1);
+    g->pErr = dvec3(Gamma(5) * (std::abs(r.o.x) + std::abs(t * r.d.x)),
+                    Gamma(5) * (std::abs(r.o.y) + std::abs(t * r.d.y)), 0.0);
+    if (derivatives) {
+        g->dpdu = dvec3(1, 0, 0);
+        g->dpdv = dvec3(0, 1, 0);
+    }
+}
+
 // ------------------------------------------------------------------------------ span algebra
 
 void SpanUnion(const SpanList& a, const SpanList& b, SpanList* out) {

@@ -124,6 +124,21 @@ bool FirstVisibleBoundary(const SpanList& spans, const Ray& ray, double tMax, bo
     return false;
 }
 
+/// Flat surfaces in their local z = 0 plane (disc, polygon): the spans of the half-space
+/// below, the face visible where onFace(t); and the geometry of a hit on the face.
+template <class OnFace>
+void FlatFaceSpans(const Ray& r, const Shape* shape, OnFace&& onFace, SpanList* out) {
+    Boundary lo{-kInfinity, shape, 0, false, false}, hi{kInfinity, shape, 0, false, false};
+    if (r.d.z == 0) {
+        if (r.o.z < 0) out->push_back(Span{lo, hi});
+        return;
+    }
+    double tHit = -r.o.z / r.d.z;
+    Boundary face{tHit, shape, 0, false, onFace(tHit)};
+    out->push_back(r.d.z > 0 ? Span{lo, face} : Span{face, hi});
+}
+void FlatFaceGeometry(const Ray& r, double t, bool derivatives, LocalGeometry* g);
+
 /// The hit a boundary stands for.
 inline void SetHit(const Boundary& b, Hit* hit) {
     hit->t = b.t;

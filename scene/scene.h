@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <cstddef>
 #include <initializer_list>
 #include <iterator>
@@ -334,6 +335,26 @@ struct Sor {
     bool open = false;
 };
 
+/// The triangles of `mesh`, `mesh2`, `triangle` and `smooth_triangle`, in the object's
+/// coordinates. Shared by the objects made from one declaration.
+struct MeshData {
+    std::vector<glm::dvec3> vertices;
+    std::vector<glm::dvec3> normals;
+    std::vector<std::array<std::uint32_t, 3>> faces;
+    /// Empty (all faces flat) or one entry per face; 0xffffffff marks a flat face.
+    std::vector<std::array<std::uint32_t, 3>> normalIndices;
+    glm::dvec3 insideVector{0.0};  ///< zero: a surface, not a solid
+};
+struct Mesh {
+    std::shared_ptr<const MeshData> data;
+};
+
+/// `polygon { N, <p>... }`: coplanar points; sub-polygons close where a point repeats the
+/// first one (even-odd inside). A surface.
+struct PolygonShape {
+    std::vector<glm::dvec3> points;
+};
+
 enum class CsgOp { Union, Merge, Intersection, Difference };
 
 struct Object;
@@ -448,13 +469,15 @@ enum class ShapeKind {
     Csg,
     Isosurface,
     Lathe,
-    Sor
+    Sor,
+    Mesh,
+    Polygon
 };
 
 /// One node of the object tree: a primitive or a CSG of children.
 struct Object {
     std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg, Isosurface,
-                 Lathe, Sor>
+                 Lathe, Sor, Mesh, PolygonShape>
         shape;
     /// Maps this object's own coordinates to its parent's (the world for top-level objects).
     Transform parentFromObject;

@@ -177,6 +177,17 @@ class TextPrinter {
                 s = std::string("lathe ") + kSplines[static_cast<int>(x.spline)] + " points " +
                     std::to_string(x.points.size());
             }
+            void operator()(const PolygonShape& x) {
+                s = "polygon points " + std::to_string(x.points.size());
+            }
+            void operator()(const Mesh& x) {
+                s = "mesh vertices " + std::to_string(x.data->vertices.size()) + " faces " +
+                    std::to_string(x.data->faces.size()) + " normals " +
+                    std::to_string(x.data->normals.size()) +
+                    (x.data->insideVector != glm::dvec3(0.0)
+                         ? " inside_vector " + Vec(x.data->insideVector)
+                         : std::string());
+            }
             void operator()(const Sor& x) {
                 s = "sor points " + std::to_string(x.points.size()) + (x.open ? " open" : "");
             }
@@ -399,6 +410,17 @@ class JsonWriter {
             void operator()(const Lathe& x) {
                 s += "\"kind\":\"lathe\",\"spline\":" + N(static_cast<int>(x.spline)) +
                      ",\"points\":" + Points(x.points);
+            }
+            void operator()(const PolygonShape& x) {
+                s += "\"kind\":\"polygon\",\"points\":[";
+                for (std::size_t i = 0; i < x.points.size(); ++i) s += (i ? "," : "") + V(x.points[i]);
+                s += "]";
+            }
+            void operator()(const Mesh& x) {
+                s += "\"kind\":\"mesh\",\"vertices\":" + std::to_string(x.data->vertices.size()) +
+                     ",\"faces\":" + std::to_string(x.data->faces.size()) +
+                     ",\"normals\":" + std::to_string(x.data->normals.size()) +
+                     ",\"insideVector\":" + V(x.data->insideVector);
             }
             void operator()(const Sor& x) {
                 s += "\"kind\":\"sor\",\"open\":" + B(x.open) + ",\"points\":" + Points(x.points);

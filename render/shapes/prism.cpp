@@ -374,4 +374,28 @@ void Prism::ObjectGeometry(const Ray& r, double t, std::uint32_t part, bool deri
     if (derivatives) g->dndu = g->dndv = dvec3(0.0);
 }
 
+// ------------------------------------------------------------------------------ polygon
+
+Bounds3 Polygon::ObjectBounds() const {
+    return Bounds3(dvec3(profile->Lo(), 0.0), dvec3(profile->Hi(), 0.0)).Padded(Gamma(2));
+}
+
+bool Polygon::ObjectIntersect(const Ray& r, double tMax, double* t, std::uint32_t* part) const {
+    if (r.d.z == 0) return false;
+    double tHit = -r.o.z / r.d.z;
+    if (!(tHit > 0 && tHit < tMax) || !OnProfile(r, tHit)) return false;
+    *t = tHit;
+    *part = 0;
+    return true;
+}
+
+void Polygon::ObjectSpans(const Ray& r, SpanList* out) const {
+    FlatFaceSpans(r, this, [&](double t) { return OnProfile(r, t); }, out);
+}
+
+void Polygon::ObjectGeometry(const Ray& r, double t, std::uint32_t, bool derivatives,
+                             LocalGeometry* g) const {
+    FlatFaceGeometry(r, t, derivatives, g);
+}
+
 }  // namespace snell::render

@@ -164,4 +164,26 @@ class Prism final : public Shape {
     bool conic, open;
 };
 
+/// POV-Ray's polygon: a profile of straight pieces in the local z = 0 plane (even-odd, so
+/// sub-polygons make holes). A surface, not a solid; in CSG it bounds the half-space below
+/// its plane, as a disc does.
+class Polygon final : public Shape {
+  public:
+    explicit Polygon(const Profile* profile) : profile(profile) {}
+
+  protected:
+    Bounds3 ObjectBounds() const override;
+    bool ObjectIntersect(const Ray& r, double tMax, double* t, std::uint32_t* part) const override;
+    void ObjectSpans(const Ray& r, SpanList* out) const override;
+    bool ObjectInside(const dvec3&) const override { return false; }
+    void ObjectGeometry(const Ray& r, double t, std::uint32_t part, bool derivatives,
+                        LocalGeometry* g) const override;
+
+  private:
+    bool OnProfile(const Ray& r, double t) const {
+        return profile->Inside(dvec2(r.o.x + t * r.d.x, r.o.y + t * r.d.y));
+    }
+    const Profile* profile;
+};
+
 }  // namespace snell::render

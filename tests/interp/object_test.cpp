@@ -219,8 +219,8 @@ TEST(Object, DegenerateCylinderIsAnError) {
 }
 
 TEST(Object, UnsupportedObjectsAreErrors) {
-    Eval e("mesh { triangle { 0, x, y } }\n");
-    EXPECT_EQ(e.Headlines(), "test.pov:1:1: error: 'mesh' is not supported by snell\n");
+    Eval e("julia_fractal { <0, 0, 0, 0> }\n");
+    EXPECT_EQ(e.Headlines(), "test.pov:1:1: error: 'julia_fractal' is not supported by snell\n");
 }
 
 TEST(Object, IgnoredFeaturesWarn) {

@@ -47,6 +47,16 @@ Sampler NearCircle(double major, double minor) {
     };
 }
 
+/// A closed octahedron (|x| + |y| + |z| <= 1) as a solid mesh.
+std::shared_ptr<scene::MeshData> Octahedron() {
+    auto d = std::make_shared<scene::MeshData>();
+    d->vertices = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    d->faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                {0, 5, 2}, {2, 5, 1}, {1, 5, 3}, {3, 5, 0}};
+    d->insideVector = {0.3, 0.5, 0.7};
+    return d;
+}
+
 std::vector<ShapeCase> Cases() {
     std::vector<ShapeCase> c;
     Sampler unit = InBox(dvec3(-0.8), dvec3(0.8));
@@ -110,6 +120,14 @@ std::vector<ShapeCase> Cases() {
     goblet.points = {{0, 0}, {0.6, 0}, {0.25, 0.3}, {0.15, 0.8}, {0.5, 1.2}, {0.6, 1.3}};
     c.push_back({"sor", MakeObject(goblet), true, false,
                  InBox({-0.6, -0.05, -0.6}, {0.6, 1.25, 0.6})});
+    scene::PolygonShape holedSquare;  // a square with a square hole, tilted out of any axis plane
+    for (glm::dvec2 q : {glm::dvec2(-1, -1), {1, -1}, {1, 1}, {-1, 1}, {-1, -1}, {-0.3, -0.3},
+                         {0.3, -0.3}, {0.3, 0.3}, {-0.3, 0.3}, {-0.3, -0.3}})
+        holedSquare.points.push_back(dvec3(q.x, 0.3 * q.x + 0.2 * q.y, q.y));
+    c.push_back({"polygon", MakeObject(holedSquare), false, true,
+                 InBox({-1, -0.5, -1}, {1, 0.5, 1})});
+    c.push_back({"mesh_octahedron", MakeObject(scene::Mesh{Octahedron()}), true, true,
+                 InBox({-0.9, -0.9, -0.9}, {0.9, 0.9, 0.9})});
     auto glyph = std::make_shared<scene::TextData>();
     glyph->font = glyph->resolvedPath = "/usr/share/fonts/truetype/povray/timrom.ttf";
     glyph->string = "o";  // one glyph with a hole: quadratic pieces
@@ -280,6 +298,52 @@ std::string ScaleName(const ::testing::TestParamInfo<double>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Scales, ShapeProperties, ::testing::Values(1e-6, 1e-3, 1.0, 1e3, 1e6),
                          ScaleName);
+
+TEST(CoreMesh, RaysThroughSharedEdgesAndVerticesNeverPassThrough) {
+    // The watertight triangle test: a ray aimed exactly at a vertex or at a point of an edge
+    // shared by two triangles, from outside towards the inside, always hits the mesh.
+    auto mesh = Octahedron();
+    std::vector<dvec3> targets;
+    for (const auto& f : mesh->faces)
+        for (int k = 0; k < 3; ++k) {
+            dvec3 a = mesh->vertices[f[k]], b = mesh->vertices[f[(k + 1) % 3]];
+            targets.push_back(a);
+            for (double s : {0.5, 0.25, 1.0 / 3.0, 0.8}) targets.push_back(a + s * (b - a));
+        }
+    std::mt19937_64 rng(77);
+    for (double scale : {1e-6, 1.0, 1e6}) {
+        for (int trial = 0; trial < 4; ++trial) {
+            scene::Transform t = RandomTransform(rng, scale);
+            Built b = BuildOne(MakeObject(scene::Mesh{mesh}), t);
+            ASSERT_NE(b.shape, nullptr);
+            int misses = 0;
+            for (const dvec3& target : targets) {
+                for (int j = 0; j < 8; ++j) {
+                    // From outside, heading inwards through the target (never a silhouette).
+                    dvec3 out = glm::normalize(target + 0.3 * RandomDirection(rng));
+                    if (glm::dot(out, target) <= 0.2) continue;
+                    dvec3 o = t.ApplyPoint(target + 3.0 * out), p = t.ApplyPoint(target);
+                    Ray ray(o, glm::normalize(p - o));
+                    Hit hit;
+                    if (!b.shape->Intersect(ray, &hit, false)) ++misses;
+                }
+            }
+            EXPECT_EQ(misses, 0) << "scale " << scale << " trial " << trial;
+        }
+    }
+}
+
+TEST(CoreMesh, InstancesShareTheirTriangles) {
+    scene::Scene s;
+    scene::Object o = MakeObject(scene::Mesh{Octahedron()});
+    for (int i = 0; i < 100; ++i) {
+        o.parentFromObject = scene::Transform::Translate(dvec3(3.0 * i, 0, 0));
+        s.objects.push_back(o);
+    }
+    auto core = testing::BuildCore(s);
+    EXPECT_EQ(core->meshes.size(), 1u);
+    EXPECT_EQ(core->meshShapes.size(), 100u);
+}
 
 TEST(CoreClip, TheSurfaceIsKeptOnlyInsideTheClipAndTheInsideShows) {
     // A unit sphere cut open above y = 0.3: rays from above through the opening meet the
