@@ -20,7 +20,7 @@ find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(BISON 3.8 REQUIRED)
+
 find_program(RE2C_EXECUTABLE re2c REQUIRED)
 
 # Where snell finds its own include files at run time from the build tree.

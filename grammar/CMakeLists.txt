@@ -1,11 +1,8 @@
-# The grammar stage: re2c lexer + bison parser -> AST. Generated code lives only in the build
-# tree and compiles in its own object library with relaxed warnings.
+# The grammar stage: re2c lexer + recursive-descent parser -> tokens and AST. The generated
+# lexer lives only in the build tree and compiles in its own object library with relaxed
+# warnings.
 set(SNELL_GRAMMAR_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${SNELL_GRAMMAR_GENERATED})
-
-bison_target(SnellParser parser.yy ${SNELL_GRAMMAR_GENERATED}/pov_parser.cpp
-    DEFINES_FILE ${SNELL_GRAMMAR_GENERATED}/pov_parser.hpp
-    COMPILE_FLAGS "-Wall -Werror=conflicts-sr -Werror=conflicts-rr")
 
 add_custom_command(
     OUTPUT ${SNELL_GRAMMAR_GENERATED}/pov_lexer.cpp
@@ -16,7 +13,6 @@ add_custom_command(
     VERBATIM)
 
 add_library(snell_grammar_generated OBJECT
-    ${BISON_SnellParser_OUTPUT_SOURCE}
     ${SNELL_GRAMMAR_GENERATED}/pov_lexer.cpp
 )
 target_include_directories(snell_grammar_generated PRIVATE ${PROJECT_SOURCE_DIR}
@@ -26,11 +22,12 @@ set_target_properties(snell_grammar_generated PROPERTIES POSITION_INDEPENDENT_CO
 
 add_library(snell_grammar STATIC
     keywords.cpp
-    parse_context.cpp
+    token.cpp
+    parser.cpp
+    parse_structure.cpp
     ast_printer.cpp
     $<TARGET_OBJECTS:snell_grammar_generated>
 )
-# parse_context.cpp includes the generated parser header; consumers only see grammar/*.h.
 add_dependencies(snell_grammar snell_grammar_generated)
 target_include_directories(snell_grammar PUBLIC ${PROJECT_SOURCE_DIR}
     PRIVATE ${SNELL_GRAMMAR_GENERATED})

@@ -66,6 +66,11 @@ struct Expr {
     std::vector<ColourItem> colour;
     std::vector<Item> body;
     support::SourceRange nameRange;
+    /// Height of the tree below and including this node (bounded by ParseLimits::maxDepth).
+    int depth = 1;
+    /// Set by live parsing (the interpreter's engine): for an Ident, the value the name had when
+    /// it was read; for a block built live, the block's value. Opaque to the grammar.
+    std::shared_ptr<const void> bound;
 };
 
 /// One arm of #if/#elseif or one #case/#range/#else of a #switch.
@@ -80,6 +85,7 @@ struct Branch {
 struct MacroParam {
     std::string name;
     support::SourceRange range;
+    bool optional = false;  ///< `#macro M(A, optional B)`: may be left out by the caller
 };
 
 /// A body item or a statement: everything that can stand at top level or inside a block.

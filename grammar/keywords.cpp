@@ -137,9 +137,10 @@ constexpr std::array kReserved = std::to_array<std::string_view>({
 });
 
 constexpr std::array kDirectives = std::to_array<std::string_view>({
-    "break", "case",   "debug", "declare", "default", "else",    "elseif", "end",
-    "error", "for",    "if",    "ifdef",   "ifndef",  "include", "local",  "macro",
-    "range", "switch", "undef", "version", "warning", "while",
+    "break",   "case",   "debug", "declare", "default", "else",  "elseif",
+    "end",     "error",  "fclose", "fopen",  "for",     "if",    "ifdef",
+    "ifndef",  "include", "local", "macro",  "range",   "read",  "switch",
+    "undef",   "version", "warning", "while", "write",
 });
 
 static_assert(std::is_sorted(kReserved.begin(), kReserved.end()), "keep kReserved sorted");

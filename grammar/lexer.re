@@ -14,14 +14,14 @@
 #include <system_error>
 
 #include "grammar/keywords.h"
-#include "grammar/parse_context.h"
+#include "grammar/lexer.h"
+#include "grammar/parser.h"
 #include "support/spelling.h"
 
 namespace snell::grammar {
 
 namespace {
 
-using Kind = BisonParser::token::token_kind_type;
 
 bool IsSpace(unsigned char c) {
     return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
@@ -58,50 +58,49 @@ std::size_t Utf8Length(const unsigned char* p, std::size_t available) {
 
 struct WordToken {
     std::string_view word;
-    Kind kind;
+    Tok kind;
+};
+
+struct DirectiveWord {
+    std::string_view word;
+    Dir dir;
 };
 
 constexpr WordToken kColourWords[] = {
-    {"blue", Kind::BLUE},   {"color", Kind::COLOR}, {"colour", Kind::COLOR},
-    {"filter", Kind::FILTER}, {"green", Kind::GREEN}, {"red", Kind::RED},
-    {"rgb", Kind::RGB},     {"rgbf", Kind::RGBF},   {"rgbft", Kind::RGBFT},
-    {"rgbt", Kind::RGBT},   {"transmit", Kind::TRANSMIT},
+    {"blue", Tok::Blue},     {"color", Tok::Color}, {"colour", Tok::Color},
+    {"filter", Tok::Filter}, {"green", Tok::Green}, {"red", Tok::Red},
+    {"rgb", Tok::Rgb},       {"rgbf", Tok::Rgbf},   {"rgbft", Tok::Rgbft},
+    {"rgbt", Tok::Rgbt},     {"transmit", Tok::Transmit},
 };
 
-constexpr WordToken kDirectiveTokens[] = {
-    {"break", Kind::DIR_BREAK},     {"case", Kind::DIR_CASE},     {"debug", Kind::DIR_DEBUG},
-    {"default", Kind::DIR_DEFAULT},
-    {"declare", Kind::DIR_DECLARE}, {"else", Kind::DIR_ELSE},     {"elseif", Kind::DIR_ELSEIF},
-    {"end", Kind::DIR_END},         {"error", Kind::DIR_ERROR},   {"for", Kind::DIR_FOR},
-    {"if", Kind::DIR_IF},           {"ifdef", Kind::DIR_IFDEF},   {"ifndef", Kind::DIR_IFNDEF},
-    {"include", Kind::DIR_INCLUDE}, {"local", Kind::DIR_LOCAL},   {"macro", Kind::DIR_MACRO},
-    {"range", Kind::DIR_RANGE},     {"switch", Kind::DIR_SWITCH}, {"undef", Kind::DIR_UNDEF},
-    {"version", Kind::DIR_VERSION}, {"warning", Kind::DIR_WARNING}, {"while", Kind::DIR_WHILE},
+constexpr DirectiveWord kDirectiveTokens[] = {
+    {"break", Dir::Break},     {"case", Dir::Case},       {"debug", Dir::Debug},
+    {"declare", Dir::Declare}, {"default", Dir::Default}, {"else", Dir::Else},
+    {"elseif", Dir::Elseif},   {"end", Dir::End},         {"error", Dir::Error},
+    {"fclose", Dir::Fclose},   {"fopen", Dir::Fopen},     {"for", Dir::For},
+    {"if", Dir::If},           {"ifdef", Dir::Ifdef},     {"ifndef", Dir::Ifndef},
+    {"include", Dir::Include}, {"local", Dir::Local},     {"macro", Dir::Macro},
+    {"range", Dir::Range},     {"read", Dir::Read},       {"switch", Dir::Switch},
+    {"undef", Dir::Undef},     {"version", Dir::Version}, {"warning", Dir::Warning},
+    {"while", Dir::While},     {"write", Dir::Write},
 };
 
-// POV-Ray directives snell does not implement (file I/O, render control). Each is reported once
-// and its arguments skipped, so that it does not cascade into syntax errors.
-constexpr std::string_view kUnsupportedDirectives[] = {"fclose", "fopen", "read", "render",
-                                                        "statistics", "write"};
+constexpr std::string_view kUnsupportedDirectives[] = {"render", "statistics"};
 
-const WordToken* Find(std::span<const WordToken> table, std::string_view word) {
-    for (const WordToken& entry : table)
+template <typename T, std::size_t N>
+const T* Find(const T (&table)[N], std::string_view word) {
+    for (const T& entry : table)
         if (entry.word == word) return &entry;
     return nullptr;
 }
 
-// Directives that open a body closed by #end.
-bool OpensBlock(Kind kind) {
-    return kind == Kind::DIR_IF || kind == Kind::DIR_IFDEF || kind == Kind::DIR_IFNDEF ||
-           kind == Kind::DIR_WHILE || kind == Kind::DIR_FOR || kind == Kind::DIR_SWITCH ||
-           kind == Kind::DIR_MACRO;
-}
 
 }  // namespace
 
 Lexer::Lexer(const support::SourceManager& sources, support::FileId file,
-             support::Diagnostics& diags, const ParseLimits& limits)
-    : file(file), diags(diags), limits(limits) {
+             support::Diagnostics& diags, const ParseLimits& limits,
+             std::deque<std::string>& strings)
+    : file(file), diags(diags), limits(limits), strings(strings) {
     std::string_view text = sources.Text(file);
     // The sentinel contract: the view comes from a std::string, so text.data()[size] == '\0'.
     // An unknown file id gives an empty view with no data; lex a literal "" instead.
@@ -143,7 +142,7 @@ bool Lexer::LooksBinary() const {
 
 Token Lexer::EndOfFile() {
     done = true;
-    return BisonParser::make_END_OF_FILE({Offset(limit), Offset(limit)});
+    return Token{Tok::End, Dir::None, false, {file, Offset(limit), Offset(limit)}};
 }
 
 bool Lexer::Push(char kind, Cursor start, std::string name) {
@@ -288,7 +287,9 @@ Token Lexer::LexNumber(Cursor start) {
         diags.Error(Range(start, cursor), "malformed number");
         value = 0.0;
     }
-    return BisonParser::make_NUMBER(value, Loc(start));
+    Token t = Make(Tok::Number, start);
+    t.number = value;
+    return t;
 }
 
 Token Lexer::LexString(Cursor start) {
@@ -303,13 +304,13 @@ Token Lexer::LexString(Cursor start) {
         if (cursor >= limit || *cursor == '\n') {
             flushBad(cursor);
             diags.Error(Range(start, cursor), "unterminated string");
-            return BisonParser::make_STRING(std::move(value), Loc(start));
+            return MakeText(Tok::String, start, std::move(value));
         }
         unsigned char c = *cursor;
         if (c == '"') {
             flushBad(cursor);
             ++cursor;
-            return BisonParser::make_STRING(std::move(value), Loc(start));
+            return MakeText(Tok::String, start, std::move(value));
         }
         if (c == '\\') {
             flushBad(cursor);
@@ -372,13 +373,19 @@ Token Lexer::LexString(Cursor start) {
 }
 
 Token Lexer::LexWord(Cursor start) {
-    std::string word(start, cursor);
-    Location loc = Loc(start);
+    std::string_view word(reinterpret_cast<const char*>(start),
+                          static_cast<std::size_t>(cursor - start));
     lastWord = word;
-    if (const WordToken* colour = Find(kColourWords, word)) return Token(colour->kind, loc);
-    if (word == "array") return BisonParser::make_ARRAY(loc);
-    if (IsReservedKeyword(word)) return BisonParser::make_KEYWORD(std::move(word), loc);
-    return BisonParser::make_IDENT(std::move(word), loc);
+    Token t = Make(Tok::Ident, start);
+    t.text = word;
+    if (const WordToken* colour = Find(kColourWords, word)) {
+        t.kind = colour->kind;
+    } else if (word == "array") {
+        t.kind = Tok::Array;
+    } else if (IsReservedKeyword(word)) {
+        t.kind = Tok::Keyword;
+    }
+    return t;
 }
 
 // `#word` or `# word`. An unknown directive is reported; if it is close to a real one it is
@@ -387,7 +394,7 @@ std::optional<Token> Lexer::LexDirective(Cursor start) {
     Cursor wordStart = start + 1;
     while (*wordStart == ' ' || *wordStart == '\t') ++wordStart;
     std::string word(wordStart, cursor);
-    const WordToken* entry = Find(kDirectiveTokens, word);
+    const DirectiveWord* entry = Find(kDirectiveTokens, word);
     if (!entry && std::find(std::begin(kUnsupportedDirectives), std::end(kUnsupportedDirectives),
                             word) != std::end(kUnsupportedDirectives)) {
         diags.Error(Range(start, cursor), "'#" + word + "' is not supported by snell");
@@ -403,20 +410,23 @@ std::optional<Token> Lexer::LexDirective(Cursor start) {
         if (suggestion.empty()) return std::nullopt;
         entry = Find(kDirectiveTokens, suggestion);
     }
-    if (OpensBlock(entry->kind)) {
+    if (OpensDirectiveBlock(entry->dir)) {
         if (!Push('#', start, std::string(entry->word))) return EndOfFile();
-    } else if (entry->kind == Kind::DIR_END) {
+    } else if (entry->dir == Dir::End) {
         Pop('#');
     }
-    lastWord.clear();
-    return Token(entry->kind, Loc(start));
+    lastWord = {};
+    Token t = Make(Tok::Directive, start);
+    t.dir = entry->dir;
+    t.text = entry->word;
+    return t;
 }
 
 Token Lexer::Next() {
-    if (done) return BisonParser::make_END_OF_FILE({Offset(limit), Offset(limit)});
+    if (done) return Token{Tok::End, Dir::None, false, {file, Offset(limit), Offset(limit)}};
     // Words are remembered for one token only, to name the block a '{' opens.
-    std::string previousWord = std::move(lastWord);
-    lastWord.clear();
+    std::string previousWord(lastWord);
+    lastWord = {};
     for (;;) {
         if (diags.ShouldStop()) {
             endedByError = true;
@@ -461,37 +471,37 @@ Token Lexer::Next() {
 
             "{" {
                 if (!Push('{', start, previousWord)) return EndOfFile();
-                return BisonParser::make_LBRACE(Loc(start));
+                return Make(Tok::LBrace, start);
             }
-            "}" { Pop('{'); return BisonParser::make_RBRACE(Loc(start)); }
+            "}" { Pop('{'); return Make(Tok::RBrace, start); }
             "(" {
                 if (!Push('(', start, previousWord)) return EndOfFile();
-                return BisonParser::make_LPAREN(Loc(start));
+                return Make(Tok::LParen, start);
             }
-            ")" { Pop('('); return BisonParser::make_RPAREN(Loc(start)); }
+            ")" { Pop('('); return Make(Tok::RParen, start); }
             "[" {
                 if (!Push('[', start, previousWord)) return EndOfFile();
-                return BisonParser::make_LBRACKET(Loc(start));
+                return Make(Tok::LBracket, start);
             }
-            "]" { Pop('['); return BisonParser::make_RBRACKET(Loc(start)); }
-            "<=" { return BisonParser::make_LE(Loc(start)); }
-            ">=" { return BisonParser::make_GE(Loc(start)); }
-            "!=" { return BisonParser::make_NE(Loc(start)); }
-            "<" { return BisonParser::make_LT(Loc(start)); }
-            ">" { return BisonParser::make_GT(Loc(start)); }
-            "," { return BisonParser::make_COMMA(Loc(start)); }
-            ";" { return BisonParser::make_SEMI(Loc(start)); }
-            "." { return BisonParser::make_DOT(Loc(start)); }
-            "?" { return BisonParser::make_QUESTION(Loc(start)); }
-            ":" { return BisonParser::make_COLON(Loc(start)); }
-            "+" { return BisonParser::make_PLUS(Loc(start)); }
-            "-" { return BisonParser::make_MINUS(Loc(start)); }
-            "*" { return BisonParser::make_STAR(Loc(start)); }
-            "/" { return BisonParser::make_SLASH(Loc(start)); }
-            "=" { return BisonParser::make_EQ(Loc(start)); }
-            "!" { return BisonParser::make_NOT(Loc(start)); }
-            "&" { return BisonParser::make_AND(Loc(start)); }
-            "|" { return BisonParser::make_OR(Loc(start)); }
+            "]" { Pop('['); return Make(Tok::RBracket, start); }
+            "<=" { return Make(Tok::Le, start); }
+            ">=" { return Make(Tok::Ge, start); }
+            "!=" { return Make(Tok::Ne, start); }
+            "<" { return Make(Tok::Lt, start); }
+            ">" { return Make(Tok::Gt, start); }
+            "," { return Make(Tok::Comma, start); }
+            ";" { return Make(Tok::Semi, start); }
+            "." { return Make(Tok::Dot, start); }
+            "?" { return Make(Tok::Question, start); }
+            ":" { return Make(Tok::Colon, start); }
+            "+" { return Make(Tok::Plus, start); }
+            "-" { return Make(Tok::Minus, start); }
+            "*" { return Make(Tok::Star, start); }
+            "/" { return Make(Tok::Slash, start); }
+            "=" { return Make(Tok::Eq, start); }
+            "!" { return Make(Tok::Not, start); }
+            "&" { return Make(Tok::And, start); }
+            "|" { return Make(Tok::Or, start); }
 
             * { StrayRun(start); continue; }
         */

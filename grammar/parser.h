@@ -2,24 +2,121 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "grammar/ast.h"
+#include "grammar/token.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
 
+/// The recursive-descent parser of the scene language. It reads tokens from a TokenSource: a
+/// plain token list (Parse(), for `snell dump-ast` and tests, where directives become items of
+/// the tree) or the interpreter's directive engine, which runs directives and macro calls on
+/// the token stream as POV-Ray does and asks the parser for one expression, value or directive
+/// header at a time (see grammar/README.md for why the parser is hand-written).
 namespace snell::grammar {
 
-/// Limits that keep hostile input (deep nesting, huge files) from exhausting the stack.
-struct ParseLimits {
-    int maxNesting = 256;  ///< blocks, parentheses, vectors, directives nested in each other
-    /// Physical depth of the tree (long operator chains such as `- - - x` or `1+1+...+1` count
-    /// too). The parser guarantees that no tree is deeper, so code walking it recursively (the
-    /// interpreter, the printers, destructors) needs stack for this many levels only.
-    int maxDepth = 2048;
+class Parser;
+
+/// Where the parser reads its tokens. Live sources run directives before handing tokens on,
+/// mark identifiers with their current value, expand macro calls and build blocks.
+class TokenSource {
+  public:
+    virtual ~TokenSource() = default;
+    virtual const Token& Peek() = 0;
+    virtual Token Take() = 0;
+    /// Puts `t` back: it is the next token.
+    virtual void Unget(Token t) = 0;
+    /// True for the interpreter's engine (identifiers carry values, blocks are built live).
+    virtual bool Live() const { return false; }
+    /// Live sources: when the next token calls a macro, runs the call (its arguments read with
+    /// `parser`) and returns true; the parser then looks at the next token again.
+    virtual bool ExpandMacro(Parser& parser) { return false; }
+    /// Live sources: `name` (a keyword or identifier) was taken and the next token is '{':
+    /// reads and builds the block, returning a value expression (Kind::Ident, `bound` set).
+    virtual ExprPtr BlockValue(Parser& parser, Token name) { return nullptr; }
+    /// Whether `ident (` is a call. Live sources say no for names that hold a value that is not
+    /// a function (`plane { y (-1) }` is a normal and a distance).
+    virtual bool IsCallable(const Token& ident) { return true; }
+    /// The next token where an operator may continue a complete operand. Live sources end a
+    /// directive's value there when a directive or the end of a macro follows.
+    virtual const Token& PeekOperator() { return Peek(); }
 };
 
-/// Lexes and parses one file. Syntax errors are reported to `diags` with recovery (several per
-/// run); the returned tree holds every item that parsed. Never throws, never returns null.
+/// Thrown after a syntax error was reported; callers recover at a point of their choosing.
+struct ParseError {};
+
+class Parser {
+  public:
+    Parser(TokenSource& in, support::Diagnostics& diags, const ParseLimits& limits = {});
+
+    /// A value: an expression with comparisons and `?:`, a colour, an array, a block
+    /// (#declare values, arguments, conditions, initialisers).
+    ExprPtr ParseValue();
+    /// An expression standing alone as a body item: it does not take a comparison, '&', '|'
+    /// or '?' after it (there a '<' nearly always starts a vector: `offset <0.5, 5, 0>`).
+    ExprPtr ParseItemExpr();
+    /// A colour starting at the next token (a colour word or 'color').
+    ExprPtr ParseColour();
+    /// `( value )` after a directive word; `what` names it for messages ("#if").
+    ExprPtr ParseParenthesised(std::string_view what);
+    /// `array[d]...[{ init }]`; the next token is 'array'.
+    ExprPtr ParseArray();
+    /// `function [(params)] { body }`; `name` (the word 'function') was taken.
+    ExprPtr ParseFunction(Token name);
+    /// Structural only: `name { items }` with `name` taken and '{' next.
+    ExprPtr ParseBlock(Token name);
+    /// Structural only: body items up to (not including) `closer` (or end of file).
+    Body ParseItems(Tok closer);
+    /// Structural only: one body item (the next token is not a closer).
+    void ParseItem(Body& out);
+
+    /// Takes a token of kind `kind` or reports "expected X <context>" and throws.
+    Token Expect(Tok kind, std::string_view context);
+    /// Reports "unexpected T, expected `expected`" at `t` and throws ParseError.
+    [[noreturn]] void Unexpected(const Token& t, std::string_view expected);
+    /// Reports an error at `range` and throws ParseError.
+    [[noreturn]] void Fail(support::SourceRange range, std::string message);
+
+    /// "'{'", "identifier 'foo'", "number '12'", "end of file".
+    std::string Spell(const Token& t) const;
+    bool IsColourWord(Tok k) const;
+    /// How many brackets and operators the parser is inside now.
+    int Nesting() const { return nesting; }
+
+    TokenSource& in;
+    support::Diagnostics& diags;
+
+  private:
+    enum class Level { Full, Vector, Item };
+    ExprPtr ParseTernary(Level level);
+    ExprPtr ParseOr(Level level);
+    ExprPtr ParseAnd(Level level);
+    ExprPtr ParseRelational(Level level);
+    ExprPtr ParseAdditive();
+    ExprPtr ParseMultiplicative();
+    ExprPtr ParseUnary();
+    ExprPtr ParsePostfix();
+    ExprPtr ParsePrimary();
+    ExprPtr ParseVector(Token open);
+    ExprPtr ParseCallArgs(Token name);
+    void ParseInitialiser(Body& out);
+    void ParseDirective(Body& out);
+    ExprPtr Leaf(Expr::Kind kind, const Token& t);
+    ExprPtr Node(Expr::Kind kind, support::SourceRange range, ExprPtr a, ExprPtr b = nullptr,
+                 ExprPtr c = nullptr);
+    void Enter(support::SourceRange where);
+    void Leave() { --nesting; }
+
+    ParseLimits limits;
+    int nesting = 0;
+    /// Parameter names of the function bodies being parsed (innermost last).
+    std::vector<std::vector<std::string>> functionParams;
+};
+
+/// Lexes and parses one file structurally (directives become items; nothing is evaluated), for
+/// `snell dump-ast` and tests. Syntax errors are reported with recovery; never throws.
 std::unique_ptr<File> Parse(const support::SourceManager& sources, support::FileId file,
                             support::Diagnostics& diags, const ParseLimits& limits = {});
 

@@ -2,7 +2,9 @@
 add_library(snell_interpreter STATIC
     interpreter.cpp
     evaluator.cpp
+    engine.cpp
     directives.cpp
+    stream.cpp
     arrays.cpp
     value.cpp
     symbols.cpp

@@ -124,13 +124,13 @@ Value Interp::EvalIndex(const grammar::Expr& e) {
     return element;
 }
 
-void Interp::AssignElement(const grammar::Item& item, Value value) {
-    SymbolId id = SymbolOf(&item, item.name);
+void Interp::AssignElement(std::string_view name, support::SourceRange nameAt,
+                           const std::vector<grammar::ExprPtr>& exprs, Value value) {
+    SymbolId id = symbols.Intern(name);
     Value* target = symbols.LookupMutable(id);
-    support::SourceRange nameAt = item.nameRange.IsValid() ? item.nameRange : item.range;
-    if (!target) Fail(nameAt, fmt::format("undeclared identifier '{}'", item.name));
+    if (!target) Fail(nameAt, fmt::format("undeclared identifier '{}'", name));
     if (!target->Is(ValueKind::Array))
-        Fail(nameAt, fmt::format("'{}' is {}, not an array", item.name, Describe(*target)));
+        Fail(nameAt, fmt::format("'{}' is {}, not an array", name, Describe(*target)));
     // Copy on write: another name (or a macro argument) may share this array.
     if (!target->Unique()) {
         auto copy = std::make_shared<ArrayValue>(target->Payload<ArrayValue>());
@@ -138,23 +138,24 @@ void Interp::AssignElement(const grammar::Item& item, Value value) {
     }
     auto& a = const_cast<ArrayValue&>(target->Payload<ArrayValue>());
     std::vector<const grammar::Expr*> indices;
-    for (const grammar::ExprPtr& i : item.exprs) indices.push_back(i.get());
+    for (const grammar::ExprPtr& i : exprs) indices.push_back(i.get());
     std::size_t span;
-    std::size_t offset = Offset(*this, a, indices, &span, item.range);
+    std::size_t offset = Offset(*this, a, indices, &span, nameAt);
     if (indices.size() != a.dims.size())
-        Fail(item.range,
-             fmt::format("'{}' needs {} indices to assign an element", item.name, a.dims.size()));
+        Fail(nameAt,
+             fmt::format("'{}' needs {} indices to assign an element", name, a.dims.size()));
     a.elements[offset] = std::move(value);
 }
 
-bool Interp::ElementDefined(const grammar::Item& item) {
-    const Value* v = symbols.Lookup(SymbolOf(&item, item.name));
+bool Interp::ElementDefined(std::string_view name, support::SourceRange at,
+                            const std::vector<grammar::ExprPtr>& exprs) {
+    const Value* v = symbols.Lookup(symbols.Intern(name));
     if (!v || !v->Is(ValueKind::Array)) return false;
     const ArrayValue& a = v->Payload<ArrayValue>();
     std::vector<const grammar::Expr*> indices;
-    for (const grammar::ExprPtr& i : item.exprs) indices.push_back(i.get());
+    for (const grammar::ExprPtr& i : exprs) indices.push_back(i.get());
     std::size_t span;
-    std::size_t offset = Offset(*this, a, indices, &span, item.range);
+    std::size_t offset = Offset(*this, a, indices, &span, at);
     return indices.size() < a.dims.size() || !a.elements[offset].Is(ValueKind::None);
 }
 

@@ -338,8 +338,9 @@ const KeywordInfo kRows[] = {
 }  // namespace
 
 std::vector<Token> MapEntryTokens(Interp& in, const grammar::Expr& entry) {
-    // The one place that streams a map entry's items (colour_map, slope_map).
-    Stream s(in, entry.body);
+    // The one place that streams a map entry's items (colour_map, slope_map), read live up
+    // to the entry's ']'.
+    Stream s(in, grammar::Tok::RBracket, entry.range);
     s.SetEndRange({entry.range.file,
                    entry.range.end > entry.range.begin ? entry.range.end - 1 : entry.range.end,
                    entry.range.end});

@@ -582,7 +582,7 @@ const KeywordInfo kDefaultKeywords[] = {
      "the default texture of the objects that follow"},
 };
 
-void RunDefault(Interp& in, const grammar::Item& item) {
+void RunDefault(Interp& in, Stream& s) {
     static const grammar::Expr name = [] {
         grammar::Expr e;
         e.kind = grammar::Expr::Kind::Block;
@@ -590,7 +590,6 @@ void RunDefault(Interp& in, const grammar::Item& item) {
         return e;
     }();
     DefaultState st(name, in.defaultTexture ? *in.defaultTexture : *scene::DefaultTexture());
-    Stream s(in, item.body);
     ReadBody(in, s, st);
     in.defaultTexture = std::make_shared<const scene::Texture>(std::move(st.texture));
 }

@@ -105,7 +105,7 @@ Value BuildFamilyShape(Interp& in, Stream& s, const grammar::Expr& block, ShapeA
 scene::Object& ObjectOf(BlockState& state);
 
 /// Runs `#default { ... }`: changes the default texture for the objects that follow.
-void RunDefault(Interp& in, const grammar::Item& item);
+void RunDefault(Interp& in, Stream& s);
 
 /// Drops the values that follow an ignored keyword (its arguments, whatever they are).
 void SkipArguments(Stream& s);

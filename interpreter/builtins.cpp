@@ -238,8 +238,7 @@ const Function kFunctions[] = {
          const grammar::Expr& arg = *a.call.args[0];
          if (arg.kind != grammar::Expr::Kind::Ident)
              a.in.Fail(arg.range, "defined() takes an identifier");
-         std::optional<SymbolId> id = a.in.UserSymbol(arg);
-         return Value::Float(!id || a.in.symbols.IsDefined(*id) ? 1.0 : 0.0);
+         return Value::Float(arg.bound || FindConstant(arg.text) >= 0 ? 1.0 : 0.0);
      },
      true},
     {"degrees", 1, 1, Unary<Degrees>, false},

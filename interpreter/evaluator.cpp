@@ -2,6 +2,7 @@
 
 #include "interpreter/builder.h"
 #include "interpreter/builtins.h"
+#include "interpreter/engine.h"
 #include "interpreter/function_compiler.h"
 #include "interpreter/registry.h"
 #include "support/spelling.h"
@@ -14,13 +15,6 @@
 namespace snell::interp {
 
 namespace {
-
-// Name-resolution cache tags (top two bits of the cached value).
-constexpr std::uint32_t kTagMask = 3u << 30;
-constexpr std::uint32_t kTagSymbol = 0u << 30;
-constexpr std::uint32_t kTagConstant = 1u << 30;
-constexpr std::uint32_t kTagFunction = 2u << 30;
-constexpr std::uint32_t kIdMask = ~kTagMask;
 
 constexpr int kMaxMacroNotes = 8;
 constexpr double kEpsilon = 1e-10;  // POV-Ray's parser EPSILON
@@ -62,8 +56,8 @@ std::string DescribeValue(const Value& v) { return Describe(v); }
 
 Interp::Interp(support::SourceManager& sources, support::Diagnostics& diags, const Options& options)
     : sources(sources), diags(diags), options(options), registry(Registry::Get()) {
-    frames.reserve(64);
     macroStack.reserve(64);
+    engine = std::make_unique<Engine>(*this);
 }
 
 Interp::~Interp() = default;
@@ -222,18 +216,6 @@ void Interp::CheckNativeStack(support::SourceRange where) {
 
 // ------------------------------------------------------------------------------ names
 
-SymbolId Interp::SymbolOf(const void* node, std::string_view name) {
-    std::uint32_t r = nodeCache.Find(node);
-    if (r != NodeCache::kMissing) {
-        // A node cached as a constant or function is not a symbol: resolve by name.
-        if ((r & kTagMask) == kTagSymbol) return r & kIdMask;
-        return symbols.Intern(name);
-    }
-    SymbolId id = symbols.Intern(name);
-    nodeCache.Insert(node, kTagSymbol | id);
-    return id;
-}
-
 std::vector<std::string_view> Interp::IdentifierCandidates() const {
     std::vector<std::string_view> names = symbols.VisibleNames();
     std::vector<std::string_view> builtins = BuiltinNames();
@@ -251,46 +233,33 @@ double Interp::EvalFloat(const grammar::Expr& e, std::string_view what) {
     return v.AsFloat();
 }
 
-std::uint32_t Interp::Resolve(const grammar::Expr& e) {
-    std::uint32_t r = nodeCache.Find(&e);
-    if (r != NodeCache::kMissing) return r;
-    if (e.kind == grammar::Expr::Kind::Call) {
-        int f = FindFunction(e.text);
-        r = f >= 0 ? (kTagFunction | static_cast<std::uint32_t>(f))
-                   : (kTagSymbol | symbols.Intern(e.text));
-    } else {
-        int c = FindConstant(e.text);
-        r = c >= 0 ? (kTagConstant | static_cast<std::uint32_t>(c))
-                   : (kTagSymbol | symbols.Intern(e.text));
-    }
-    nodeCache.Insert(&e, r);
-    return r;
-}
-
-std::optional<SymbolId> Interp::UserSymbol(const grammar::Expr& e) {
-    std::uint32_t r = Resolve(e);
-    if ((r & kTagMask) != kTagSymbol) return std::nullopt;
-    return r & kIdMask;
+void Interp::CheckDeprecated(SymbolId id, support::SourceRange use) {
+    if (deprecated.empty()) return;
+    auto it = deprecated.find(id);
+    if (it == deprecated.end()) return;
+    Deprecation& d = it->second;
+    if (d.once && d.warned) return;
+    d.warned = true;
+    std::string text = fmt::format("'{}' is deprecated", symbols.Name(id));
+    if (!d.message.empty()) text += ": " + d.message;
+    Warn(use, std::move(text));
 }
 
 Value Interp::EvalIdent(const grammar::Expr& e) {
-    std::uint32_t r = Resolve(e);
-    if ((r & kTagMask) == kTagConstant) return ConstantValue(static_cast<int>(r & kIdMask), *this);
-    const Value* v = symbols.Lookup(r & kIdMask);
-    if (!v) {
-        support::Diagnostic d{support::Severity::Error,
-                              e.range,
-                              fmt::format("undeclared identifier '{}'", e.text),
-                              {}};
-        AddSuggestion(d, e.text, IdentifierCandidates());
-        Fail(std::move(d));
+    if (const Value* v = Engine::BoundValue(e)) {
+        if (v->Is(ValueKind::Error)) throw EvalError{};
+        if (v->Is(ValueKind::Deferred)) UseDeferred(*v, e.text, e.range);
+        if (v->Is(ValueKind::Macro))
+            Fail(e.range,
+                 fmt::format("macro '{}' is called with parentheses: {}(...)", e.text, e.text));
+        return *v;
     }
-    if (v->Is(ValueKind::Error)) throw EvalError{};
-    if (v->Is(ValueKind::Deferred)) UseDeferred(*v, e.text, e.range);
-    if (v->Is(ValueKind::Macro))
-        Fail(e.range,
-             fmt::format("macro '{}' is called with parentheses: {}(...)", e.text, e.text));
-    return *v;
+    int c = FindConstant(e.text);
+    if (c >= 0) return ConstantValue(c, *this);
+    support::Diagnostic d{support::Severity::Error, e.range,
+                          fmt::format("undeclared identifier '{}'", e.text), {}};
+    AddSuggestion(d, e.text, IdentifierCandidates());
+    Fail(std::move(d));
 }
 
 Value Interp::EvalVector(const grammar::Expr& e) {
@@ -617,77 +586,20 @@ Value Interp::EvalColour(const grammar::Expr& e) {
 }
 
 Value Interp::EvalCall(const grammar::Expr& e) {
-    std::uint32_t r = Resolve(e);
-    if ((r & kTagMask) == kTagFunction)
-        return CallFunction(static_cast<int>(r & kIdMask), *this, e);
-    const Value* v = symbols.Lookup(r & kIdMask);
+    support::SourceRange nameAt = e.nameRange.IsValid() ? e.nameRange : e.range;
+    const Value* v = Engine::BoundValue(e);
     if (!v) {
-        support::Diagnostic d{support::Severity::Error,
-                              e.nameRange.IsValid() ? e.nameRange : e.range,
-                              fmt::format("unknown function or macro '{}'", e.text),
-                              {}};
+        int f = FindFunction(e.text);
+        if (f >= 0) return CallFunction(f, *this, e);
+        support::Diagnostic d{support::Severity::Error, nameAt,
+                              fmt::format("unknown function or macro '{}'", e.text), {}};
         AddSuggestion(d, e.text, IdentifierCandidates());
         Fail(std::move(d));
     }
     if (v->Is(ValueKind::Function)) return CallFunctionValue(*this, e, *v);
-    if (!v->Is(ValueKind::Macro))
-        Fail(e.nameRange.IsValid() ? e.nameRange : e.range,
-             fmt::format("'{}' is {}, not a macro", e.text, DescribeValue(*v)));
-    auto macro = v->Payload<MacroDef>();
-    return CallMacroForValue(e, macro);
-}
-
-Value Interp::CallMacroForValue(const grammar::Expr& call, const MacroDef& macro) {
-    CheckNativeStack(call.range);
-    std::size_t errorsBefore = diags.ErrorCount();
-    Stream s(*this);
-    s.SetEndRange(call.range);
-    PushMacro(call, macro);
-    Token t = s.Take();
-    auto failed = [&]() { return diags.ErrorCount() > errorsBefore; };
-    if (t.kind == Token::Kind::End) {
-        if (failed()) throw EvalError{};
-        Fail(call.range, fmt::format("macro '{}' produced no value", macro.item->name));
-    }
-    if (t.kind != Token::Kind::Value)
-        Fail(t.range, fmt::format("macro '{}' is used as a value but produced {}", macro.item->name,
-                                  Describe(t)));
-    Token extra = s.Take();
-    if (extra.kind != Token::Kind::End) {
-        support::Diagnostic d{support::Severity::Error,
-                              call.range,
-                              fmt::format("macro '{}' is used as a value but produced more than "
-                                          "one item",
-                                          macro.item->name),
-                              {}};
-        d.Note(extra.range, fmt::format("the second one is {}", Describe(extra)));
-        Fail(std::move(d));
-    }
-    if (failed()) throw EvalError{};
-    return std::move(t.value);
-}
-
-Value Interp::BuildBlock(const grammar::Expr& block, const BlockState* context) {
-    std::uint32_t r = nodeCache.Find(&block);
-    if (r == NodeCache::kMissing) {
-        const KeywordInfo* k = registry.FindBlock(block.text);
-        r = k ? static_cast<std::uint32_t>(k - registry.All().data()) : NodeCache::kMissing - 1;
-        nodeCache.Insert(&block, r);
-    }
-    support::SourceRange nameAt = block.nameRange.IsValid() ? block.nameRange : block.range;
-    if (r == NodeCache::kMissing - 1) {
-        support::Diagnostic d{
-            support::Severity::Error, nameAt, fmt::format("unknown keyword '{}'", block.text), {}};
-        AddSuggestion(d, block.text, registry.BlockNames());
-        Fail(std::move(d));
-    }
-    const KeywordInfo& k = registry.All()[r];
-    CheckNativeStack(block.range);
-    Stream s(*this, block.body);
-    s.SetEndRange({block.range.file,
-                   block.range.end > block.range.begin ? block.range.end - 1 : block.range.end,
-                   block.range.end});
-    return k.block(*this, s, block, context);
+    if (v->Is(ValueKind::Error)) throw EvalError{};
+    if (v->Is(ValueKind::Deferred)) UseDeferred(*v, e.text, e.range);
+    Fail(nameAt, fmt::format("'{}' is {}, not a function or macro", e.text, DescribeValue(*v)));
 }
 
 }  // namespace snell::interp

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "grammar/ast.h"
+#include "grammar/token.h"
 #include "interpreter/interpreter.h"
 #include "interpreter/symbols.h"
 #include "interpreter/value.h"
@@ -18,21 +19,22 @@
 #include <tuple>
 #include <vector>
 
-/// The evaluator core: expressions, the item stream with directives and macro expansion, and
-/// the shared state every builder uses (diagnostics, budget, the scene under construction).
+/// The evaluator core: expressions, the item stream and the shared state every builder uses
+/// (diagnostics, budget, the scene under construction).
 ///
-/// Evaluation model. A body is a flat list of items. A Stream walks it and hands its consumer
-/// (a block builder) one Token at a time: a bare keyword, a value, or an unknown word.
-/// Directives are executed in place as the stream passes them and macro calls are expanded in
-/// place, so a macro "returns" whatever tokens its body emits (POV-Ray's token substitution,
-/// at item level). All streams share one frame stack; a block's stream sits on top of its
-/// parent's and is drained before the parent moves on, so everything nests LIFO and item-level
-/// macro recursion costs no native stack at all.
+/// Evaluation model. The engine (engine.h) runs directives and macro calls on the token stream
+/// and marks identifiers with their current values. A Stream reads one block body from it
+/// and hands its consumer (a block builder) one Token at a time: a bare keyword, a value (an
+/// expression parsed and evaluated on the spot, or a nested block built on the spot), or an
+/// unknown word. Nothing of a body is kept as a tree, so a union of a million spheres made by
+/// a loop never exists as syntax.
 namespace snell::interp {
 
 class Registry;
 class BlockState;
+class Engine;
 struct KeywordInfo;
+struct MacroDef;
 
 /// Thrown after an error was reported: unwinds the current item, which is then skipped.
 struct EvalError {};
@@ -46,6 +48,7 @@ struct Token {
     Value value;            ///< Value
     support::SourceRange range;
     const grammar::Expr* source = nullptr;  ///< the expression a Value came from
+    std::shared_ptr<const grammar::Expr> owner;  ///< keeps `source` alive (live parsing)
 
     bool IsValue(ValueKind k) const { return kind == Kind::Value && value.Is(k); }
     bool IsKeyword(std::string_view k) const {
@@ -53,31 +56,15 @@ struct Token {
     }
 };
 
-/// One level of the shared frame stack.
-struct Frame {
-    enum class Kind : std::uint8_t { Body, While, For, Switch, Macro, Include };
-    Kind kind = Kind::Body;
-    const grammar::Body* body = nullptr;
-    std::uint32_t index = 0;
-    const grammar::Item* item = nullptr;  ///< While/For/Switch: the directive
-    std::uint32_t branch = 0;             ///< Switch: the branch being run
-    SymbolId var = 0;                     ///< For
-    double end = 0.0, step = 0.0;         ///< For
-};
-
 class Interp;
 
-/// Non-null when items[index] is a further layer of a `#declare T = texture {...} texture {...}`.
-const grammar::Item* LayerOfDeclaredTexture(const grammar::Body& items, std::size_t index);
-
-/// The token stream of one body. Pushes its frames on the interpreter's shared stack and pops
-/// whatever is left of them when destroyed (also during error unwinding).
+/// The tokens of one block body: read live from the engine up to the closer (`}` of a block,
+/// `]` of a map entry, the end of the main file), or from an already parsed body (a function
+/// block's items).
 class Stream {
   public:
-    /// A stream over nothing yet; Push* fills it.
-    explicit Stream(Interp& in);
+    Stream(Interp& in, grammar::Tok closer, support::SourceRange opener);
     Stream(Interp& in, const grammar::Body& body);
-    ~Stream();
     Stream(const Stream&) = delete;
     Stream& operator=(const Stream&) = delete;
 
@@ -87,7 +74,8 @@ class Stream {
     /// Where the body ends (for "expected ... before '}'" messages).
     support::SourceRange EndRange() const { return endRange; }
     void SetEndRange(support::SourceRange r) { endRange = r; }
-    std::size_t Base() const { return base; }
+    /// Consumes what is left of a live body, up to and including its closer.
+    void SkipRest();
 
     Interp& in;
     /// The block builder reading this stream (set by ReadBody): nested blocks start from its
@@ -96,10 +84,24 @@ class Stream {
 
   private:
     bool Advance(Token& out);
-    std::size_t base;
+    bool AdvanceLive(Token& out);
+    bool ReadLiveItem(Token& out);
+    const grammar::Body* body = nullptr;
+    std::size_t index = 0;
+    grammar::Tok closer = grammar::Tok::End;
+    support::SourceRange opener;
+    bool ended = false;
+    std::uint64_t entry = 0;  ///< the map entry this stream handed out, until it is read
     Token peeked;
     bool hasPeeked = false;
     support::SourceRange endRange;
+};
+
+/// `#declare deprecated [once] "message" Name = ...`: warns where the name is used.
+struct Deprecation {
+    std::string message;
+    bool once = false;
+    bool warned = false;
 };
 
 /// The state every builder shares. One per Evaluate call.
@@ -152,29 +154,23 @@ class Interp {
     double EvalFloat(const grammar::Expr& e, std::string_view what);
     /// POV-Ray's truth: |v| > 1e-10.
     static bool Truthy(double v) { return v > 1e-10 || v < -1e-10; }
-    /// Builds a block expression (`sphere { ... }`) through the keyword registry; `context`
-    /// is the enclosing block's builder (null in declarations and at top level).
+    /// Builds a parsed block (`function { ... }` bodies) through the keyword registry.
     Value BuildBlock(const grammar::Expr& block, const BlockState* context);
-    /// Runs a macro whose body must produce exactly one value (macro used in an expression).
-    Value CallMacroForValue(const grammar::Expr& call, const MacroDef& macro);
-
-    // ------------------------------------------------------------------ streams
-    /// Item-level expression: a macro call pushes a frame (returns false, no token); anything
-    /// else is evaluated into `out`.
-    bool ExpandItem(const grammar::Expr& e, Token& out, const BlockState* consumer);
-    void ExecuteDirective(const grammar::Item& item, Stream& s);
-    /// Called when the top frame's body is exhausted: loops go round again, others pop.
-    void FinishFrame();
-    /// Pops the top frame with its scope / macro / include bookkeeping.
-    void PopFrame();
-    void PushBody(const grammar::Body& body);
-    void PushMacro(const grammar::Expr& call, const MacroDef& macro);
+    /// Builds the block whose keyword `name` was just taken from the engine (its '{' is next):
+    /// the body is read live. `context` is the enclosing block's builder (null in declarations
+    /// and at top level).
+    Value BuildBlockLive(const grammar::Token& name, const BlockState* context);
 
     // ------------------------------------------------------------------ names
-    SymbolId SymbolOf(const void* node, std::string_view name);
-    /// The user symbol an Ident or Call names, or nothing for a built-in (cached per node).
-    std::optional<SymbolId> UserSymbol(const grammar::Expr& e);
     std::vector<std::string_view> IdentifierCandidates() const;
+    /// Warns where a name declared `deprecated` is used.
+    void CheckDeprecated(SymbolId id, support::SourceRange use);
+    /// `#declare A[i][j] = value`.
+    void AssignElement(std::string_view name, support::SourceRange at,
+                       const std::vector<grammar::ExprPtr>& indices, Value value);
+    /// `#ifdef (A[i])`: the array exists and the element has a value.
+    bool ElementDefined(std::string_view name, support::SourceRange at,
+                        const std::vector<grammar::ExprPtr>& indices);
 
     /// Records a snell-only construct in scene.features.
     void UseExtension(std::string_view name);
@@ -185,9 +181,10 @@ class Interp {
     const Registry& registry;
 
     SymbolTable symbols;
-    std::vector<Frame> frames;
+    std::unique_ptr<Engine> engine;
+    std::map<SymbolId, Deprecation> deprecated;
     struct MacroCall {
-        const grammar::Item* macro;
+        const MacroDef* macro;
         support::SourceRange callSite;
     };
     std::vector<MacroCall> macroStack;
@@ -209,10 +206,19 @@ class Interp {
     /// as in POV-Ray, and rand(S) advances that stream.
     std::vector<std::uint32_t> randomStreams;
 
+    /// Map entries handed out by streams and read so far (see Stream::entry).
+    std::uint64_t entriesMade = 0;
+    std::uint64_t entriesRead = 0;
+
+    struct IncludedFile {
+        support::FileId id = 0;
+        std::shared_ptr<const grammar::TokenFile> tokens;
+    };
+    std::map<std::string, IncludedFile> includeCache;
+
   private:
     friend class Stream;
     [[noreturn]] void StepsExceeded();
-    std::uint32_t Resolve(const grammar::Expr& e);
     Value EvalIdent(const grammar::Expr& e);
     Value EvalCall(const grammar::Expr& e);
     Value EvalColour(const grammar::Expr& e);
@@ -220,17 +226,8 @@ class Interp {
     Value EvalVector(const grammar::Expr& e);
     Value EvalArray(const grammar::Expr& e);
     Value EvalIndex(const grammar::Expr& e);
-    /// `#declare A[i][j] = value`.
-    void AssignElement(const grammar::Item& item, Value value);
-    /// `#ifdef (A[i])`: the array exists and the element has a value.
-    bool ElementDefined(const grammar::Item& item);
-    void Include(const grammar::Item& item);
     void RunDeclares();
-    void RunTopLevel(const grammar::Body& items);
     void AddTopLevel(Token& t);
-
-    // Name resolution cache: node address -> tag | id.
-    NodeCache nodeCache;
 
     std::uint64_t steps = 0;
     std::uint64_t objects = 0;
@@ -240,14 +237,6 @@ class Interp {
     std::size_t stackLimit = 0;
 
     std::set<std::tuple<support::FileId, std::uint32_t, std::string>> warned;
-    struct IncludedFile {
-        support::FileId id = 0;
-        std::unique_ptr<grammar::File> ast;
-        bool ok = false;
-    };
-    std::map<std::string, IncludedFile> includeCache;
-    std::vector<std::unique_ptr<grammar::File>> ownedFiles;
-
   public:
     /// Set by the evaluation thread: where its stack begins and how much of it may be used.
     void SetNativeStack(const char* base, std::size_t usable) {

@@ -1,6 +1,7 @@
 #include "interpreter/interpreter.h"
 
 #include "grammar/parser.h"
+#include "interpreter/engine.h"
 #include "interpreter/builder.h"
 #include "interpreter/evaluator.h"
 #include "interpreter/registry.h"
@@ -97,13 +98,17 @@ void Interp::RunDeclares() {
     for (const auto& [name, value] : options.declares) {
         std::string text = fmt::format("#declare {} = {};\n", name, value);
         support::FileId id = sources.AddBuffer(fmt::format("--declare {}={}", name, value), text);
-        std::size_t before = diags.ErrorCount();
-        std::unique_ptr<grammar::File> ast = grammar::Parse(sources, id, diags);
-        if (diags.ErrorCount() != before) continue;
-        Stream s(*this, ast->items);
-        while (s.Take().kind != Token::Kind::End) {
+        std::shared_ptr<const grammar::TokenFile> tokens = grammar::LexFile(sources, id, diags);
+        if (!tokens->ok) continue;
+        engine->PushFile(tokens, Engine::FrameKind::Main);
+        Stream s(*this, grammar::Tok::End, {});
+        for (;;) {
+            Token t = s.Take();
+            if (t.kind == Token::Kind::End) break;
+            Error(t.range, "--declare gives a value; this is something else");
         }
-        ownedFiles.push_back(std::move(ast));
+        engine->frames.clear();
+        engine->hasCurrent = false;
     }
 }
 
@@ -143,30 +148,25 @@ void Interp::AddTopLevel(Token& t) {
     }
 }
 
-void Interp::RunTopLevel(const grammar::Body& items) {
-    Stream s(*this, items);
-    for (;;) {
-        Token t = s.Take();
-        if (t.kind == Token::Kind::End) break;
-        try {
-            AddTopLevel(t);
-        } catch (const EvalError&) {
-        }
-    }
-}
-
 void Interp::Run(support::FileId file) {
     try {
-        std::size_t before = diags.ErrorCount();
-        std::unique_ptr<grammar::File> ast = grammar::Parse(sources, file, diags);
-        // Evaluating a tree with syntax errors mostly adds confusing follow-on errors.
-        if (diags.ErrorCount() != before) return;
+        std::shared_ptr<const grammar::TokenFile> tokens = grammar::LexFile(sources, file, diags);
+        // Evaluating a file with lexical errors mostly adds confusing follow-on errors.
+        if (!tokens->ok) return;
         std::error_code ec;
         std::string canonical = std::filesystem::weakly_canonical(sources.Path(file), ec).string();
         includeStack.push_back(ec ? sources.Path(file) : canonical);
         RunDeclares();
-        RunTopLevel(ast->items);
-        ownedFiles.push_back(std::move(ast));
+        engine->PushFile(tokens, Engine::FrameKind::Main);
+        Stream s(*this, grammar::Tok::End, {});
+        for (;;) {
+            Token t = s.Take();
+            if (t.kind == Token::Kind::End) break;
+            try {
+                AddTopLevel(t);
+            } catch (const EvalError&) {
+            }
+        }
     } catch (const EvalFatal&) {
     } catch (const EvalError&) {
     }

@@ -57,11 +57,6 @@ enum class ValueKind : std::uint8_t {
 /// "float", "vector", "object"... for messages.
 std::string_view KindName(ValueKind kind);
 
-/// A `#macro`: the directive item (name, parameters, body) stays in its file's AST, which the
-/// interpreter keeps alive for the whole run.
-struct MacroDef {
-    const grammar::Item* item = nullptr;
-};
 
 /// An object block: the scene node plus light sources placed inside it (POV-Ray allows lights
 /// in CSG; they move with it and end up in the scene's light list).
@@ -151,6 +146,8 @@ class Value {
         return *static_cast<const T*>(ref.get());
     }
 
+    /// The shared payload itself (to keep it alive beyond this value).
+    const std::shared_ptr<void>& PayloadPtr() const { return ref; }
     /// True when this value holds the only reference to its payload.
     bool Unique() const { return ref.use_count() == 1; }
 

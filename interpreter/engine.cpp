@@ -1,0 +1,345 @@
+// The directive engine's token stream: frames, look-ahead, identifier binding, skipping and
+// macro calls. The directives themselves are in directives.cpp.
+#include "interpreter/engine.h"
+
+#include "interpreter/builder.h"
+#include "interpreter/builtins.h"
+#include "interpreter/evaluator.h"
+
+#include <fmt/format.h>
+
+#include <array>
+
+namespace snell::interp {
+
+using grammar::Dir;
+using grammar::Tok;
+
+Engine::Engine(Interp& in) : parser(*this, in.diags), in(in) {
+    synthetic.kind = Tok::Semi;
+    frames.reserve(64);
+}
+
+Engine::~Engine() = default;
+
+grammar::ExprPtr Engine::ValueExpr(Value v, std::string name, support::SourceRange range) {
+    auto e = std::make_unique<grammar::Expr>();
+    e->kind = grammar::Expr::Kind::Ident;
+    e->text = std::move(name);
+    e->range = range;
+    e->bound = std::make_shared<const Value>(std::move(v));
+    return e;
+}
+
+void Engine::PushFile(std::shared_ptr<const grammar::TokenFile> file, FrameKind kind) {
+    Frame f;
+    f.kind = kind;
+    f.end = static_cast<std::uint32_t>(file->tokens.size() - 1);  // the End token
+    f.file = std::move(file);
+    frames.push_back(std::move(f));
+}
+
+bool Engine::AtEnd() { return Peek().kind == Tok::End; }
+
+void Engine::Bind(grammar::Token& t) {
+    if (t.kind != Tok::Ident) return;
+    SymbolId id = in.symbols.Intern(t.text);
+    const Value* v = in.symbols.Lookup(id);
+    if (!v) return;
+    in.CheckDeprecated(id, t.range);
+    t.bound = std::make_shared<const Value>(*v);
+}
+
+const grammar::Token& Engine::Peek() {
+    if (!pushed.empty()) return pushed.back();
+    if (!hasCurrent) Fill(false);
+    return current;
+}
+
+const grammar::Token& Engine::PeekOperator() {
+    if (!pushed.empty()) return pushed.back();
+    if (hasCurrent) return current;
+    if (directiveArgs > 0 && parser.Nesting() == 0) {
+        if (!Fill(true)) {
+            synthetic.range = frames.back().file->tokens[frames.back().index].range;
+            synthetic.range.end = synthetic.range.begin;
+            return synthetic;
+        }
+        return current;
+    }
+    Fill(false);
+    return current;
+}
+
+grammar::Token Engine::Take() {
+    if (!pushed.empty()) {
+        grammar::Token t = std::move(pushed.back());
+        pushed.pop_back();
+        return t;
+    }
+    if (!hasCurrent) Fill(false);
+    hasCurrent = false;
+    return std::move(current);
+}
+
+void Engine::Unget(grammar::Token t) { pushed.push_back(std::move(t)); }
+
+void Engine::Rewind() {
+    if (!hasCurrent || !pushed.empty()) return;
+    if (currentFrame + 1 != frames.size()) return;
+    if (frames.back().index != currentIndex + 1) return;
+    frames.back().index = currentIndex;
+    hasCurrent = false;
+    current = grammar::Token{};
+}
+
+void Engine::LeaveFrame() {
+    Frame& f = frames.back();
+    if (!f.conds.empty()) {
+        const Cond& c = f.conds.back();
+        std::string where = f.kind == FrameKind::Macro ? "the body of macro '" + f.macro->name + "'"
+                                                       : "the file";
+        in.Error(c.at, fmt::format("this directive is not closed by an #end in {}", where));
+    }
+    FrameKind kind = f.kind;
+    frames.pop_back();
+    if (kind == FrameKind::Macro) {
+        in.symbols.PopScope();
+        in.macroStack.pop_back();
+    } else if (kind == FrameKind::Include) {
+        in.symbols.PopScope();
+        in.includeStack.pop_back();
+    }
+}
+
+bool Engine::Fill(bool stopAtDirective) {
+    while (!hasCurrent) {
+        if (frames.empty()) {
+            current = endToken;
+            hasCurrent = true;
+            return true;
+        }
+        Frame& f = frames.back();
+        if (f.index >= f.end) {
+            if (stopAtDirective && f.kind != FrameKind::Main) return false;
+            if (f.kind == FrameKind::Main && frames.size() == 1) {
+                if (!f.conds.empty()) {
+                    Cond c = f.conds.back();
+                    f.conds.clear();
+                    in.Error(c.at, "this directive is not closed by an #end in the file");
+                }
+                current = f.file->tokens[f.end];
+                endToken = current;
+                hasCurrent = true;
+                currentFrame = static_cast<std::size_t>(-1);  // nothing to rewind
+                return true;
+            }
+            LeaveFrame();
+            continue;
+        }
+        const grammar::Token& raw = f.file->tokens[f.index];
+        if (raw.kind == Tok::Directive) {
+            if (stopAtDirective) return false;
+            ++f.index;
+            grammar::Token d = raw;
+            in.currentItem = d.range;
+            try {
+                in.CountStep();
+                RunDirective(d);
+            } catch (const EvalError&) {
+                // Reported already: the directive is skipped and the stream goes on.
+            } catch (const grammar::ParseError&) {
+                // Reported already: skip the rest of the broken directive, to its ';' or the
+                // next directive, so its pieces do not come out as items.
+                if (in.diags.ShouldStop()) throw EvalFatal{};
+                hasCurrent = false;
+                pushed.clear();
+                Frame& top = frames.back();
+                while (top.index < top.end) {
+                    const grammar::Token& s = top.file->tokens[top.index];
+                    if (s.kind == Tok::Directive) break;
+                    ++top.index;
+                    if (s.kind == Tok::Semi) break;
+                }
+            }
+            continue;
+        }
+        currentFrame = frames.size() - 1;
+        currentIndex = f.index;
+        ++f.index;
+        current = raw;
+        Bind(current);
+        hasCurrent = true;
+    }
+    return true;
+}
+
+// ------------------------------------------------------------------------------ skipping
+
+namespace {
+bool Opens(const grammar::Token& t) { return t.kind == Tok::Directive && grammar::OpensDirectiveBlock(t.dir); }
+}  // namespace
+
+bool Engine::SkipBranch(const grammar::Token& opener, bool toElse) {
+    int depth = 0;
+    for (;;) {
+        Frame& f = frames.back();
+        if (f.index >= f.end) break;
+        const grammar::Token& t = f.file->tokens[f.index++];
+        if (t.kind != Tok::Directive) continue;
+        if (Opens(t)) {
+            ++depth;
+        } else if (t.dir == Dir::End) {
+            if (depth == 0) return false;
+            --depth;
+        } else if (depth == 0 && toElse && t.dir == Dir::Else) {
+            return true;
+        } else if (depth == 0 && toElse && t.dir == Dir::Elseif) {
+            bool take = false;
+            try {
+                take = Interp::Truthy(ParseFloatInParens("#elseif"));
+            } catch (const EvalError&) {
+            }
+            if (take) return true;
+        }
+    }
+    in.Fail(opener.range, fmt::format("{} is not closed by an #end", grammar::DirectiveName(opener.dir)));
+}
+
+void Engine::SkipToEnd(const grammar::Token& opener, int levels) {
+    int depth = levels;
+    for (;;) {
+        Frame& f = frames.back();
+        if (f.index >= f.end) break;
+        const grammar::Token& t = f.file->tokens[f.index++];
+        if (t.kind != Tok::Directive) continue;
+        if (Opens(t)) ++depth;
+        else if (t.dir == Dir::End && --depth == 0) return;
+    }
+    in.Fail(opener.range, fmt::format("{} is not closed by an #end", grammar::DirectiveName(opener.dir)));
+}
+
+bool Engine::SkipToCase(const grammar::Token& opener, double value) {
+    int depth = 0;
+    for (;;) {
+        Frame& f = frames.back();
+        if (f.index >= f.end) break;
+        const grammar::Token& t = f.file->tokens[f.index++];
+        if (t.kind != Tok::Directive) continue;
+        if (Opens(t)) {
+            ++depth;
+        } else if (t.dir == Dir::End) {
+            if (depth == 0) return false;
+            --depth;
+        } else if (depth == 0 && t.dir == Dir::Else) {
+            return true;
+        } else if (depth == 0 && t.dir == Dir::Case) {
+            if (std::fabs(value - ParseFloatInParens("#case")) < 1e-10) return true;
+        } else if (depth == 0 && t.dir == Dir::Range) {
+            parser.Expect(Tok::LParen, "after '#range'");
+            double lo = in.EvalFloat(*parser.ParseValue(), "the #range start");
+            parser.Expect(Tok::Comma, "between the #range bounds");
+            double hi = in.EvalFloat(*parser.ParseValue(), "the #range end");
+            parser.Expect(Tok::RParen, "to close the #range bounds");
+            if (value >= lo && value <= hi) return true;
+        }
+    }
+    in.Fail(opener.range, "'#switch' is not closed by an #end");
+}
+
+double Engine::ParseFloatInParens(std::string_view what) {
+    grammar::ExprPtr e = parser.ParseParenthesised(what);
+    return in.EvalFloat(*e, fmt::format("the {} condition", what));
+}
+
+// ------------------------------------------------------------------------------ macros
+
+bool Engine::IsCallable(const grammar::Token& ident) {
+    const Value* v = BoundValue(ident);
+    // A name holding a number, vector, colour or string is not called: `plane { y (-1) }`.
+    if (v) return !v->IsNumeric() && !v->Is(ValueKind::String);
+    return FindConstant(ident.text) < 0;
+}
+
+bool Engine::ExpandMacro(grammar::Parser& p) {
+    const grammar::Token& head = Peek();
+    if (head.kind != Tok::Ident) return false;
+    const Value* bound = BoundValue(head);
+    if (!bound || !bound->Is(ValueKind::Macro)) return false;
+    grammar::Token name = Take();
+    auto def = std::static_pointer_cast<const MacroDef>(bound->PayloadPtr());
+    if (Peek().kind != Tok::LParen)
+        in.Fail(name.range, fmt::format("macro '{}' is called with parentheses: {}(...)", name.text,
+                                        name.text));
+    Take();
+    // Arguments are evaluated once, in the caller's scope, before the macro's scope opens.
+    std::vector<Value> args;
+    std::vector<std::optional<SymbolId>> origins;
+    support::SourceRange callAt = name.range;
+    ++directiveArgs;
+    struct Restore {
+        int& n;
+        ~Restore() { --n; }
+    } restore{directiveArgs};
+    while (Peek().kind != Tok::RParen) {
+        if (Peek().kind == Tok::Comma) {  // an optional argument left out
+            Take();
+            args.emplace_back();
+            origins.emplace_back();
+            continue;
+        }
+        grammar::ExprPtr a = p.ParseValue();
+        Value v = in.Eval(*a);
+        if (v.Is(ValueKind::Error)) throw EvalError{};
+        std::optional<SymbolId> origin;
+        // POV-Ray passes identifiers by reference; remember whose value this is.
+        if (a->kind == grammar::Expr::Kind::Ident && a->bound) origin = in.symbols.Intern(a->text);
+        args.push_back(std::move(v));
+        origins.push_back(origin);
+        if (Peek().kind != Tok::Comma) break;
+        Take();
+    }
+    grammar::Token close = p.Expect(Tok::RParen, "to close the macro arguments");
+    callAt = callAt.Merge(close.range);
+    std::size_t required = 0;
+    for (const grammar::MacroParam& param : def->params)
+        if (!param.optional) ++required;
+    if (args.size() > def->params.size() || args.size() < required) {
+        support::Diagnostic d{support::Severity::Error, callAt,
+                              fmt::format("macro '{}' takes {} argument{}, not {}", def->name,
+                                          def->params.size(), def->params.size() == 1 ? "" : "s",
+                                          args.size()),
+                              {}};
+        d.Note(def->nameRange, fmt::format("macro '{}' is defined here", def->name));
+        in.Fail(std::move(d));
+    }
+    if (in.macroStack.size() >= static_cast<std::size_t>(in.options.budget.macroDepth)) {
+        in.currentItem = callAt;
+        in.BudgetExceeded(fmt::format(
+            "macro calls nested more than {} deep (raise with --max-depth)", in.options.budget.macroDepth));
+    }
+    in.symbols.PushScope();
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        if (args[i].Is(ValueKind::None)) continue;
+        SymbolId id = in.symbols.Intern(def->params[i].name);
+        in.symbols.BindParameter(id, std::move(args[i]), origins[i] ? &*origins[i] : nullptr);
+    }
+    in.macroStack.push_back({def.get(), callAt});
+    Frame f;
+    f.kind = FrameKind::Macro;
+    f.file = def->file;
+    f.index = def->begin;
+    f.end = def->end;
+    f.macro = std::move(def);
+    frames.push_back(std::move(f));
+    return true;
+}
+
+grammar::ExprPtr Engine::BlockValue(grammar::Parser&, grammar::Token name) {
+    support::SourceRange at = name.range;
+    std::string text(name.text);
+    Value v = in.BuildBlockLive(name, nullptr);
+    return ValueExpr(std::move(v), std::move(text), at);
+}
+
+}  // namespace snell::interp
