@@ -289,6 +289,7 @@ Token Lexer::LexNumber(Cursor start) {
     }
     Token t = Make(Tok::Number, start);
     t.number = value;
+    t.text = std::string_view(first, static_cast<std::size_t>(last - first));
     return t;
 }
 

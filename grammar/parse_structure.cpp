@@ -50,6 +50,7 @@ bool EndsBody(const Token& t) {
 Body Parser::ParseItems(Tok closer) {
     Body out;
     for (;;) {
+        if (diags.ShouldStop()) return out;
         const Token& t = in.Peek();
         if (t.kind == closer || EndsBody(t)) return out;
         if (t.kind == Tok::Comma || t.kind == Tok::Semi) {
@@ -65,7 +66,8 @@ Body Parser::ParseItems(Tok closer) {
             for (;;) {
                 const Token& s = in.Peek();
                 if (s.kind == Tok::End) return out;
-                if (depth == 0 && (s.kind == closer || EndsBody(s))) break;
+                bool stops = s.kind == closer || (s.kind == Tok::Directive && EndsBody(s));
+                if (depth == 0 && stops) break;
                 if (s.kind == Tok::LBrace || s.kind == Tok::LParen) ++depth;
                 if ((s.kind == Tok::RBrace || s.kind == Tok::RParen) && depth > 0) --depth;
                 in.Take();
@@ -96,6 +98,7 @@ void Parser::ParseItem(Body& out) {
                 item.kind = Item::Kind::Keyword;
                 item.name = std::string(name.text);
                 item.range = name.range;
+                item.nameRange = name.range;
                 out.push_back(std::move(item));
                 return;
             } else {
@@ -113,11 +116,16 @@ void Parser::ParseItem(Body& out) {
             entry->kind = Expr::Kind::Entry;
             Enter(open.range);
             entry->body = ParseItems(Tok::RBracket);
-            Token close = Expect(Tok::RBracket, "to close the map entry");
+            ExpectCloser(Tok::RBracket, open, "'['");
+            Token close = in.Take();
             Leave();
             entry->range = {open.range.file, open.range.begin, close.range.end};
             item.expr = std::move(entry);
             break;
+        }
+        case Tok::RParen: {
+            Token bad = in.Take();
+            Fail(bad.range, "unexpected ')' without a matching '('");
         }
         default:
             if (IsColourWord(t.kind)) {
@@ -145,6 +153,25 @@ void Parser::ParseItem(Body& out) {
 
 void Parser::ParseDirective(Body& out) {
     Token d = in.Take();
+    try {
+        ParseDirectiveAfter(d, out);
+    } catch (const ParseError&) {
+        if (OpensDirectiveBlock(d.dir) && !diags.ShouldStop()) {
+            // A broken head (`#if (1` then a newline): skip the body to its #end, so the
+            // #end does not cascade.
+            int depth = 1;
+            while (in.Peek().kind != Tok::End) {
+                Token t = in.Take();
+                if (t.kind != Tok::Directive) continue;
+                if (OpensDirectiveBlock(t.dir)) ++depth;
+                if (t.dir == Dir::End && --depth == 0) return;
+            }
+        }
+        throw;
+    }
+}
+
+void Parser::ParseDirectiveAfter(const Token& d, Body& out) {
     Item item;
     item.range = d.range;
     auto name = [&](std::string_view what) {
@@ -163,7 +190,12 @@ void Parser::ParseDirective(Body& out) {
     auto end = [&]() {
         if (!in.Peek().IsDirective(Dir::End)) {
             Token t = in.Peek();
-            Unexpected(t, "'#end' to close " + DirectiveName(d.dir) + "");
+            if (t.kind == Tok::End) {
+                if (reportedEnd) throw ParseError{};
+                reportedEnd = true;
+                Fail(d.range, "expected '#end' to close " + DirectiveName(d.dir) + " opened here");
+            }
+            Unexpected(t, "'#end' to close " + DirectiveName(d.dir));
         }
         in.Take();
     };
@@ -331,9 +363,9 @@ std::unique_ptr<File> Parse(const support::SourceManager& sources, support::File
     auto out = std::make_unique<File>();
     out->id = file;
     std::shared_ptr<const TokenFile> tokens = LexFile(sources, file, diags, limits);
-    if (tokens->endedByError) return out;
     ListSource source(*tokens);
     Parser parser(source, diags, limits);
+    if (tokens->endedByError) parser.QuietAtEnd();
     for (;;) {
         Body items = parser.ParseItems(Tok::End);
         for (Item& item : items) out->items.push_back(std::move(item));

@@ -41,7 +41,8 @@ std::string Parser::Spell(const Token& t) const {
         case Tok::End: return "end of file";
         case Tok::Ident: return "identifier '" + std::string(t.text) + "'";
         case Tok::Keyword: return "keyword '" + std::string(t.text) + "'";
-        case Tok::Number: return "number";
+        case Tok::Number:
+            return t.text.empty() ? "number" : "number '" + std::string(t.text.substr(0, 40)) + "'";
         case Tok::String: return "string";
         case Tok::Directive: return "'#" + std::string(t.text) + "'";
         default: return TokenName(t.kind);
@@ -55,7 +56,22 @@ void Parser::Fail(support::SourceRange range, std::string message) {
     throw ParseError{};
 }
 
+void Parser::ExpectCloser(Tok kind, const Token& opener, std::string_view what) {
+    if (in.Peek().kind == kind) return;
+    if (in.Peek().kind == Tok::End) {
+        // Report the missing closer once, at what it should close (the innermost one).
+        if (reportedEnd) throw ParseError{};
+        reportedEnd = true;
+        Fail(opener.range, "expected " + TokenName(kind) + " to close " + std::string(what) +
+                               " opened here");
+    }
+    Token t = in.Peek();
+    Unexpected(t, TokenName(kind) + " to close " + std::string(what));
+}
+
 void Parser::Unexpected(const Token& t, std::string_view expected) {
+    if (t.kind == Tok::End && reportedEnd) throw ParseError{};
+    if (t.kind == Tok::End) reportedEnd = true;
     std::string message = "unexpected " + Spell(t);
     if (!expected.empty()) message += ", expected " + std::string(expected);
     Fail(t.range, std::move(message));
@@ -134,7 +150,6 @@ ExprPtr Parser::ParseValue() {
 ExprPtr Parser::ParseItemExpr() { return ParseTernary(Level::Item); }
 
 ExprPtr Parser::ParseTernary(Level level) {
-    if (level == Level::Item) return ParseAdditive();
     ExprPtr cond = ParseOr(level);
     if (in.PeekOperator().kind != Tok::Question) return cond;
     Enter(in.Peek().range);
@@ -173,6 +188,8 @@ ExprPtr Parser::ParseAnd(Level level) {
 
 ExprPtr Parser::ParseRelational(Level level) {
     ExprPtr left = ParseAdditive();
+    // At item level a comparison needs parentheses: there a '<' nearly always starts a vector.
+    if (level == Level::Item) return left;
     for (;;) {
         Tok k = in.PeekOperator().kind;
         BinaryOp op;
@@ -266,6 +283,18 @@ ExprPtr Parser::ParsePostfix() {
 }
 
 ExprPtr Parser::ParsePrimary() {
+    switch (in.Peek().kind) {
+        case Tok::Number:
+        case Tok::String:
+        case Tok::Ident:
+        case Tok::LParen:
+        case Tok::Lt:
+            break;
+        default: {
+            Token bad = in.Peek();
+            Unexpected(bad, "an expression");
+        }
+    }
     Token t = in.Take();
     switch (t.kind) {
         case Tok::Number: return Leaf(Expr::Kind::Number, t);
@@ -281,7 +310,8 @@ ExprPtr Parser::ParsePrimary() {
         case Tok::LParen: {
             Enter(t.range);
             ExprPtr inner = ParseValue();
-            Token close = Expect(Tok::RParen, "to close '('");
+            ExpectCloser(Tok::RParen, t, "'('");
+            Token close = in.Take();
             Leave();
             inner->range = Span(t.range, close.range);
             return inner;
@@ -306,7 +336,8 @@ ExprPtr Parser::ParseCallArgs(Token name) {
             in.Take();
         }
     }
-    Token close = Expect(Tok::RParen, "to close the argument list");
+    ExpectCloser(Tok::RParen, open, "'('");
+    Token close = in.Take();
     Leave();
     call->range = Span(name.range, close.range);
     call->depth = depth + 1;
@@ -315,6 +346,16 @@ ExprPtr Parser::ParseCallArgs(Token name) {
 
 ExprPtr Parser::ParseVector(Token open) {
     Enter(open.range);
+    if (++vectors > limits.maxNesting) {
+        vectors = 0;
+        nesting = 0;
+        Fail(open.range, "vectors nested too deeply (the limit is " +
+                             std::to_string(limits.maxNesting) + ")");
+    }
+    struct Count {
+        int& n;
+        ~Count() { if (n > 0) --n; }
+    } count{vectors};
     auto v = std::make_unique<Expr>();
     v->kind = Expr::Kind::Vector;
     int depth = 0;
@@ -326,9 +367,10 @@ ExprPtr Parser::ParseVector(Token open) {
             in.Take();
             continue;
         }
-        if (k == Tok::End || k == Tok::RBrace || k == Tok::Semi) {
+        if (k == Tok::End) ExpectCloser(Tok::Gt, open, "'<'");
+        if (k == Tok::RBrace || k == Tok::Semi || k == Tok::RParen || k == Tok::RBracket) {
             Token bad = in.Peek();
-            Unexpected(bad, "'>' to close the vector");
+            Unexpected(bad, "'>', ',' or an expression");
         }
         ExprPtr c = ParseTernary(Level::Vector);
         depth = std::max(depth, c->depth);
@@ -504,9 +546,8 @@ ExprPtr Parser::ParseBlock(Token name) {
     Token open = in.Take();  // '{'
     Enter(open.range);
     b->body = ParseItems(Tok::RBrace);
-    if (in.Peek().kind == Tok::End)
-        Fail(name.range, "expected '}' to close '" + std::string(name.text) + "' opened here");
-    Token close = Expect(Tok::RBrace, "to close '" + std::string(name.text) + "'");
+    ExpectCloser(Tok::RBrace, open, "'" + std::string(name.text) + "'");
+    Token close = in.Take();
     Leave();
     b->range = Span(name.range, close.range);
     for (const Item& item : b->body)

@@ -74,6 +74,10 @@ class Parser {
 
     /// Takes a token of kind `kind` or reports "expected X <context>" and throws.
     Token Expect(Tok kind, std::string_view context);
+    /// Checks that the next token is `kind`, which closes `opener` (`what` names it): at the
+    /// end of the input the error is at the opener ("expected '}' to close 'sphere' opened
+    /// here", once). Does not take the token.
+    void ExpectCloser(Tok kind, const Token& opener, std::string_view what);
     /// Reports "unexpected T, expected `expected`" at `t` and throws ParseError.
     [[noreturn]] void Unexpected(const Token& t, std::string_view expected);
     /// Reports an error at `range` and throws ParseError.
@@ -82,6 +86,8 @@ class Parser {
     /// "'{'", "identifier 'foo'", "number '12'", "end of file".
     std::string Spell(const Token& t) const;
     bool IsColourWord(Tok k) const;
+    /// No errors about the end of the input (lexing stopped early: they would be noise).
+    void QuietAtEnd() { reportedEnd = true; }
     /// How many brackets and operators the parser is inside now.
     int Nesting() const { return nesting; }
 
@@ -103,6 +109,7 @@ class Parser {
     ExprPtr ParseCallArgs(Token name);
     void ParseInitialiser(Body& out);
     void ParseDirective(Body& out);
+    void ParseDirectiveAfter(const Token& d, Body& out);
     ExprPtr Leaf(Expr::Kind kind, const Token& t);
     ExprPtr Node(Expr::Kind kind, support::SourceRange range, ExprPtr a, ExprPtr b = nullptr,
                  ExprPtr c = nullptr);
@@ -111,6 +118,8 @@ class Parser {
 
     ParseLimits limits;
     int nesting = 0;
+    int vectors = 0;
+    bool reportedEnd = false;
     /// Parameter names of the function bodies being parsed (innermost last).
     std::vector<std::vector<std::string>> functionParams;
 };

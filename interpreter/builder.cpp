@@ -184,6 +184,7 @@ Arg ReadArg(Interp& in, Stream& s, ArgType type, std::string_view what) {
     Arg a;
     a.range = t.range;
     a.source = t.source;
+    a.owner = t.owner;
     a.value = Convert(in, t.value, type, t.range, what);
     return a;
 }

@@ -66,6 +66,7 @@ struct Arg {
     Value value;
     support::SourceRange range;
     const grammar::Expr* source = nullptr;
+    std::shared_ptr<const grammar::Expr> owner;  ///< keeps `source` alive
 };
 
 /// Takes the next token as an argument of type `type`. `what` names it for messages

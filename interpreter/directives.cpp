@@ -23,13 +23,22 @@ bool IsBuiltinName(std::string_view name) {
     return FindConstant(name) >= 0 || FindFunction(name) >= 0;
 }
 
-/// Counts a directive's value parse, so the engine ends the value where a directive follows.
-struct ArgScope {
-    int& n;
-    explicit ArgScope(int& n) : n(n) { ++n; }
-    ~ArgScope() { --n; }
-};
 }  // namespace
+
+/// Marks a directive's value parse, so the engine ends the value where a directive or the end
+/// of the frame the directive stands in follows (macros called inside the value run on).
+struct Engine::ArgScope {
+    Engine& e;
+    std::size_t savedDepth;
+    explicit ArgScope(Engine& e) : e(e), savedDepth(e.argFrameDepth) {
+        ++e.directiveArgs;
+        e.argFrameDepth = e.frames.size();
+    }
+    ~ArgScope() {
+        --e.directiveArgs;
+        e.argFrameDepth = savedDepth;
+    }
+};
 
 void Engine::RunDirective(const grammar::Token& d) {
     if (d.bareDirective)
@@ -66,7 +75,7 @@ void Engine::RunDirective(const grammar::Token& d) {
 }
 
 Value Engine::ReadValue() {
-    ArgScope args(directiveArgs);
+    ArgScope args(*this);
     grammar::ExprPtr e = parser.ParseValue();
     Value v = in.Eval(*e);
     if (v.Is(ValueKind::Error)) throw EvalError{};
@@ -92,8 +101,6 @@ void Engine::Declare(const grammar::Token& d) {
     }
     if (name.kind != Tok::Ident)
         parser.Unexpected(name, fmt::format("a name after {}", grammar::DirectiveName(d.dir)));
-    if (IsBuiltinName(name.text))
-        in.Fail(name.range, fmt::format("cannot redefine the built-in '{}'", name.text));
     SymbolId id = in.symbols.Intern(name.text);
     std::vector<grammar::ExprPtr> indices;
     while (Peek().kind == Tok::LBracket) {
@@ -102,7 +109,14 @@ void Engine::Declare(const grammar::Token& d) {
         parser.Expect(Tok::RBracket, "to close the index");
     }
     parser.Expect(Tok::Eq, "after the name");
-
+    // The value ends where a directive follows (even without ';'): it must not run first.
+    ArgScope whole(*this);
+    if (IsBuiltinName(name.text)) {
+        parser.ParseValue();
+        if (PeekOperator().kind == Tok::Semi && &PeekOperator() != &synthetic) Take();
+        Rewind();
+        in.Fail(name.range, fmt::format("cannot redefine the built-in '{}'", name.text));
+    }
     if (!indices.empty()) {
         Value element = ReadValue();
         if (PeekOperator().kind == Tok::Semi && &PeekOperator() != &synthetic) Take();
@@ -118,7 +132,7 @@ void Engine::Declare(const grammar::Token& d) {
     bool failed = false;
     try {
         v = ReadValue();
-        ArgScope args(directiveArgs);
+        ArgScope args(*this);
         // `#declare T = texture {...} texture {...}`: POV-Ray's layered texture.
         while (v.Is(ValueKind::Texture) && PeekOperator().kind == Tok::Keyword &&
                PeekOperator().text == "texture") {
@@ -135,6 +149,16 @@ void Engine::Declare(const grammar::Token& d) {
         if (PeekOperator().kind == Tok::Semi && &PeekOperator() != &synthetic) Take();
     } catch (const EvalError&) {
         failed = true;
+        // Skip what is left of the value, to its ';' or the next directive.
+        hasCurrent = false;
+        pushed.clear();
+        Frame& top = frames.back();
+        while (top.index < top.end) {
+            const grammar::Token& t = top.file->tokens[top.index];
+            if (t.kind == Tok::Directive) break;
+            ++top.index;
+            if (t.kind == Tok::Semi) break;
+        }
     } catch (...) {
         in.deferral = outer;
         throw;
@@ -267,8 +291,8 @@ void Engine::Switch(const grammar::Token& d) {
 void Engine::End(const grammar::Token& d) {
     Frame& f = frames.back();
     if (f.conds.empty()) {
-        std::string what = d.dir == Dir::End ? "'#end' without an open #if, #while, #for, #switch or #macro"
-                                             : fmt::format("{} without an open #if or #switch",
+        std::string what = d.dir == Dir::End ? "unexpected '#end' without an open #if, #while, #for, #switch or #macro"
+                                             : fmt::format("unexpected {} without an open #if or #switch",
                                                            grammar::DirectiveName(d.dir));
         in.Fail(d.range, what);
     }
@@ -308,6 +332,7 @@ void Engine::End(const grammar::Token& d) {
             f.conds.pop_back();
             return;
         case Cond::Kind::While: {
+            in.currentItem = c.at;
             in.CountStep();
             std::uint32_t after = f.index;
             f.index = c.start;
@@ -323,6 +348,7 @@ void Engine::End(const grammar::Token& d) {
             return;
         }
         case Cond::Kind::For: {
+            in.currentItem = c.at;
             in.CountStep();
             const Value* cur = in.symbols.Lookup(c.var);
             if (!cur || !cur->Is(ValueKind::Float)) {
@@ -358,7 +384,7 @@ void Engine::Break(const grammar::Token& d) {
         f.index = f.end;
         return;
     }
-    in.Fail(d.range, "#break outside #switch, #while, #for or a macro");
+    in.Fail(d.range, "#break outside #switch, #while or #for");
 }
 
 // ------------------------------------------------------------------------------ #macro
@@ -366,8 +392,10 @@ void Engine::Break(const grammar::Token& d) {
 void Engine::DefineMacro(const grammar::Token& d) {
     grammar::Token name = Take();
     if (name.kind != Tok::Ident) parser.Unexpected(name, "a name after '#macro'");
+    std::optional<support::Diagnostic> misuse;  // reported once the body has been skipped
     if (IsBuiltinName(name.text))
-        in.Fail(name.range, fmt::format("cannot redefine the built-in '{}'", name.text));
+        misuse = support::Diagnostic{support::Severity::Error, name.range,
+                                     fmt::format("cannot redefine the built-in '{}'", name.text), {}};
     auto def = std::make_shared<MacroDef>();
     def->name = std::string(name.text);
     def->nameRange = name.range;
@@ -380,8 +408,10 @@ void Engine::DefineMacro(const grammar::Token& d) {
             p = Take();
         }
         if (p.kind != Tok::Ident) parser.Unexpected(p, "a macro parameter");
-        if (IsBuiltinName(p.text))
-            in.Fail(p.range, fmt::format("the built-in '{}' cannot be a macro parameter", p.text));
+        if (IsBuiltinName(p.text) && !misuse)
+            misuse = support::Diagnostic{
+                support::Severity::Error, p.range,
+                fmt::format("the built-in '{}' cannot be a macro parameter", p.text), {}};
         param.name = std::string(p.text);
         param.range = p.range;
         def->params.push_back(std::move(param));
@@ -394,6 +424,7 @@ void Engine::DefineMacro(const grammar::Token& d) {
     def->begin = f.index;
     SkipToEnd(d, 1);
     def->end = frames.back().index - 1;  // the #end
+    if (misuse) in.Fail(std::move(*misuse));
     SymbolId id = in.symbols.Intern(def->name);
     in.symbols.Declare(id, Value::Block(ValueKind::Macro, std::move(def)));
 }
@@ -403,7 +434,7 @@ void Engine::DefineMacro(const grammar::Token& d) {
 void Engine::Message(const grammar::Token& d) {
     Value v;
     {
-        ArgScope args(directiveArgs);
+        ArgScope args(*this);
         grammar::ExprPtr e = parser.ParseValue();
         v = in.Eval(*e);
         if (v.Is(ValueKind::Error)) throw EvalError{};
@@ -413,7 +444,8 @@ void Engine::Message(const grammar::Token& d) {
     Rewind();
     std::string text = v.AsString();
     if (d.dir == Dir::Debug) {
-        if (in.options.debugOut) *in.options.debugOut << text;
+        // POV-Ray stops at the first error, so nothing it would print comes after one.
+        if (in.options.debugOut && in.diags.ErrorCount() == 0) *in.options.debugOut << text;
         return;
     }
     while (!text.empty() && text.back() == '\n') text.pop_back();
@@ -429,7 +461,7 @@ void Engine::Message(const grammar::Token& d) {
 void Engine::Version(const grammar::Token& d) {
     double v;
     {
-        ArgScope args(directiveArgs);
+        ArgScope args(*this);
         v = in.EvalFloat(*parser.ParseValue(), "#version");
         if (PeekOperator().kind == Tok::Semi && &PeekOperator() != &synthetic) Take();
     }
@@ -455,7 +487,7 @@ void Engine::Include(const grammar::Token& d) {
     Value v;
     support::SourceRange at;
     {
-        ArgScope args(directiveArgs);
+        ArgScope args(*this);
         grammar::ExprPtr e = parser.ParseValue();
         at = e->range;
         v = in.Eval(*e);

@@ -59,7 +59,7 @@ const grammar::Token& Engine::Peek() {
 const grammar::Token& Engine::PeekOperator() {
     if (!pushed.empty()) return pushed.back();
     if (hasCurrent) return current;
-    if (directiveArgs > 0 && parser.Nesting() == 0) {
+    if (directiveArgs > 0 && parser.Nesting() == 0 && frames.size() <= argFrameDepth) {
         if (!Fill(true)) {
             synthetic.range = frames.back().file->tokens[frames.back().index].range;
             synthetic.range.end = synthetic.range.begin;
@@ -121,7 +121,7 @@ bool Engine::Fill(bool stopAtDirective) {
         }
         Frame& f = frames.back();
         if (f.index >= f.end) {
-            if (stopAtDirective && f.kind != FrameKind::Main) return false;
+            if (stopAtDirective) return false;
             if (f.kind == FrameKind::Main && frames.size() == 1) {
                 if (!f.conds.empty()) {
                     Cond c = f.conds.back();
@@ -144,7 +144,7 @@ bool Engine::Fill(bool stopAtDirective) {
             grammar::Token d = raw;
             in.currentItem = d.range;
             try {
-                in.CountStep();
+                if (d.dir != Dir::End) in.CountStep();  // #end counts its loop rounds itself
                 RunDirective(d);
             } catch (const EvalError&) {
                 // Reported already: the directive is skipped and the stream goes on.
@@ -256,8 +256,8 @@ double Engine::ParseFloatInParens(std::string_view what) {
 
 bool Engine::IsCallable(const grammar::Token& ident) {
     const Value* v = BoundValue(ident);
-    // A name holding a number, vector, colour or string is not called: `plane { y (-1) }`.
-    if (v) return !v->IsNumeric() && !v->Is(ValueKind::String);
+    // A built-in constant is not called: `plane { y (-1) }` is a normal and a distance.
+    if (v) return true;
     return FindConstant(ident.text) < 0;
 }
 
@@ -333,6 +333,22 @@ bool Engine::ExpandMacro(grammar::Parser& p) {
     f.macro = std::move(def);
     frames.push_back(std::move(f));
     return true;
+}
+
+support::SourceRange Engine::BlockExtent(support::SourceRange name) {
+    if (frames.empty() || !pushed.empty() || hasCurrent) return name;
+    const Frame& f = frames.back();
+    int depth = 1;
+    for (std::uint32_t i = f.index; i < f.end; ++i) {
+        Tok k = f.file->tokens[i].kind;
+        if (k == Tok::LBrace) ++depth;
+        if (k == Tok::RBrace && --depth == 0) {
+            const support::SourceRange& r = f.file->tokens[i].range;
+            if (r.file != name.file || r.end < name.begin) return name;
+            return {name.file, name.begin, r.end};
+        }
+    }
+    return name;
 }
 
 grammar::ExprPtr Engine::BlockValue(grammar::Parser&, grammar::Token name) {

@@ -131,6 +131,10 @@ class Engine : public grammar::TokenSource {
     /// > 0 while a directive reads its value: there a directive or the end of a frame after a
     /// complete operand (outside brackets) ends the value instead of running.
     int directiveArgs = 0;
+    std::size_t argFrameDepth = 0;  ///< frames open when the innermost directive value began
+    struct ArgScope;
+    /// Where the block whose '{' was just taken ends, if its braces match in this frame.
+    support::SourceRange BlockExtent(support::SourceRange name);
     grammar::Token synthetic;  ///< the ';' returned where a directive ends a value
     grammar::Token endToken;
 };

@@ -599,7 +599,7 @@ Value Interp::EvalCall(const grammar::Expr& e) {
     if (v->Is(ValueKind::Function)) return CallFunctionValue(*this, e, *v);
     if (v->Is(ValueKind::Error)) throw EvalError{};
     if (v->Is(ValueKind::Deferred)) UseDeferred(*v, e.text, e.range);
-    Fail(nameAt, fmt::format("'{}' is {}, not a function or macro", e.text, DescribeValue(*v)));
+    Fail(nameAt, fmt::format("'{}' is {}, not a macro", e.text, DescribeValue(*v)));
 }
 
 }  // namespace snell::interp

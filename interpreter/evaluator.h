@@ -76,6 +76,8 @@ class Stream {
     void SetEndRange(support::SourceRange r) { endRange = r; }
     /// Consumes what is left of a live body, up to and including its closer.
     void SkipRest();
+    /// The block keyword, for "expected '}' to close 'sphere' opened here".
+    void SetOpenerName(std::string name) { openerName = std::move(name); }
 
     Interp& in;
     /// The block builder reading this stream (set by ReadBody): nested blocks start from its
@@ -90,6 +92,7 @@ class Stream {
     std::size_t index = 0;
     grammar::Tok closer = grammar::Tok::End;
     support::SourceRange opener;
+    std::string openerName;
     bool ended = false;
     std::uint64_t entry = 0;  ///< the map entry this stream handed out, until it is read
     Token peeked;
@@ -159,7 +162,8 @@ class Interp {
     /// Builds the block whose keyword `name` was just taken from the engine (its '{' is next):
     /// the body is read live. `context` is the enclosing block's builder (null in declarations
     /// and at top level).
-    Value BuildBlockLive(const grammar::Token& name, const BlockState* context);
+    Value BuildBlockLive(const grammar::Token& name, const BlockState* context,
+                         support::SourceRange* extent = nullptr);
 
     // ------------------------------------------------------------------ names
     std::vector<std::string_view> IdentifierCandidates() const;

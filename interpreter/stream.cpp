@@ -48,8 +48,10 @@ void Stream::SkipRest() {
             ended = true;
             if (closer != Tok::End) {
                 endRange = t.range;
-                in.Error(opener, fmt::format("expected '{}' to close this block",
-                                             closer == Tok::RBrace ? "}" : "]"));
+                in.Error(opener, fmt::format("expected '{}' to close {} opened here",
+                                             closer == Tok::RBrace ? "}" : "]",
+                                             openerName.empty() ? "this block"
+                                                                : "'" + openerName + "'"));
             }
             return;
         }
@@ -114,8 +116,10 @@ bool Stream::AdvanceLive(Token& out) {
             endRange = t.range;
             ended = true;
             if (t.kind == Tok::End && closer != Tok::End) {
-                in.Error(opener, fmt::format("expected '{}' to close this block",
-                                             closer == Tok::RBrace ? "}" : "]"));
+                in.Error(opener, fmt::format("expected '{}' to close {} opened here",
+                                             closer == Tok::RBrace ? "}" : "]",
+                                             openerName.empty() ? "this block"
+                                                                : "'" + openerName + "'"));
             } else if (t.kind != Tok::End) {
                 e.Take();
             }
@@ -128,7 +132,11 @@ bool Stream::AdvanceLive(Token& out) {
         if (t.kind == Tok::RBrace || t.kind == Tok::RBracket || t.kind == Tok::RParen) {
             grammar::Token bad = e.Take();
             try {
-                in.Fail(bad.range, fmt::format("unexpected {} here", e.parser.Spell(bad)));
+                in.Fail(bad.range, fmt::format("unexpected {} without a matching '{}'",
+                                               e.parser.Spell(bad),
+                                               bad.kind == Tok::RBrace     ? "{"
+                                               : bad.kind == Tok::RBracket ? "["
+                                                                           : "("));
             } catch (const EvalError&) {
             }
             continue;
@@ -178,7 +186,7 @@ bool Stream::ReadLiveItem(Token& out) {
             if (next == Tok::LBrace && !(name.kind == Tok::Ident && name.text == "function")) {
                 out.kind = Token::Kind::Value;
                 out.range = name.range;
-                out.value = in.BuildBlockLive(name, consumer);
+                out.value = in.BuildBlockLive(name, consumer, &out.range);
                 if (out.value.Is(ValueKind::None)) return false;  // an ignored block
                 return true;
             }
@@ -250,14 +258,18 @@ const KeywordInfo* FindBlockKeyword(Interp& in, std::string_view name, support::
 }
 }  // namespace
 
-Value Interp::BuildBlockLive(const grammar::Token& name, const BlockState* context) {
+Value Interp::BuildBlockLive(const grammar::Token& name, const BlockState* context,
+                             support::SourceRange* extent) {
     grammar::Expr header;
     header.kind = grammar::Expr::Kind::Block;
     header.text = std::string(name.text);
     header.nameRange = name.range;
     header.range = name.range;
     grammar::Token open = engine->Take();  // '{'
-    Stream s(*this, Tok::RBrace, name.range);
+    header.range = engine->BlockExtent(name.range);
+    if (extent) *extent = header.range;
+    Stream s(*this, Tok::RBrace, open.range);
+    s.SetOpenerName(header.text);
     const KeywordInfo* k = FindBlockKeyword(*this, header.text, name.range);
     if (!k) {
         s.SkipRest();

@@ -31,26 +31,26 @@ TEST(Errors, UnclosedVector) {
 
 TEST(Errors, MissingPunctuationInDirectives) {
     EXPECT_EQ(Parsed("#declare = 3;").Messages(),
-              Strings{"1:10: error: unexpected '=', expected an identifier"});
+              Strings{"1:10: error: unexpected '=', expected an identifier after '#declare'"});
     EXPECT_EQ(Parsed("#declare X 3;").Messages(),
-              Strings{"1:12: error: unexpected number '3', expected '[' or '='"});
+              Strings{"1:12: error: unexpected number '3', expected '=' after the name"});
     EXPECT_EQ(Parsed("#macro M(A B) #end").Messages(),
-              Strings{"1:12: error: unexpected identifier 'B', expected ')' or ','"});
+              Strings{"1:12: error: unexpected identifier 'B', expected ')' to close the parameter list"});
     EXPECT_EQ(Parsed("#for (I 1) #end").Messages(),
-              Strings{"1:9: error: unexpected number '1', expected ','"});
+              Strings{"1:9: error: unexpected number '1', expected ',' after the #for variable"});
     EXPECT_EQ(Parsed("#declare X = a ? 1 2;").Messages(),
-              Strings{"1:20: error: unexpected number '2', expected ':'"});
+              Strings{"1:20: error: unexpected number '2', expected ':' in '?:'"});
     // `V.5` is V followed by the number .5, not a member access.
     EXPECT_EQ(Parsed("#declare X = V.5;").Dump(),
               "1:1 Declare X\n  1:14 Ident V\n1:15 Number 0.5\n");
     EXPECT_EQ(Parsed("#declare X = V. 5;").Messages(),
-              Strings{"1:17: error: unexpected number '5', expected an identifier"});
+              Strings{"1:17: error: unexpected number '5', expected a component name after '.'"});
 }
 
 TEST(Errors, KeywordWhereAnExpressionIsNeeded) {
     // A keyword in an expression can only open a block.
     EXPECT_EQ(Parsed("#declare X = translate;").Messages(),
-              Strings{"1:23: error: unexpected ';', expected '{'"});
+              Strings{"1:14: error: unexpected keyword 'translate', expected an expression"});
     EXPECT_EQ(Parsed("#declare C = color;").Messages(),
               Strings{"1:19: error: unexpected ';', expected an expression"});
 }
@@ -100,18 +100,18 @@ TEST(Errors, StrayClosers) {
               Strings{"1:3: error: unexpected ']' without a matching '['"});
     EXPECT_EQ(Parsed("#else x").Messages(), Strings{"1:1: error: unexpected '#else'"});
     EXPECT_EQ(Parsed("#if (1) #else #else #end").Messages(),
-              Strings{"1:15: error: unexpected '#else', expected '#end' or an expression"});
+              Strings{"1:15: error: unexpected '#else', expected '#end' to close '#if'"});
 }
 
 TEST(Errors, MissingEndInsideABlockPointsAtTheDirective) {
     EXPECT_EQ(Parsed("union { #if (1) sphere { 0, 1 } }").Messages(),
-              (Strings{"1:33: error: unexpected '}', expected '#end' or an expression",
-                       "1:9: error: expected '#end' to close '#if' opened here"}));
+              (Strings{"1:33: error: unexpected '}', expected '#end' to close '#if'",
+                       "1:7: error: expected '}' to close 'union' opened here"}));
 }
 
 TEST(Errors, BrokenDirectiveHeadDoesNotCascade) {
     Parsed p("#if (1\nsphere { 0 1 }\n#end\nbox { 0 1 }");
-    EXPECT_EQ(p.Messages(), Strings{"2:1: error: unexpected keyword 'sphere', expected ')'"});
+    EXPECT_EQ(p.Messages(), Strings{"2:1: error: unexpected keyword 'sphere', expected ')' to close the #if condition"});
     EXPECT_EQ(p.Dump(), "4:1 Block box\n  4:7 Number 0\n  4:9 Number 1\n");
 }
 

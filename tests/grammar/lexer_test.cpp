@@ -174,12 +174,20 @@ TEST(Lexer, UnknownDirectiveWithoutSuggestionIsSkipped) {
     EXPECT_EQ(p.Dump(), "2:1 Ident x\n");
 }
 
-TEST(Lexer, UnsupportedPovRayDirectivesAreOneErrorEach) {
-    Parsed p("#fopen F \"out.txt\" write\n#write (F, \"a)\", (1 + 2))\n#fclose F\nx");
-    EXPECT_EQ(p.Messages(), (Strings{"1:1: error: '#fopen' is not supported by snell",
-                                     "2:1: error: '#write' is not supported by snell",
-                                     "3:1: error: '#fclose' is not supported by snell"}));
-    EXPECT_EQ(p.Dump(), "4:1 Ident x\n");
+TEST(Lexer, FileDirectivesAreDirectiveTokens) {
+    support::SourceManager sources;
+    support::Diagnostics diags(sources);
+    support::FileId id = sources.AddBuffer("t.pov", "#fopen F #write #read #fclose #render");
+    auto tokens = LexFile(sources, id, diags);
+    ASSERT_EQ(tokens->tokens.size(), 6u);  // #render is reported and dropped; End
+    EXPECT_EQ(tokens->tokens[0].dir, Dir::Fopen);
+    EXPECT_EQ(tokens->tokens[1].kind, Tok::Ident);
+    EXPECT_EQ(tokens->tokens[2].dir, Dir::Write);
+    EXPECT_EQ(tokens->tokens[3].dir, Dir::Read);
+    EXPECT_EQ(tokens->tokens[4].dir, Dir::Fclose);
+    ASSERT_EQ(diags.All().size(), 1u);
+    EXPECT_NE(diags.Format(diags.All()[0]).find("'#render' is not supported by snell"),
+              std::string::npos);
 }
 
 TEST(Lexer, HashWithoutDirective) {

@@ -68,11 +68,11 @@ TEST(Limits, VectorsNestedPastTheLimit) {
     Parsed ok("#declare V = " + Repeat("<", 256) + "1" + Repeat(",1>", 256) + ";");
     EXPECT_EQ(ok.diags.All().size(), 0u);
     Parsed p("#declare V = " + Repeat("<", 257) + "1" + Repeat(",1>", 257) + ";");
-    EXPECT_EQ(p.Messages(), Strings{"1:14: error: vectors nested too deeply (the limit is 256)"});
+    EXPECT_EQ(p.Messages(), Strings{"1:270: error: vectors nested too deeply (the limit is 256)"});
 }
 
-// Left-recursive chains reduce as they go: the too-deep part becomes a placeholder and the
-// rest of the file still parses.
+// Left-recursive chains are bounded by the tree depth: the broken declaration is dropped and
+// the rest of the file still parses.
 TEST(Limits, LongLeftRecursiveChainsAreBoundedByTreeDepth) {
     for (const std::string& text : {"#declare X = " + Repeat("1+", 30000) + "1;",
                                     "#declare X = A" + Repeat(".x", 10000) + ";",
@@ -82,7 +82,7 @@ TEST(Limits, LongLeftRecursiveChainsAreBoundedByTreeDepth) {
         EXPECT_EQ(p.Messages()[0], "1:14: error: expression nested too deeply (the limit is 2048 "
                                    "levels)");
         EXPECT_LE(Depth(p.file->items), ParseLimits{}.maxDepth + 2);
-        ASSERT_EQ(p.file->items.size(), 2u);
+        ASSERT_EQ(p.file->items.size(), 1u);
         EXPECT_FALSE(p.Dump().empty());
         EXPECT_FALSE(DumpAstJson(*p.file, p.sources).empty());
     }

@@ -117,10 +117,10 @@ TEST(Parser, VectorComparisonsNeedParentheses) {
               "  1:18 Binary >=\n"
               "    1:19 Ident c\n"
               "    1:24 Ident d\n");
-    // Unparenthesised, the first '>' closes the vector, leaving `b >` without an operand.
+    // Unparenthesised, the first '>' closes the vector: V = <a>, then `b >` is left over.
     Parsed p("#declare V = <a > b>;");
     EXPECT_EQ(p.Messages(),
-              std::vector<std::string>{"1:21: error: unexpected ';', expected an expression"});
+              std::vector<std::string>{"1:20: error: unexpected '>', expected an expression"});
     EXPECT_EQ(p.file->items.at(0).expr->args.size(), 1u);
 }
 
@@ -179,20 +179,24 @@ TEST(Parser, Calls) {
     EXPECT_EQ(g.nameRange, (support::SourceRange{p.id, 4, 5}));
 }
 
-// `color` always starts a new colour; the other colour words add parts to the current one.
+// `color` and the rgb words start a new colour after a complete one (`checker rgb 0.9 rgb 0.2`
+// is two colours in POV-Ray); red, green, blue, filter and transmit add parts to the current one.
 TEST(Parser, ColourForms) {
     EXPECT_EQ(DumpClean("rgb 1 rgbf <1,1,1,0.9> rgbt V rgbft <1,1,1,0,0>"),
               "1:1 Colour\n"
               "  1:1 Rgb\n"
               "    1:5 Number 1\n"
+              "1:7 Colour\n"
               "  1:7 Rgbf\n"
               "    1:12 Vector\n"
               "      1:13 Number 1\n"
               "      1:15 Number 1\n"
               "      1:17 Number 1\n"
               "      1:19 Number 0.9\n"
+              "1:24 Colour\n"
               "  1:24 Rgbt\n"
               "    1:29 Ident V\n"
+              "1:31 Colour\n"
               "  1:31 Rgbft\n"
               "    1:37 Vector\n"
               "      1:38 Number 1\n"

@@ -6,11 +6,12 @@
 namespace snell::interp::testing {
 namespace {
 
-TEST(Macro, ReturnsTheSingleValueItsBodyEmits) {
+TEST(Macro, ExpandsToItsTokensAtTheCallSite) {
+    // POV-Ray substitutes the body's tokens: 3 * 3 + 2 * 2 (and rejects `Sq(v).z`).
     Eval e(
-        "#macro Sq(X) X * X #end\n#declare A = Sq(3) + Sq(<1, 2, 3>).z;\n"
+        "#macro Sq(X) X * X #end\n#declare A = Sq(3) + Sq(2);\n"
         "#debug str(A, 0, 0)\n");
-    EXPECT_EQ(e.Debug(), "18");
+    EXPECT_EQ(e.Debug(), "13");
 }
 
 TEST(Macro, RecursionAsAFunction) {
@@ -103,16 +104,15 @@ TEST(Macro, ErrorsCarryTheCallStack) {
               " ^~~~~~~~\n");
 }
 
-TEST(Macro, ValueMacroThatEmitsTwoValuesIsAnError) {
+TEST(Macro, ValueMacroThatEmitsTwoValuesLeavesTheSecondOver) {
+    // Token level: A = 1, then the 2 stands where the #declare ended.
     Eval e("#macro Two() 1 2 #end\n#declare A = Two();\n");
-    EXPECT_EQ(e.Headlines(),
-              "test.pov:2:14: error: macro 'Two' is used as a value but produced more than one "
-              "item\n");
+    EXPECT_EQ(e.Headlines(), "test.pov:1:16: error: a float cannot stand at the top level of a scene\n");
 }
 
 TEST(Macro, ValueMacroThatEmitsNothingIsAnError) {
     Eval e("#macro None() #end\n#declare A = None();\n");
-    EXPECT_EQ(e.Headlines(), "test.pov:2:14: error: macro 'None' produced no value\n");
+    EXPECT_EQ(e.Headlines(), "test.pov:2:20: error: unexpected ';', expected an expression\n");
 }
 
 TEST(Macro, MacroNameWithoutParentheses) {
