@@ -10,6 +10,8 @@
 
 #include "interpreter/function_compiler.h"
 
+#include "interpreter/engine.h"
+
 #include "interpreter/builder.h"
 #include "interpreter/builtins.h"
 #include "interpreter/evaluator.h"
@@ -374,9 +376,8 @@ class InterpResolver final : public NameResolver {
             int c = FindConstant(e.text);
             if (c >= 0) return ConstantValue(c, in);
         }
-        std::optional<SymbolId> id = in.UserSymbol(e);
-        if (!id) return {};
-        const Value* v = in.symbols.Lookup(*id);
+        // The value the name had where the function was written (the engine binds it).
+        const Value* v = Engine::BoundValue(e);
         if (!v) return {};
         if (v->Is(ValueKind::Deferred)) in.UseDeferred(*v, e.text, e.range);
         if (v->Is(ValueKind::Error)) throw EvalError{};
