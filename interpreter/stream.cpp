@@ -184,9 +184,19 @@ bool Stream::ReadLiveItem(Token& out) {
             grammar::Token name = e.Take();
             Tok next = e.Peek().kind;
             if (next == Tok::LBrace && !(name.kind == Tok::Ident && name.text == "function")) {
+                // The token's source is the block's head (kind Block, its keyword), so
+                // consumers can tell which block a value came from (`contained_by { box }`).
+                auto head = std::make_shared<grammar::Expr>();
+                head->kind = grammar::Expr::Kind::Block;
+                head->text = std::string(name.text);
+                head->nameRange = name.range;
+                head->range = name.range;
                 out.kind = Token::Kind::Value;
                 out.range = name.range;
                 out.value = in.BuildBlockLive(name, consumer, &out.range);
+                head->range = out.range;
+                out.owner = head;
+                out.source = head.get();
                 if (out.value.Is(ValueKind::None)) return false;  // an ignored block
                 return true;
             }
