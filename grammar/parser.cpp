@@ -525,7 +525,9 @@ ExprPtr Parser::ParseFunction(Token name) {
                 f->body.push_back(std::move(item));
                 continue;
             }
-            item.expr = in.Live() ? in.BlockValue(*this, std::move(kw)) : ParseBlock(std::move(kw));
+            // Kept as a tree (also when live): the function compiler decides what a block in a
+            // function means (`function { pigment {..} }`, `function { pattern {..} }`).
+            item.expr = ParseBlock(std::move(kw));
         } else {
             item.expr = ParseValue();
         }
