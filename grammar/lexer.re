@@ -301,11 +301,30 @@ Token Lexer::LexString(Cursor start) {
         diags.Error(Range(badRun, at), "invalid bytes in string (control characters or invalid UTF-8)");
         badRun = nullptr;
     };
+    // POV-Ray lets a string run over several lines (shapes3.inc has one). One that never
+    // closes is reported on its first line, and lexing goes on from the next.
+    Cursor firstNewline = nullptr;
+    std::size_t valueAtNewline = 0;
     while (true) {
-        if (cursor >= limit || *cursor == '\n') {
+        if (cursor >= limit) {
+            if (firstNewline) {
+                badRun = nullptr;
+                cursor = firstNewline;
+                value.resize(valueAtNewline);
+            }
             flushBad(cursor);
             diags.Error(Range(start, cursor), "unterminated string");
             return MakeText(Tok::String, start, std::move(value));
+        }
+        if (*cursor == '\n') {
+            if (!firstNewline) {
+                firstNewline = cursor;
+                valueAtNewline = value.size();
+            }
+            flushBad(cursor);
+            value += '\n';
+            ++cursor;
+            continue;
         }
         unsigned char c = *cursor;
         if (c == '"') {

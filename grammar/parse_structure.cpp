@@ -323,8 +323,7 @@ void Parser::ParseDirectiveAfter(const Token& d, Body& out) {
                 p.name = std::string(n.text);
                 p.range = n.range;
                 item.params.push_back(std::move(p));
-                if (in.Peek().kind != Tok::Comma) break;
-                in.Take();
+                if (in.Peek().kind == Tok::Comma) in.Take();
             }
             Expect(Tok::RParen, "to close the parameter list");
             body(item.body);

@@ -516,8 +516,16 @@ ExprPtr Parser::ParseFunction(Token name) {
         Item item;
         item.kind = Item::Kind::Expr;
         Tok k = in.Peek().kind;
-        if (k == Tok::Keyword) {
+        if (k == Tok::Keyword || k == Tok::Ident) {
             Token kw = in.Take();
+            if (kw.kind == Tok::Ident && in.Peek().kind != Tok::LBrace) {
+                in.Unget(std::move(kw));
+                item.expr = ParseValue();
+                item.range = item.expr->range;
+                f->depth = std::max(f->depth, item.expr->depth + 1);
+                f->body.push_back(std::move(item));
+                continue;
+            }
             if (in.Peek().kind != Tok::LBrace) {
                 item.kind = Item::Kind::Keyword;
                 item.name = std::string(kw.text);

@@ -415,8 +415,8 @@ void Engine::DefineMacro(const grammar::Token& d) {
         param.name = std::string(p.text);
         param.range = p.range;
         def->params.push_back(std::move(param));
-        if (Peek().kind != Tok::Comma) break;
-        Take();
+        // POV-Ray accepts a missing comma between parameters and a trailing one (shapes3.inc).
+        if (Peek().kind == Tok::Comma) Take();
     }
     parser.Expect(Tok::RParen, "to close the parameter list");
     Frame& f = frames.back();

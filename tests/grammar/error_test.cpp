@@ -34,8 +34,10 @@ TEST(Errors, MissingPunctuationInDirectives) {
               Strings{"1:10: error: unexpected '=', expected an identifier after '#declare'"});
     EXPECT_EQ(Parsed("#declare X 3;").Messages(),
               Strings{"1:12: error: unexpected number '3', expected '=' after the name"});
-    EXPECT_EQ(Parsed("#macro M(A B) #end").Messages(),
-              Strings{"1:12: error: unexpected identifier 'B', expected ')' to close the parameter list"});
+    // POV-Ray accepts `#macro M(A B)` and `#macro M(A, B,)` (shapes3.inc has both).
+    EXPECT_EQ(Parsed("#macro M(A B) #end").Messages(), Strings{});
+    EXPECT_EQ(Parsed("#macro M(A 3) #end").Messages(),
+              Strings{"1:12: error: unexpected number '3', expected an identifier as a macro parameter"});
     EXPECT_EQ(Parsed("#for (I 1) #end").Messages(),
               Strings{"1:9: error: unexpected number '1', expected ',' after the #for variable"});
     EXPECT_EQ(Parsed("#declare X = a ? 1 2;").Messages(),
