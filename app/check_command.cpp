@@ -32,6 +32,9 @@ const char* ShapeName(scene::ShapeKind kind, const scene::Object& o) {
         case scene::ShapeKind::Sor: return "sor";
         case scene::ShapeKind::Mesh: return "mesh";
         case scene::ShapeKind::Polygon: return "polygon";
+        case scene::ShapeKind::Poly: return std::get<scene::Poly>(o.shape).keyword.c_str();
+        case scene::ShapeKind::Superellipsoid: return "superellipsoid";
+        case scene::ShapeKind::Blob: return "blob";
         case scene::ShapeKind::Csg:
             switch (o.AsCsg()->op) {
                 case scene::CsgOp::Union: return "union";

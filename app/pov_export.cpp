@@ -687,6 +687,42 @@ private:
                 AppendPoints(p.points, true);
                 if (p.open) out += " open";
             }
+            void operator()(const scene::Poly& p) {
+                const std::vector<double>& c = p.coefficients;
+                if (p.keyword == "quadric" && c.size() == 10) {
+                    // poly order 2's terms x^2 xy xz x y^2 yz y z^2 z 1 as quadric's vectors.
+                    AppendShapeHead(out, "quadric", glm::dvec3(c[0], c[4], c[7]),
+                                    glm::dvec3(c[1], c[2], c[5]), glm::dvec3(c[3], c[6], c[8]),
+                                    c[9]);
+                } else {
+                    bool poly = p.keyword != "cubic" && p.keyword != "quartic";
+                    out += poly ? "poly { " + std::to_string(p.order) + ", <" : p.keyword + " { <";
+                    for (std::size_t i = 0; i < c.size(); ++i) {
+                        if (i) out += ", ";
+                        AppendNumber(out, c[i]);
+                    }
+                    out += ">";
+                }
+                if (p.sturm) out += " sturm";
+            }
+            void operator()(const scene::Blob& b) {
+                out += "blob { threshold ";
+                AppendNumber(out, b.threshold);
+                for (const scene::BlobComponent& c : b.components) {
+                    if (c.cylinder)
+                        AppendShapeHead(out, " cylinder", c.a, c.b, c.radius, c.strength);
+                    else
+                        AppendShapeHead(out, " sphere", c.a, c.radius, c.strength);
+                    out += " }";
+                }
+            }
+            void operator()(const scene::Superellipsoid& s) {
+                out += "superellipsoid { <";
+                AppendNumber(out, s.e);
+                out += ", ";
+                AppendNumber(out, s.n);
+                out += ">";
+            }
             void operator()(const scene::Isosurface& s) {
                 out += "isosurface { function { " + s.functionText + " } contained_by { ";
                 if (s.sphereContainer)

@@ -281,6 +281,10 @@ void Sturm(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     OptionalBool(in, s);
     if (auto* t = std::get_if<scene::Torus>(&Obj(st).v.object.shape))
         t->sturm = true;
+    else if (auto* p = std::get_if<scene::Poly>(&Obj(st).v.object.shape))
+        p->sturm = true;
+    else if (std::holds_alternative<scene::Blob>(Obj(st).v.object.shape))
+        return;  // snell's blob solver is exact without it
     else if (std::holds_alternative<scene::Prism>(Obj(st).v.object.shape) ||
              std::holds_alternative<scene::Lathe>(Obj(st).v.object.shape) ||
              std::holds_alternative<scene::Sor>(Obj(st).v.object.shape))
@@ -548,7 +552,8 @@ Value BuildPrism(Interp& in, Stream& s, const grammar::Expr& b, const BlockState
     return BuildShape<scene::Prism>(in, s, b, PrismArgs);
 }
 
-Value BuildSphere(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+Value BuildSphere(Interp& in, Stream& s, const grammar::Expr& b, const BlockState* context) {
+    if (InBlob(context)) return BuildBlobComponent(in, s, b, false);
     return BuildShape<scene::Sphere>(in, s, b, SphereArgs);
 }
 Value BuildPlane(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
@@ -557,7 +562,8 @@ Value BuildPlane(Interp& in, Stream& s, const grammar::Expr& b, const BlockState
 Value BuildBox(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
     return BuildShape<scene::Box>(in, s, b, BoxArgs);
 }
-Value BuildCylinder(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+Value BuildCylinder(Interp& in, Stream& s, const grammar::Expr& b, const BlockState* context) {
+    if (InBlob(context)) return BuildBlobComponent(in, s, b, true);
     return BuildShape<scene::Cylinder>(in, s, b, CylinderArgs);
 }
 Value BuildCone(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {

@@ -441,9 +441,9 @@ constexpr std::string_view kUnsupportedBlocks[] = {
     "normal_map",    "texture_map",   "slope_map",      "warp",
     "spline",
     "height_field",
-    "blob",          "superellipsoid", "parametric",
-    "julia_fractal", "bicubic_patch", "quadric",        "poly",         "cubic",
-    "quartic",       "ovus",          "lemon",          "sphere_sweep", "light_group",
+    "parametric",
+    "julia_fractal", "bicubic_patch", 
+    "ovus",          "lemon",          "sphere_sweep", "light_group",
 };
 
 constexpr CtxSet kCam = ctx::Camera;

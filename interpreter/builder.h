@@ -102,6 +102,12 @@ using ShapeValueFn = bool (*)(Interp& in, Stream& s, scene::Object& object, Toke
 using ShapeCheckFn = void (*)(Interp& in, scene::Object& object, const grammar::Expr& block);
 Value BuildFamilyShape(Interp& in, Stream& s, const grammar::Expr& block, ShapeArgsFn args,
                        ShapeValueFn take, ShapeCheckFn check);
+/// sphere { } or cylinder { } inside a blob: a blob component (build_implicit.cpp).
+Value BuildBlobComponent(Interp& in, Stream& s, const grammar::Expr& block, bool cylinder);
+inline bool InBlob(const BlockState* context) { return context && context->Name() == "blob"; }
+/// `<c0, c1, ...>` with more than 5 numbers (not 12, a matrix): a one-dimensional array of
+/// floats (poly coefficients).
+Value EvalLongVector(Interp& in, const grammar::Expr& e);
 /// The object an object-context modifier applies to.
 scene::Object& ObjectOf(BlockState& state);
 

@@ -272,6 +272,7 @@ Value Interp::EvalVector(const grammar::Expr& e) {
         std::copy(c, c + 12, m->begin());
         return Value::Block(ValueKind::Matrix, std::move(m));
     }
+    if (n > 5) return EvalLongVector(*this, e);  // poly coefficients (build_implicit.cpp)
     if (n < 2 || n > 5)
         Fail(e.range, fmt::format("a vector has 2 to 5 components, this one has {}", n));
     for (std::size_t i = 0; i < n; ++i) {

@@ -30,6 +30,8 @@ add_library(snell_render STATIC
     shapes/sphere.cpp
     shapes/torus.cpp
     shapes/isosurface.cpp
+    shapes/poly.cpp
+    shapes/blob.cpp
 )
 target_include_directories(snell_render PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Freetype REQUIRED)  # text { ttf } (Debian libfreetype-dev)

@@ -16,7 +16,7 @@ namespace {
 
 /// A root of a polynomial that is monotone on [a, b] with a sign change there.
 double RefineRoot(const double* c, int degree, double a, double b, double fa) {
-    double dc[8];
+    double dc[kMaxPolynomialDegree];
     for (int i = 1; i <= degree; ++i) dc[i - 1] = i * c[i];
     double x = 0.5 * (a + b);
     for (int iter = 0; iter < 100; ++iter) {
@@ -55,11 +55,11 @@ int RealRoots(const double* c, int degree, double lo, double hi, double* roots, 
         return 1;
     }
     // Critical points split [lo, hi] into monotone pieces.
-    double dc[8];
+    double dc[kMaxPolynomialDegree];
     for (int i = 1; i <= degree; ++i) dc[i - 1] = i * c[i];
-    double crit[8];
+    double crit[kMaxPolynomialDegree];
     int nCrit = RealRoots(dc, degree - 1, lo, hi, crit);
-    double cuts[10];
+    double cuts[kMaxPolynomialDegree + 2];
     int nCuts = 0;
     cuts[nCuts++] = lo;
     for (int i = 0; i < nCrit; ++i)

@@ -7,6 +7,7 @@
 #include "render/csg.h"
 #include "render/interaction.h"
 #include "render/material.h"
+#include "render/shapes/blob.h"
 #include "render/shapes/box.h"
 #include "render/shapes/cone.h"
 #include "render/shapes/cylinder.h"
@@ -15,6 +16,7 @@
 #include "render/shapes/lathe.h"
 #include "render/shapes/mesh.h"
 #include "render/shapes/plane.h"
+#include "render/shapes/poly.h"
 #include "render/shapes/prism.h"
 #include "render/shapes/sphere.h"
 #include "render/shapes/torus.h"
@@ -94,6 +96,8 @@ struct RenderScene {
     std::deque<Sor> sors;
     std::deque<TriangleMesh> meshes;  ///< shared by the instances in meshShapes
     std::deque<MeshShape> meshShapes;
+    std::deque<Poly> polys;
+    std::deque<Blob> blobs;
     std::deque<CsgNode> csgNodes;
     std::deque<ClippedPrimitive> clipped;  ///< clipped_by
     std::deque<Affine> affines;

@@ -41,7 +41,8 @@ std::size_t RenderScene::MemoryBytes() const {
              cones.size() * sizeof(Cone) + discs.size() * sizeof(Disc) +
              tori.size() * sizeof(Torus) + affines.size() * sizeof(Affine) +
              prisms.size() * sizeof(Prism) + isosurfaces.size() * sizeof(Isosurface) +
-             lathes.size() * sizeof(Lathe) + sors.size() * sizeof(Sor);
+             lathes.size() * sizeof(Lathe) + sors.size() * sizeof(Sor) +
+             polys.size() * sizeof(Poly) + blobs.size() * sizeof(Blob);
     for (const TriangleMesh& m : meshes) bytes += m.MemoryBytes();
     bytes += meshShapes.size() * sizeof(MeshShape);
     for (const Profile& p : profiles)
@@ -464,6 +465,27 @@ Shape* Builder::MakeShape(const Object& o, const Transform& worldFromObject) {
             const Profile* stored = &out.profiles.emplace_back(std::move(profile));
             Shape* sh = &out.polygons.emplace_back(stored);
             sh->worldFromObject = LocalFrame(worldFromObject, pts[0], w);
+            return sh;
+        }
+        case scene::ShapeKind::Poly: {
+            const auto& p = std::get<scene::Poly>(o.shape);
+            Shape* sh = &out.polys.emplace_back(p.order, p.coefficients);
+            sh->worldFromObject = affine();
+            return sh;
+        }
+        case scene::ShapeKind::Superellipsoid: {
+            const auto& s = std::get<scene::Superellipsoid>(o.shape);
+            if (!(s.e > 0) || !(s.n > 0)) return degenerate("superellipsoid");
+            Shape* sh = &out.isosurfaces.emplace_back(SuperellipsoidSurface(s),
+                                                      scene::IsosurfaceMethod::Certified);
+            sh->worldFromObject = affine();
+            return sh;
+        }
+        case scene::ShapeKind::Blob: {
+            const auto& b = std::get<scene::Blob>(o.shape);
+            if (b.components.empty()) return degenerate("blob");
+            Shape* sh = &out.blobs.emplace_back(b);
+            sh->worldFromObject = affine();
             return sh;
         }
         case scene::ShapeKind::Text:  // VisitText

@@ -302,6 +302,34 @@ struct Prism {
     std::vector<glm::dvec2> points;
 };
 
+/// `poly { order, <coefficients> }` (also cubic, quartic, quadric, which are written as
+/// their poly): the solid P(x, y, z) < 0 of a polynomial of order 1..15; the coefficients in
+/// POV-Ray's term order (x^order, x^(order-1) y, ... the constant last).
+struct Poly {
+    int order = 2;
+    std::vector<double> coefficients;
+    bool sturm = false;
+    std::string keyword = "poly";  ///< as written: poly, cubic, quartic or quadric
+};
+
+/// One blob component: a sphere (centre a) or a cylinder (axis a to b, round ends) of this
+/// radius and strength, already placed in the blob's coordinates.
+struct BlobComponent {
+    bool cylinder = false;
+    glm::dvec3 a{0.0}, b{0.0};
+    double radius = 1.0, strength = 1.0;
+};
+/// `blob { threshold T components... }`: the solid where the summed field exceeds T.
+struct Blob {
+    double threshold = 1.0;
+    std::vector<BlobComponent> components;
+};
+
+/// `superellipsoid { <e, n> }`: |x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) <= 1.
+struct Superellipsoid {
+    double e = 1.0, n = 1.0;
+};
+
 /// `isosurface { function { ... } contained_by { box | sphere } threshold accuracy
 /// max_gradient evaluate open max_trace all_intersections }`: the points where the function is
 /// below the threshold, inside the container.
@@ -471,13 +499,16 @@ enum class ShapeKind {
     Lathe,
     Sor,
     Mesh,
-    Polygon
+    Polygon,
+    Poly,
+    Superellipsoid,
+    Blob
 };
 
 /// One node of the object tree: a primitive or a CSG of children.
 struct Object {
     std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg, Isosurface,
-                 Lathe, Sor, Mesh, PolygonShape>
+                 Lathe, Sor, Mesh, PolygonShape, Poly, Superellipsoid, Blob>
         shape;
     /// Maps this object's own coordinates to its parent's (the world for top-level objects).
     Transform parentFromObject;

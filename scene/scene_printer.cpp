@@ -157,6 +157,21 @@ class TextPrinter {
                 s = "disc center " + Vec(x.center) + " normal " + Vec(x.normal) + " radius " +
                     Num(x.radius) + (x.holeRadius != 0 ? " hole " + Num(x.holeRadius) : "");
             }
+            void operator()(const Poly& x) {
+                s = x.keyword + " order " + std::to_string(x.order) + " coefficients";
+                for (double c : x.coefficients) s += " " + Num(c);
+            }
+            void operator()(const Blob& x) {
+                s = "blob threshold " + Num(x.threshold);
+                for (const BlobComponent& c : x.components)
+                    s += c.cylinder ? " cylinder " + Vec(c.a) + " " + Vec(c.b) + " " +
+                                          Num(c.radius) + " " + Num(c.strength)
+                                    : " sphere " + Vec(c.a) + " " + Num(c.radius) + " " +
+                                          Num(c.strength);
+            }
+            void operator()(const Superellipsoid& x) {
+                s = "superellipsoid e " + Num(x.e) + " n " + Num(x.n);
+            }
             void operator()(const Isosurface& x) {
                 s = "isosurface function { " + x.functionText + " } contained_by " +
                     (x.sphereContainer ? "sphere " + Vec(x.center) + " " + Num(x.radius)
@@ -391,6 +406,26 @@ class JsonWriter {
             void operator()(const Disc& x) {
                 s += "\"kind\":\"disc\",\"center\":" + V(x.center) + ",\"normal\":" + V(x.normal) +
                      ",\"radius\":" + N(x.radius) + ",\"holeRadius\":" + N(x.holeRadius);
+            }
+            void operator()(const Poly& x) {
+                s += "\"kind\":" + Quote(x.keyword) + ",\"order\":" + std::to_string(x.order) +
+                     ",\"coefficients\":[";
+                for (std::size_t i = 0; i < x.coefficients.size(); ++i)
+                    s += (i ? "," : "") + N(x.coefficients[i]);
+                s += "]";
+            }
+            void operator()(const Blob& x) {
+                s += "\"kind\":\"blob\",\"threshold\":" + N(x.threshold) + ",\"components\":[";
+                for (std::size_t i = 0; i < x.components.size(); ++i) {
+                    const BlobComponent& c = x.components[i];
+                    s += std::string(i ? "," : "") + "{\"cylinder\":" + B(c.cylinder) +
+                         ",\"a\":" + V(c.a) + ",\"b\":" + V(c.b) + ",\"radius\":" +
+                         N(c.radius) + ",\"strength\":" + N(c.strength) + "}";
+                }
+                s += "]";
+            }
+            void operator()(const Superellipsoid& x) {
+                s += "\"kind\":\"superellipsoid\",\"e\":" + N(x.e) + ",\"n\":" + N(x.n);
             }
             void operator()(const Isosurface& x) {
                 s += "\"kind\":\"isosurface\",\"function\":" + Quote(x.functionText) +

@@ -21,6 +21,24 @@ bool Negative(double g) { return g < 0; }  // NaN counts as outside
 
 }  // namespace
 
+scene::Isosurface SuperellipsoidSurface(const scene::Superellipsoid& s) {
+    auto p = std::make_shared<fn::Program>();
+    p->params = {"x", "y", "z"};
+    p->constants = {s.e, s.n};
+    p->args = {0, 1, 2, 3, 4};
+    p->code = {{fn::Op::Const, 0, 0},
+               {fn::Op::Const, 0, 1},
+               {fn::Op::Internal, 5, 0, 68},
+               {fn::Op::Neg, 0, 5}};
+    p->result = 6;
+    scene::Isosurface iso;
+    iso.function = p;
+    iso.corner1 = dvec3(-1 - 1e-6);
+    iso.corner2 = dvec3(1 + 1e-6);
+    iso.accuracy = 1e-5;
+    return iso;
+}
+
 Isosurface::Isosurface(const scene::Isosurface& s, scene::IsosurfaceMethod method)
     : fn(s.function),
       threshold(s.threshold),
@@ -44,8 +62,7 @@ bool Isosurface::InContainer(const dvec3& p) const {
     return p.x >= lo.x && p.y >= lo.y && p.z >= lo.z && p.x <= hi.x && p.y <= hi.y && p.z <= hi.z;
 }
 
-bool Isosurface::Clip(const Ray& r, double* t0, double* t1) const {
-    if (sphere) return Sphere(center, radius).Roots(r, t0, t1);
+bool ClipLineToBox(const Ray& r, const dvec3& lo, const dvec3& hi, double* t0, double* t1) {
     double a = -kInfinity, b = kInfinity;
     for (int i = 0; i < 3; ++i) {
         if (r.d[i] == 0) {
@@ -61,6 +78,11 @@ bool Isosurface::Clip(const Ray& r, double* t0, double* t1) const {
     *t0 = a;
     *t1 = b;
     return a <= b;
+}
+
+bool Isosurface::Clip(const Ray& r, double* t0, double* t1) const {
+    if (sphere) return Sphere(center, radius).Roots(r, t0, t1);
+    return ClipLineToBox(r, lo, hi, t0, t1);
 }
 
 double Isosurface::Refine(const Ray& r, double a, double b, double ga, double gb) const {
@@ -133,9 +155,15 @@ int Isosurface::Crossings(const Ray& r, double from, double to, double* out, int
 bool Isosurface::ObjectIntersect(const Ray& r, double tMax, double* t, std::uint32_t* part) const {
     double t0, t1;
     if (!Clip(r, &t0, &t1)) return false;
-    if (t0 >= tMax || t1 <= 0) return false;
+    // Container crossings within rounding of the origin are the face a spawned ray starts on.
+    double window =
+        64 * kMachineEpsilon *
+        (MaxAbsComponent(r.o) + (sphere ? std::abs(radius) + MaxAbsComponent(center)
+                                        : MaxAbsComponent(glm::max(Abs(lo), Abs(hi))))) /
+        glm::length(r.d);
+    if (t0 >= tMax || t1 <= window) return false;
     // The container's face where it cuts the solid (a closed isosurface).
-    if (t0 > 0 && !open && Negative(G(r(t0)))) {
+    if (t0 > window && !open && Negative(G(r(t0)))) {
         *t = t0;
         *part = kContainer;
         return true;

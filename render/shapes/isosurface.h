@@ -24,6 +24,14 @@ namespace snell::render {
 /// Pov method (`--isosurface-method pov`): POV-Ray's bisection with the user's Lipschitz bound
 /// max_gradient: a segment is skipped when |g(a)| + |g(b)| > max_gradient * length, which is
 /// only right when the bound holds (too small a max_gradient leaves holes).
+/// The interval [t0, t1] of the line of `r` inside the box [lo, hi] (slab test, the far end
+/// padded by rounding); false if the line misses it.
+bool ClipLineToBox(const Ray& r, const dvec3& lo, const dvec3& hi, double* t0, double* t1);
+
+/// The isosurface of a superellipsoid { <e, n> }: minus functions.inc's f_superellipsoid
+/// (internal 68) in a box just larger than [-1, 1]^3.
+scene::Isosurface SuperellipsoidSurface(const scene::Superellipsoid& s);
+
 class Isosurface final : public Shape {
   public:
     Isosurface(const scene::Isosurface& s, scene::IsosurfaceMethod method);

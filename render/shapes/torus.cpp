@@ -85,10 +85,32 @@ int Torus::Roots(const Ray& r, double* out) const {
             gPrev = gNext;
         }
     } else {
+        // The two factors nearly coincide for a thin spindle (R << r): the quartic's roots
+        // come in close pairs, each only good to about sqrt(epsilon), which is far more than
+        // the window that tells a spawned ray's own surface (acne). Polish each root with
+        // Newton on the factor it belongs to (the one nearer zero there): both are
+        // distances, well conditioned.
         double roots[4];
         int n = RealRoots(coeffs, 4, sLo, sHi, roots, brackets);
         nBrackets = n;
-        for (int i = 0; i < n; ++i) brackets[2 * i] = brackets[2 * i + 1] = roots[i];
+        for (int i = 0; i < n; ++i) {
+            double s = roots[i];
+            for (int iter = 0; iter < 8; ++iter) {
+                dvec3 p = o + s * u;
+                double rho = std::sqrt(p.x * p.x + p.z * p.z);
+                double d1 = std::hypot(rho - major, p.y), d2 = std::hypot(rho + major, p.y);
+                bool first = std::abs(d1 - minor) <= std::abs(d2 - minor);
+                double g = first ? d1 - minor : d2 - minor;
+                double d = first ? d1 : d2, off = first ? rho - major : rho + major;
+                if (!(rho > 0) || !(d > 0)) break;
+                double slope = (off / (rho * d)) * (p.x * u.x + p.z * u.z) + p.y * u.y / d;
+                if (!(std::abs(slope) > 1e-6)) break;
+                double next = s - g / slope;
+                if (!(std::abs(next - s) < 1e-3 * (minor + major)) || next == s) break;
+                s = next;
+            }
+            brackets[2 * i] = brackets[2 * i + 1] = s;
+        }
     }
 
     double originDistance = Distance(r.o), originSlope = Slope(r.o, u);

@@ -3,7 +3,10 @@
 // Inside() agrees with the parity of Intersect() crossings, hit points lie on the surface
 // within their (ULP-sized) error bounds, and normals point out of the solid.
 
+#include "function/program.h"
 #include "tests/render/core_test_util.h"
+
+#include "render/shapes/poly.h"
 
 #include <gtest/gtest.h>
 
@@ -84,7 +87,7 @@ std::vector<ShapeCase> Cases() {
     scene::Prism holed;
     holed.height1 = -0.5;
     holed.height2 = 0.7;
-    holed.points = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1},
+    holed.points = {{-1, -1},     {1, -1},     {1, 1},     {-1, 1},     {-1, -1},
                     {-0.4, -0.4}, {0.4, -0.4}, {0.4, 0.4}, {-0.4, 0.4}, {-0.4, -0.4}};
     c.push_back({"prism_linear_hole", MakeObject(holed), true, false,
                  InBox({-1.1, -0.6, -1.1}, {1.1, 0.8, 1.1})});
@@ -134,6 +137,62 @@ std::vector<ShapeCase> Cases() {
     glyph->thickness = 0.3;
     c.push_back({"text_glyph", MakeObject(scene::Text{glyph}), true, false,
                  InBox({-0.02, -0.02, -0.05}, {0.5, 0.5, 0.35})});
+    // A spindle torus (R << r): the quartic's roots come in close pairs (acne before). Not
+    // closed in the parity sense: POV-Ray's quartic also has the inner (lemon) sheet, which
+    // Inside() (the distance to the core circle) does not count.
+    c.push_back({"spindle_torus", MakeObject(scene::Torus{1e-3, 1.0, false}), false, false,
+                 InBox(dvec3(-1.1), dvec3(1.1))});
+    // Implicit and algebraic shapes.
+    scene::Isosurface ball;
+    {
+        auto f = std::make_shared<fn::Program>();
+        f->params = {"x", "y", "z"};
+        f->constants = {0.7, 0.3};
+        using fn::Op;
+        // x^2 + y^2 + z^2 - 0.7 + 0.3 sin(x)... kept simple: a sphere of radius sqrt(0.7).
+        f->code = {{Op::Sqr, 0, 0},    {Op::Sqr, 0, 1},   {Op::Sqr, 0, 2},   {Op::Add, 0, 3, 4},
+                   {Op::Add, 0, 6, 5}, {Op::Const, 0, 0}, {Op::Sub, 0, 7, 8}};
+        f->result = 9;
+        ball.function = f;
+    }
+    c.push_back({"isosurface", MakeObject(ball), true, true, InBox(dvec3(-0.9), dvec3(0.9))});
+    scene::Isosurface cut = ball;  // the container cuts the solid: flat caps
+    cut.corner1 = dvec3(-1, -0.5, -1);
+    cut.corner2 = dvec3(1, 0.6, 1);
+    c.push_back({"isosurface_capped", MakeObject(cut), true, true, InBox(dvec3(-0.9), dvec3(0.9))});
+    scene::Poly quartic;  // the torus R = 1, r = 0.35 as a quartic
+    quartic.order = 4;
+    {
+        double R2 = 1.0, k = 1.0 - 0.35 * 0.35;
+        std::vector<double> q(35, 0.0);
+        auto at = [](int i, int j, int kk) {
+            for (int n = 0; n < 35; ++n) {
+                int a, b, cc;
+                PolyTermPowers(4, n, &a, &b, &cc);
+                if (a == i && b == j && cc == kk) return n;
+            }
+            return 0;
+        };
+        // (x2 + y2 + z2 + k)^2 - 4 R2 (x2 + z2)
+        q[at(4, 0, 0)] = 1, q[at(0, 4, 0)] = 1, q[at(0, 0, 4)] = 1;
+        q[at(2, 2, 0)] = 2, q[at(2, 0, 2)] = 2, q[at(0, 2, 2)] = 2;
+        q[at(2, 0, 0)] = 2 * k - 4 * R2, q[at(0, 2, 0)] = 2 * k, q[at(0, 0, 2)] = 2 * k - 4 * R2;
+        q[at(0, 0, 0)] = k * k;
+        quartic.coefficients = q;
+    }
+    c.push_back({"quartic_torus", MakeObject(quartic), true, false, NearCircle(1.0, 0.35)});
+    scene::Poly quadric;  // an ellipsoid x^2 + 2 y^2 + z^2 < 0.8
+    quadric.order = 2;
+    quadric.coefficients = {1, 0, 0, 0, 2, 0, 0, 1, 0, -0.8};
+    c.push_back({"quadric", MakeObject(quadric), true, true, InBox(dvec3(-0.9), dvec3(0.9))});
+    c.push_back({"superellipsoid", MakeObject(scene::Superellipsoid{0.4, 0.7}), true, false,
+                 InBox(dvec3(-1.05), dvec3(1.05))});
+    scene::Blob blob;
+    blob.threshold = 0.5;
+    blob.components = {{false, {0, 0, 0}, {0, 0, 0}, 1.0, 1.0},
+                       {false, {0.8, 0.2, 0}, {0, 0, 0}, 0.7, 1.0},
+                       {true, {-0.6, -0.5, 0}, {-0.6, 0.6, 0.2}, 0.5, 1.5}};
+    c.push_back({"blob", MakeObject(blob), true, false, InBox(dvec3(-1.1), dvec3(1.4))});
     return c;
 }
 
