@@ -36,6 +36,13 @@ void SceneInput::AddOptions(CLI::App& command) {
     command.add_option("--error-limit", errorLimit, "Stop after this many errors")
         ->capture_default_str();
     command.add_flag("-q,--quiet", quiet, "Do not print warnings");
+    command
+        .add_option("--allow-write", allowWrite,
+                    "Folder #fopen may write into besides the current and the scene's (repeatable)")
+        ->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    command.add_flag("--pov-strict", povStrict,
+                     "Warn about constructs snell accepts and POV-Ray 3.7 rejects");
 }
 
 std::string StdlibPath() {
@@ -101,6 +108,8 @@ interp::Options SceneInput::InterpreterOptions() const {
     }
     options.clock = clock;
     options.budget = budget;
+    options.allowWrite = allowWrite;
+    options.povStrict = povStrict;
     options.debugOut = &std::cout;
     return options;
 }

@@ -16,8 +16,13 @@ Prints the counts, the largest causes (first error messages with names and numbe
 and, with --baseline, what changed against an earlier --json result. Runs --jobs scenes at a
 time (default 2); every command is niced.
 
+With --povray-known OLD.json (an earlier --json result at the same size and POV-Ray version),
+POV-Ray's outcome per scene is taken from there and POV-Ray runs only for the scenes snell
+renders (for their images): a fresh machine gets the check figure in minutes.
+
 Usage: bench/corpus.py [--snell build/release/snell] [--jobs 2] [--only REGEX] [--no-render]
                        [--json OUT] [--csv OUT] [--baseline OLD.json] [--cache DIR]
+                       [--povray-known OLD.json]
 Example: python3 bench/corpus.py --json /tmp/corpus.json   (then read /tmp/corpus.json)
 """
 
@@ -164,6 +169,11 @@ def snell_scene(scene, args, ref):
             result["cause"] = "render: " + msg
             result["where"] = where
             return result
+        if ref.get("lazy"):
+            ref = povray_reference(scene, args, args.version)
+            if not ref["ok"]:
+                result["cause"] = "POV-Ray failed on this run: " + ref.get("error", "")[:100]
+                return result
         code, _, out, err = run([args.snell, "image-diff", image, ref["image"], "--json"], work,
                                 120)
         try:
@@ -204,6 +214,7 @@ def main():
     p.add_argument("--csv", help="write a table here")
     p.add_argument("--baseline", help="an earlier --json result: print what changed")
     p.add_argument("--causes", type=int, default=25, help="how many causes to list")
+    p.add_argument("--povray-known", help="an earlier --json result: POV-Ray's outcomes from it")
     args = p.parse_args()
     args.scenes = os.path.realpath(args.scenes)
     os.makedirs(args.cache, exist_ok=True)
@@ -219,8 +230,23 @@ def main():
     if args.only:
         scenes = [s for s in scenes if re.search(args.only, s)]
     version = povray_version(args.povray)
+    args.version = version
+    known = {}
+    if args.povray_known:
+        with open(args.povray_known) as f:
+            data = json.load(f)
+        if (data.get("width"), data.get("height"), data.get("povray")) == (args.width,
+                                                                           args.height, version):
+            known = {r["scene"]: r for r in data["results"]}
+        else:
+            sys.stderr.write("corpus: --povray-known is for another size or POV-Ray; ignored\n")
 
     def one(scene):
+        k = known.get(os.path.relpath(scene, args.scenes))
+        if k is not None:
+            ref = {"ok": k["povray_ok"], "seconds": k.get("povray_seconds", 0.0),
+                   "error": k.get("povray_error", ""), "lazy": True}
+            return snell_scene(scene, args, ref)
         return snell_scene(scene, args, povray_reference(scene, args, version))
 
     results = []

@@ -5,6 +5,7 @@ add_library(snell_interpreter STATIC
     engine.cpp
     directives.cpp
     stream.cpp
+    file_io.cpp
     arrays.cpp
     value.cpp
     symbols.cpp

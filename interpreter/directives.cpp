@@ -208,7 +208,11 @@ void Engine::If(const grammar::Token& d) {
         SkipToEnd(d, 1);
         throw;
     }
-    if (take || SkipBranch(d, true)) frames.back().conds.push_back({Cond::Kind::If, 0, 0, 0, 0, d.range});
+    if (take) {
+        frames.back().conds.push_back({Cond::Kind::If, 0, 0, 0, 0, d.range});
+    } else if (SkipBranch(d, true)) {
+        frames.back().conds.push_back({Cond::Kind::If, 0, 0, 0, 0, d.range, skippedToElse});
+    }
 }
 
 void Engine::Ifdef(const grammar::Token& d) {
@@ -226,7 +230,11 @@ void Engine::Ifdef(const grammar::Token& d) {
     parser.Expect(Tok::RParen, fmt::format("to close the {} condition", grammar::DirectiveName(d.dir)));
     if (!indices.empty()) defined = in.ElementDefined(name.text, name.range, indices);
     bool take = d.dir == Dir::Ifdef ? defined : !defined;
-    if (take || SkipBranch(d, true)) frames.back().conds.push_back({Cond::Kind::If, 0, 0, 0, 0, d.range});
+    if (take) {
+        frames.back().conds.push_back({Cond::Kind::If, 0, 0, 0, 0, d.range});
+    } else if (SkipBranch(d, true)) {
+        frames.back().conds.push_back({Cond::Kind::If, 0, 0, 0, 0, d.range, skippedToElse});
+    }
 }
 
 void Engine::While(const grammar::Token& d) {
@@ -302,8 +310,14 @@ void Engine::End(const grammar::Token& d) {
         case Dir::Elseif:
             if (c.kind == Cond::Kind::If) {
                 // The branch that ran ends here.
+                bool twice = c.inElse;
                 f.conds.pop_back();
-                SkipToEnd(d, 1);
+                if (twice) {
+                    SkipToEnd(d, 1);
+                    in.Fail(d.range, fmt::format("{} after the #else of this #if",
+                                                 grammar::DirectiveName(d.dir)));
+                }
+                SkipToEnd(d, 1, d.dir == Dir::Else);
                 return;
             }
             if (c.kind == Cond::Kind::Switch && d.dir == Dir::Else) return;  // falls through
@@ -477,10 +491,6 @@ void Engine::Default(const grammar::Token& d) {
     parser.Expect(Tok::LBrace, "after '#default'");
     Stream s(in, Tok::RBrace, d.range);
     RunDefault(in, s);
-}
-
-void Engine::FileIo(const grammar::Token& d) {
-    in.Fail(d.range, fmt::format("'#{}' is not supported by snell yet", d.text));
 }
 
 void Engine::Include(const grammar::Token& d) {

@@ -181,6 +181,7 @@ bool Opens(const grammar::Token& t) { return t.kind == Tok::Directive && grammar
 }  // namespace
 
 bool Engine::SkipBranch(const grammar::Token& opener, bool toElse) {
+    skippedToElse = false;
     int depth = 0;
     for (;;) {
         Frame& f = frames.back();
@@ -193,6 +194,7 @@ bool Engine::SkipBranch(const grammar::Token& opener, bool toElse) {
             if (depth == 0) return false;
             --depth;
         } else if (depth == 0 && toElse && t.dir == Dir::Else) {
+            skippedToElse = true;
             return true;
         } else if (depth == 0 && toElse && t.dir == Dir::Elseif) {
             bool take = false;
@@ -206,15 +208,20 @@ bool Engine::SkipBranch(const grammar::Token& opener, bool toElse) {
     in.Fail(opener.range, fmt::format("{} is not closed by an #end", grammar::DirectiveName(opener.dir)));
 }
 
-void Engine::SkipToEnd(const grammar::Token& opener, int levels) {
+void Engine::SkipToEnd(const grammar::Token& opener, int levels, bool afterElse) {
     int depth = levels;
     for (;;) {
         Frame& f = frames.back();
         if (f.index >= f.end) break;
         const grammar::Token& t = f.file->tokens[f.index++];
         if (t.kind != Tok::Directive) continue;
-        if (Opens(t)) ++depth;
-        else if (t.dir == Dir::End && --depth == 0) return;
+        if (Opens(t)) {
+            ++depth;
+        } else if (t.dir == Dir::End && --depth == 0) {
+            return;
+        } else if (afterElse && depth == 1 && (t.dir == Dir::Else || t.dir == Dir::Elseif)) {
+            in.Error(t.range, fmt::format("{} after the #else of this #if", grammar::DirectiveName(t.dir)));
+        }
     }
     in.Fail(opener.range, fmt::format("{} is not closed by an #end", grammar::DirectiveName(opener.dir)));
 }

@@ -72,6 +72,7 @@ class Engine : public grammar::TokenSource {
         SymbolId var = 0;         ///< For
         double end = 0.0, step = 0.0;
         support::SourceRange at;  ///< the directive
+        bool inElse = false;      ///< If: its #else branch is running
     };
     struct Frame {
         FrameKind kind = FrameKind::Main;
@@ -108,12 +109,16 @@ class Engine : public grammar::TokenSource {
     void Undef(const grammar::Token& d);
     void Default(const grammar::Token& d);
     void FileIo(const grammar::Token& d);
+    void Fopen(const grammar::Token& d);
+    void Read(const grammar::Token& d);
+    void Write(const grammar::Token& d);
     /// Skips raw tokens of the top frame. With `toElse`, stops after an #else, or after an
     /// #elseif whose condition holds, at the same level (returns true: that branch runs);
     /// else after the matching #end (returns false).
     bool SkipBranch(const grammar::Token& opener, bool toElse);
     /// Skips raw tokens to just after the #end that closes `levels` open directives.
-    void SkipToEnd(const grammar::Token& opener, int levels);
+    void SkipToEnd(const grammar::Token& opener, int levels, bool afterElse = false);
+    bool skippedToElse = false;  ///< set by SkipBranch: it stopped after an #else
     /// In a #switch: skips to the next #case/#range that matches `value` (or #else); false
     /// when the #end came first (consumed).
     bool SkipToCase(const grammar::Token& opener, double value);

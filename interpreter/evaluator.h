@@ -210,6 +210,9 @@ class Interp {
     /// as in POV-Ray, and rand(S) advances that stream.
     std::vector<std::uint32_t> randomStreams;
 
+    /// Files opened by #fopen; written ones are renamed into place by CommitFiles().
+    std::vector<std::weak_ptr<struct FileHandle>> openFiles;
+    void CommitFiles();
     /// Map entries handed out by streams and read so far (see Stream::entry).
     std::uint64_t entriesMade = 0;
     std::uint64_t entriesRead = 0;

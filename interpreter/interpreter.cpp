@@ -181,6 +181,8 @@ std::optional<scene::Scene> Evaluate(support::SourceManager& sources, support::F
             Interp in(sources, diags, options);
             in.SetNativeStack(stackBase, usable);
             in.Run(file);
+            // Files the scene wrote replace their targets only when the evaluation succeeded.
+            if (diags.ErrorCount() == errorsBefore) in.CommitFiles();
             if (diags.ErrorCount() == errorsBefore) result = std::move(in.scene);
         } catch (const std::bad_alloc&) {
             diags.Error({}, "out of memory while evaluating the scene");

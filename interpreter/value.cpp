@@ -38,6 +38,8 @@ std::string_view KindName(ValueKind kind) {
             return "slope_map";
         case ValueKind::SkySphere:
             return "sky_sphere";
+        case ValueKind::File:
+            return "file";
         case ValueKind::Finish:
             return "finish";
         case ValueKind::Normal:

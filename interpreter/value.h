@@ -52,6 +52,7 @@ enum class ValueKind : std::uint8_t {
     SlopeMap,    ///< `slope_map { [v <height, slope>] ... }` (payload SlopeMapValue)
     SkySphere,   ///< `sky_sphere { ... }` (payload scene::SkySphere)
     ObjectPart,  ///< clipped_by, bounded_by, mesh2's lists: parts of an object block
+    File,        ///< `#fopen F "name" read|write|append` (payload FileHandle, file_io.cpp)
 };
 
 /// "float", "vector", "object"... for messages.

@@ -1,0 +1,23 @@
+# One POV-Ray include file: `snell check` of a scene that includes colors.inc and the file.
+# Passes when it checks, or when every error names a feature snell does not support yet.
+cmake_minimum_required(VERSION 3.25)
+if(NOT EXISTS "${DIR}/${INCLUDE}")
+    message(FATAL_ERROR "${DIR}/${INCLUDE} is missing: scripts/install-deps installs povray-includes")
+endif()
+file(MAKE_DIRECTORY "${OUT}")
+file(WRITE "${OUT}/scene.pov" "#version 3.7;\n#include \"colors.inc\"\n#include \"${INCLUDE}\"\n")
+execute_process(COMMAND "${SNELL}" check "${OUT}/scene.pov" -q -L "${DIR}"
+    WORKING_DIRECTORY "${OUT}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0)
+    return()
+endif()
+string(REGEX MATCHALL "error: [^\n]*" errors "${err}")
+if(NOT errors)
+    message(FATAL_ERROR "snell check failed (exit ${rc}) without an error message:\n${err}")
+endif()
+foreach(e IN LISTS errors)
+    if(NOT e MATCHES "is not supported" AND NOT e MATCHES "not supported by snell")
+        message(FATAL_ERROR "${INCLUDE}: an error that is not a named unsupported feature:\n${err}")
+    endif()
+endforeach()
+message(STATUS "${INCLUDE}: checks except for unsupported features:\n${errors}")

@@ -1,0 +1,2 @@
+#if (1)
+  #declare Never_Closed = 1;
