@@ -168,6 +168,9 @@ void QuickColour(Interp& in, Stream& s, BlockState&, const Token&) {
 // A POV-Ray pattern snell does not render: an error, since the picture would be wrong
 // (deferred to the first use when it happens inside a #declare).
 void UnsupportedPattern(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    // A stand-in pattern, so the modifiers that follow (frequency, turbulence...) do not add
+    // errors of their own: the named feature is the one error.
+    if (auto* b = dynamic_cast<PatternBlock*>(&st)) b->StartPattern(scene::PatternKind::Bozo);
     in.FailUnsupported(kw.range,
                        fmt::format("the '{}' pattern is not supported by snell", kw.name));
 }

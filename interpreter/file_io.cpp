@@ -126,7 +126,9 @@ void Engine::Fopen(const grammar::Token& d) {
         parser.Unexpected(mode, "'read', 'write' or 'append'");
     auto h = std::make_shared<FileHandle>();
     h->name = file;
-    fs::path scene = fs::path(in.sources.Path(frames.front().file->file)).parent_path();
+    std::error_code cwdError;
+    fs::path scene = fs::absolute(fs::path(in.sources.Path(frames.front().file->file)), cwdError)
+                         .parent_path();
     if (mode.text == "read") {
         // Searched as POV-Ray does: the current folder, the scene's folder, the -L folders.
         std::vector<fs::path> places{fs::path(file)};

@@ -5,7 +5,12 @@ if(NOT EXISTS "${DIR}/${INCLUDE}")
     message(FATAL_ERROR "${DIR}/${INCLUDE} is missing: scripts/install-deps installs povray-includes")
 endif()
 file(MAKE_DIRECTORY "${OUT}")
-file(WRITE "${OUT}/scene.pov" "#version 3.7;\n#include \"colors.inc\"\n#include \"${INCLUDE}\"\n")
+# What the file needs first, as POV-Ray needs it too (shapes2.inc uses shapes.inc's Cone_Y).
+set(prelude "#include \"colors.inc\"\n")
+if(INCLUDE STREQUAL "shapes2.inc")
+    string(APPEND prelude "#include \"shapes.inc\"\n")
+endif()
+file(WRITE "${OUT}/scene.pov" "#version 3.7;\n${prelude}#include \"${INCLUDE}\"\n")
 execute_process(COMMAND "${SNELL}" check "${OUT}/scene.pov" -q -L "${DIR}"
     WORKING_DIRECTORY "${OUT}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(rc EQUAL 0)
