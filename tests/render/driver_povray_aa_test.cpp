@@ -55,7 +55,7 @@ struct AaCase {
 class PovRayAaParity : public ::testing::TestWithParam<AaCase> {};
 
 TEST_P(PovRayAaParity, SameImageAsPovRay) {
-    if (!HavePovray()) GTEST_SKIP() << "povray 3.7 is not installed (scripts/install-deps)";
+    if (!HavePovray()) GTEST_FAIL() << "povray 3.7 is not installed (scripts/install-deps)";
     const AaCase& c = GetParam();
     fs::path dir =
         fs::temp_directory_path() / ("snell-pov-aa-" + std::to_string(getpid()) + "-" + c.name);

@@ -540,7 +540,7 @@ std::vector<float> RenderWithPovray(const fs::path& dir, const std::string& scen
 }
 
 TEST_F(TextureEvaluatorTest, PointSampledPatternsMatchPovRay) {
-    if (!HavePovray()) GTEST_SKIP() << "povray (the reference renderer) is not installed";
+    if (!HavePovray()) GTEST_FAIL() << "povray (the reference renderer) is not installed (scripts/install-deps)";
     WriteRandomPng(dir / "card.png", 16, 12, 23);
     std::string png = (dir / "card.png").string();
     auto imageMap = [&](int mapType, int interpolate) {
