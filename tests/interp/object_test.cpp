@@ -231,6 +231,14 @@ TEST(Object, IgnoredFeaturesWarn) {
               "test.pov:2:15: warning: 'no_radiosity' is not supported by snell; ignored\n");
 }
 
+TEST(Object, TextFontsAreFoundWithoutTheirExtension) {
+    // POV-Ray adds ".ttf": `ttf "timrom"` is timrom.ttf from Debian's fonts-povray.
+    Eval e("text { ttf \"timrom\" \"A\" 0.1, 0 }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    const auto& text = std::get<scene::Text>(e.scene->objects[0].shape);
+    EXPECT_NE(text.data->resolvedPath.find("timrom.ttf"), std::string::npos);
+}
+
 TEST(Object, VisibilityFlagsAreKept) {
     Eval e("sphere { 0, 1 no_image no_reflection double_illuminate }\n"
            "sphere { 0, 1 no_image off }\n");
