@@ -5,9 +5,9 @@ if(NOT EXISTS "${DIR}/${INCLUDE}")
     message(FATAL_ERROR "${DIR}/${INCLUDE} is missing: scripts/install-deps installs povray-includes")
 endif()
 file(MAKE_DIRECTORY "${OUT}")
-# What the file needs first, as POV-Ray needs it too (shapes2.inc uses shapes.inc's Cone_Y).
+# What the file needs first, as POV-Ray needs it too (shapes2.inc and shapesq.inc use shapes.inc's Cone_Y, Cylinder_Z).
 set(prelude "#include \"colors.inc\"\n")
-if(INCLUDE STREQUAL "shapes2.inc")
+if(INCLUDE STREQUAL "shapes2.inc" OR INCLUDE STREQUAL "shapesq.inc")
     string(APPEND prelude "#include \"shapes.inc\"\n")
 endif()
 file(WRITE "${OUT}/scene.pov" "#version 3.7;\n${prelude}#include \"${INCLUDE}\"\n")
