@@ -41,8 +41,6 @@ void SceneInput::AddOptions(CLI::App& command) {
                     "Folder #fopen may write into besides the current and the scene's (repeatable)")
         ->expected(1)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-    command.add_flag("--pov-strict", povStrict,
-                     "Warn about constructs snell accepts and POV-Ray 3.7 rejects");
 }
 
 std::string StdlibPath() {
@@ -109,7 +107,6 @@ interp::Options SceneInput::InterpreterOptions() const {
     options.clock = clock;
     options.budget = budget;
     options.allowWrite = allowWrite;
-    options.povStrict = povStrict;
     options.debugOut = &std::cout;
     return options;
 }

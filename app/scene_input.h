@@ -21,7 +21,6 @@ struct SceneInput {
     std::string file;
     std::vector<std::string> libraryPaths;
     std::vector<std::string> allowWrite;  ///< --allow-write DIR
-    bool povStrict = false;               ///< --pov-strict
     std::vector<std::string> declares;  ///< "NAME=VALUE"
     interp::Budget budget;
     double clock = 0.0;

@@ -217,6 +217,8 @@ def main():
     p.add_argument("--povray-known", help="an earlier --json result: POV-Ray's outcomes from it")
     args = p.parse_args()
     args.scenes = os.path.realpath(args.scenes)
+    # Commands run in private folders: a relative --snell would be found nowhere.
+    args.snell = os.path.abspath(args.snell)
     os.makedirs(args.cache, exist_ok=True)
     if not os.path.exists(args.snell):
         sys.exit("corpus: no snell at %s (build it: cmake --build --preset release)" % args.snell)

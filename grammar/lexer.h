@@ -32,8 +32,6 @@ class Lexer {
     /// The next token; End forever once the text (or the error budget) is exhausted.
     Token Next();
 
-    /// The innermost bracket or block directive still open, if any.
-    const OpenBracket* InnermostOpen() const { return open.empty() ? nullptr : &open.back(); }
     /// True when lexing ended because of an error that makes further syntax errors noise
     /// (nesting limit, unterminated comment, error limit, binary file).
     bool EndedByError() const { return endedByError; }
@@ -83,7 +81,6 @@ class Lexer {
     std::string_view lastWord;  ///< the previous token if it was a word, for naming brackets
     bool done = false;
     bool endedByError = false;
-    bool lastCloserUnmatched = false;
     int escapeWarnings = 0;
     static constexpr int kMaxEscapeWarnings = 10;
 };

@@ -142,7 +142,7 @@ bool Lexer::LooksBinary() const {
 
 Token Lexer::EndOfFile() {
     done = true;
-    return Token{Tok::End, Dir::None, false, {file, Offset(limit), Offset(limit)}};
+    return Token{Tok::End, Dir::None, {file, Offset(limit), Offset(limit)}};
 }
 
 bool Lexer::Push(char kind, Cursor start, std::string name) {
@@ -161,7 +161,6 @@ bool Lexer::Push(char kind, Cursor start, std::string name) {
 // are forgotten (`sphere { foo( }`), but an unclosed block or directive is kept: in
 // `union { #if (1) }` the '}' closes the union and the #if is what end of file reports.
 void Lexer::Pop(char kind) {
-    lastCloserUnmatched = false;
     for (std::size_t i = open.size(); i-- > 0;) {
         if (open[i].kind != kind) continue;
         std::size_t kept = i;
@@ -170,7 +169,6 @@ void Lexer::Pop(char kind) {
         open.resize(kept);
         return;
     }
-    lastCloserUnmatched = true;
 }
 
 // Skips `( ... )` with nested parentheses and strings if it comes next, else the rest of the
@@ -443,7 +441,7 @@ std::optional<Token> Lexer::LexDirective(Cursor start) {
 }
 
 Token Lexer::Next() {
-    if (done) return Token{Tok::End, Dir::None, false, {file, Offset(limit), Offset(limit)}};
+    if (done) return Token{Tok::End, Dir::None, {file, Offset(limit), Offset(limit)}};
     // Words are remembered for one token only, to name the block a '{' opens.
     std::string previousWord(lastWord);
     lastWord = {};

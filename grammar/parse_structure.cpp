@@ -187,6 +187,12 @@ void Parser::ParseDirectiveAfter(const Token& d, Body& out) {
         }
     };
     auto body = [&](Body& into) { into = ParseItems(Tok::End); };
+    auto elsePart = [&]() {
+        if (!in.Peek().IsDirective(Dir::Else)) return;
+        in.Take();
+        item.hasElse = true;
+        body(item.elseBody);
+    };
     auto end = [&]() {
         if (!in.Peek().IsDirective(Dir::End)) {
             Token t = in.Peek();
@@ -230,11 +236,7 @@ void Parser::ParseDirectiveAfter(const Token& d, Body& out) {
                 body(e.body);
                 item.branches.push_back(std::move(e));
             }
-            if (in.Peek().IsDirective(Dir::Else)) {
-                in.Take();
-                item.hasElse = true;
-                body(item.elseBody);
-            }
+            elsePart();
             end();
             break;
         }
@@ -246,11 +248,7 @@ void Parser::ParseDirectiveAfter(const Token& d, Body& out) {
             indices();
             Expect(Tok::RParen, "to close the " + DirectiveName(d.dir) + " condition");
             body(item.body);
-            if (in.Peek().IsDirective(Dir::Else)) {
-                in.Take();
-                item.hasElse = true;
-                body(item.elseBody);
-            }
+            elsePart();
             end();
             break;
         }
@@ -298,11 +296,7 @@ void Parser::ParseDirectiveAfter(const Token& d, Body& out) {
                 body(b.body);
                 item.branches.push_back(std::move(b));
             }
-            if (in.Peek().IsDirective(Dir::Else)) {
-                in.Take();
-                item.hasElse = true;
-                body(item.elseBody);
-            }
+            elsePart();
             end();
             break;
         }

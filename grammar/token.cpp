@@ -17,11 +17,6 @@ std::shared_ptr<const TokenFile> LexFile(const support::SourceManager& sources,
     }
     out->ok = diags.ErrorCount() == errorsBefore;
     out->endedByError = lexer.EndedByError();
-    if (const OpenBracket* open = lexer.InnermostOpen()) {
-        out->unclosedKind = open->kind;
-        out->unclosedName = open->name;
-        out->unclosedRange = open->range;
-    }
     return out;
 }
 

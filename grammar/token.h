@@ -39,16 +39,12 @@ enum class Dir : std::uint8_t {
 struct Token {
     Tok kind = Tok::End;
     Dir dir = Dir::None;
-    /// A directive written without '#' (`declare X = 1;`, POV-Ray's old syntax).
-    bool bareDirective = false;
     support::SourceRange range;
     double number = 0.0;
     std::string_view text;  ///< into the source text or the TokenFile's string pool
     /// Set by a live token source (the interpreter): the value an identifier had when the token
     /// was produced, opaque to the grammar. Null for other tokens and for undefined names.
     std::shared_ptr<const void> bound;
-    /// Set by a live token source: which macro expansion produced the token (0 = none).
-    std::uint32_t expansion = 0;
 
     bool Is(Tok k) const { return kind == k; }
     bool IsDirective(Dir d) const { return kind == Tok::Directive && dir == d; }
@@ -63,11 +59,6 @@ struct TokenFile {
     /// Lexing stopped early (nesting limit, unterminated comment, binary file): syntax errors
     /// about the missing rest would be noise.
     bool endedByError = false;
-    /// The innermost bracket or block directive left open at the end of the file, if any
-    /// (kind 0 = none): '{', '(', '[' or '#'; name = the word before it or the directive.
-    char unclosedKind = 0;
-    std::string unclosedName;
-    support::SourceRange unclosedRange;
 };
 
 /// Limits that keep hostile input (deep nesting, huge files) from exhausting the stack.

@@ -41,8 +41,6 @@ struct Engine::ArgScope {
 };
 
 void Engine::RunDirective(const grammar::Token& d) {
-    if (d.bareDirective)
-        in.Warn(d.range, fmt::format("'{}' without '#' is deprecated; write '#{}'", d.text, d.text));
     switch (d.dir) {
         case Dir::Declare:
         case Dir::Local: return Declare(d);
@@ -113,13 +111,13 @@ void Engine::Declare(const grammar::Token& d) {
     ArgScope whole(*this);
     if (IsBuiltinName(name.text)) {
         parser.ParseValue();
-        if (PeekOperator().kind == Tok::Semi && &PeekOperator() != &synthetic) Take();
+        TakeSemicolon();
         Rewind();
         in.Fail(name.range, fmt::format("cannot redefine the built-in '{}'", name.text));
     }
     if (!indices.empty()) {
         Value element = ReadValue();
-        if (PeekOperator().kind == Tok::Semi && &PeekOperator() != &synthetic) Take();
+        TakeSemicolon();
         Rewind();
         in.AssignElement(name.text, name.range, indices, std::move(element));
         return;
@@ -146,19 +144,10 @@ void Engine::Declare(const grammar::Token& d) {
                                           "layer of '{}' is used",
                                           name.text));
         }
-        if (PeekOperator().kind == Tok::Semi && &PeekOperator() != &synthetic) Take();
+        TakeSemicolon();
     } catch (const EvalError&) {
         failed = true;
-        // Skip what is left of the value, to its ';' or the next directive.
-        hasCurrent = false;
-        pushed.clear();
-        Frame& top = frames.back();
-        while (top.index < top.end) {
-            const grammar::Token& t = top.file->tokens[top.index];
-            if (t.kind == Tok::Directive) break;
-            ++top.index;
-            if (t.kind == Tok::Semi) break;
-        }
+        SkipRestOfDirective();
     } catch (...) {
         in.deferral = outer;
         throw;
@@ -477,7 +466,7 @@ void Engine::Version(const grammar::Token& d) {
     {
         ArgScope args(*this);
         v = in.EvalFloat(*parser.ParseValue(), "#version");
-        if (PeekOperator().kind == Tok::Semi && &PeekOperator() != &synthetic) Take();
+        TakeSemicolon();
     }
     Rewind();
     in.version = v;

@@ -39,8 +39,6 @@ void Engine::PushFile(std::shared_ptr<const grammar::TokenFile> file, FrameKind 
     frames.push_back(std::move(f));
 }
 
-bool Engine::AtEnd() { return Peek().kind == Tok::End; }
-
 void Engine::Bind(grammar::Token& t) {
     if (t.kind != Tok::Ident) return;
     SymbolId id = in.symbols.Intern(t.text);
@@ -152,15 +150,7 @@ bool Engine::Fill(bool stopAtDirective) {
                 // Reported already: skip the rest of the broken directive, to its ';' or the
                 // next directive, so its pieces do not come out as items.
                 if (in.diags.ShouldStop()) throw EvalFatal{};
-                hasCurrent = false;
-                pushed.clear();
-                Frame& top = frames.back();
-                while (top.index < top.end) {
-                    const grammar::Token& s = top.file->tokens[top.index];
-                    if (s.kind == Tok::Directive) break;
-                    ++top.index;
-                    if (s.kind == Tok::Semi) break;
-                }
+                SkipRestOfDirective();
             }
             continue;
         }
@@ -176,27 +166,54 @@ bool Engine::Fill(bool stopAtDirective) {
 
 // ------------------------------------------------------------------------------ skipping
 
+void Engine::TakeSemicolon() {
+    const grammar::Token& t = PeekOperator();
+    if (t.kind == Tok::Semi && &t != &synthetic) Take();
+}
+
+void Engine::SkipRestOfDirective() {
+    hasCurrent = false;
+    pushed.clear();
+    Frame& top = frames.back();
+    while (top.index < top.end) {
+        const grammar::Token& t = top.file->tokens[top.index];
+        if (t.kind == Tok::Directive) break;
+        ++top.index;
+        if (t.kind == Tok::Semi) break;
+    }
+}
+
 namespace {
 bool Opens(const grammar::Token& t) { return t.kind == Tok::Directive && grammar::OpensDirectiveBlock(t.dir); }
 }  // namespace
 
-bool Engine::SkipBranch(const grammar::Token& opener, bool toElse) {
-    skippedToElse = false;
-    int depth = 0;
+const grammar::Token* Engine::NextDirectiveAtLevel(int& depth) {
     for (;;) {
         Frame& f = frames.back();
-        if (f.index >= f.end) break;
+        if (f.index >= f.end) return nullptr;
         const grammar::Token& t = f.file->tokens[f.index++];
         if (t.kind != Tok::Directive) continue;
         if (Opens(t)) {
             ++depth;
-        } else if (t.dir == Dir::End) {
-            if (depth == 0) return false;
+        } else if (t.dir == Dir::End && depth > 0) {
             --depth;
-        } else if (depth == 0 && toElse && t.dir == Dir::Else) {
+        } else if (depth == 0) {
+            return &t;
+        }
+    }
+}
+
+bool Engine::SkipBranch(const grammar::Token& opener, bool toElse) {
+    skippedToElse = false;
+    int depth = 0;
+    while (const grammar::Token* t = NextDirectiveAtLevel(depth)) {
+        if (t->dir == Dir::End) return false;
+        if (!toElse) continue;
+        if (t->dir == Dir::Else) {
             skippedToElse = true;
             return true;
-        } else if (depth == 0 && toElse && t.dir == Dir::Elseif) {
+        }
+        if (t->dir == Dir::Elseif) {
             bool take = false;
             try {
                 take = Interp::Truthy(ParseFloatInParens("#elseif"));
@@ -209,40 +226,25 @@ bool Engine::SkipBranch(const grammar::Token& opener, bool toElse) {
 }
 
 void Engine::SkipToEnd(const grammar::Token& opener, int levels, bool afterElse) {
-    int depth = levels;
-    for (;;) {
-        Frame& f = frames.back();
-        if (f.index >= f.end) break;
-        const grammar::Token& t = f.file->tokens[f.index++];
-        if (t.kind != Tok::Directive) continue;
-        if (Opens(t)) {
-            ++depth;
-        } else if (t.dir == Dir::End && --depth == 0) {
-            return;
-        } else if (afterElse && depth == 1 && (t.dir == Dir::Else || t.dir == Dir::Elseif)) {
-            in.Error(t.range, fmt::format("{} after the #else of this #if", grammar::DirectiveName(t.dir)));
-        }
+    // The innermost of the `levels` open directives is the first to close.
+    int depth = levels - 1;
+    while (const grammar::Token* t = NextDirectiveAtLevel(depth)) {
+        if (t->dir == Dir::End) return;
+        if (afterElse && levels == 1 && (t->dir == Dir::Else || t->dir == Dir::Elseif))
+            in.Error(t->range,
+                     fmt::format("{} after the #else of this #if", grammar::DirectiveName(t->dir)));
     }
     in.Fail(opener.range, fmt::format("{} is not closed by an #end", grammar::DirectiveName(opener.dir)));
 }
 
 bool Engine::SkipToCase(const grammar::Token& opener, double value) {
     int depth = 0;
-    for (;;) {
-        Frame& f = frames.back();
-        if (f.index >= f.end) break;
-        const grammar::Token& t = f.file->tokens[f.index++];
-        if (t.kind != Tok::Directive) continue;
-        if (Opens(t)) {
-            ++depth;
-        } else if (t.dir == Dir::End) {
-            if (depth == 0) return false;
-            --depth;
-        } else if (depth == 0 && t.dir == Dir::Else) {
-            return true;
-        } else if (depth == 0 && t.dir == Dir::Case) {
+    while (const grammar::Token* t = NextDirectiveAtLevel(depth)) {
+        if (t->dir == Dir::End) return false;
+        if (t->dir == Dir::Else) return true;
+        if (t->dir == Dir::Case) {
             if (std::fabs(value - ParseFloatInParens("#case")) < 1e-10) return true;
-        } else if (depth == 0 && t.dir == Dir::Range) {
+        } else if (t->dir == Dir::Range) {
             parser.Expect(Tok::LParen, "after '#range'");
             double lo = in.EvalFloat(*parser.ParseValue(), "the #range start");
             parser.Expect(Tok::Comma, "between the #range bounds");

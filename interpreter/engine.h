@@ -48,8 +48,6 @@ class Engine : public grammar::TokenSource {
     enum class FrameKind : std::uint8_t { Main, Include, Macro };
     /// Starts reading `file` (the main file, a --declare buffer, or an include file).
     void PushFile(std::shared_ptr<const grammar::TokenFile> file, FrameKind kind);
-    /// True once the main file is exhausted.
-    bool AtEnd();
     /// The value an identifier token carries (null when the name was not defined).
     static const Value* BoundValue(const grammar::Token& t) {
         return static_cast<const Value*>(t.bound.get());
@@ -122,6 +120,14 @@ class Engine : public grammar::TokenSource {
     /// In a #switch: skips to the next #case/#range that matches `value` (or #else); false
     /// when the #end came first (consumed).
     bool SkipToCase(const grammar::Token& opener, double value);
+    /// Takes the ';' that may end a directive's value (not the one standing for a directive).
+    void TakeSemicolon();
+    /// After an error in a directive: drops the look-ahead and skips raw tokens to the
+    /// directive's ';' or the next directive, so its pieces do not come out as items.
+    void SkipRestOfDirective();
+    /// Raw scan of the top frame for the next directive at the current level (`depth` counts
+    /// the block directives opened on the way); null at the end of the frame.
+    const grammar::Token* NextDirectiveAtLevel(int& depth);
     double ParseFloatInParens(std::string_view what);
     /// A value for #declare and friends: parsed and evaluated here, with live blocks.
     Value ReadValue();

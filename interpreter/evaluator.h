@@ -162,8 +162,9 @@ class Interp {
     /// Builds the block whose keyword `name` was just taken from the engine (its '{' is next):
     /// the body is read live. `context` is the enclosing block's builder (null in declarations
     /// and at top level).
+    /// `head`, when given, receives the block's head (kind Block, its keyword, its range).
     Value BuildBlockLive(const grammar::Token& name, const BlockState* context,
-                         support::SourceRange* extent = nullptr);
+                         std::shared_ptr<const grammar::Expr>* head = nullptr);
 
     // ------------------------------------------------------------------ names
     std::vector<std::string_view> IdentifierCandidates() const;

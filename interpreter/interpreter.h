@@ -40,8 +40,6 @@ struct Options {
     /// Folders `#fopen ... write|append` may write into besides the current folder and the
     /// scene's folder tree (--allow-write DIR).
     std::vector<std::string> allowWrite;
-    /// Warn about what snell accepts and POV-Ray 3.7 rejects (--pov-strict; compare sets it).
-    bool povStrict = false;
     /// Where #debug text goes (null: discarded). #warning/#error go to the diagnostics.
     std::ostream* debugOut = nullptr;
 };

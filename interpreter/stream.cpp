@@ -186,15 +186,10 @@ bool Stream::ReadLiveItem(Token& out) {
             if (next == Tok::LBrace && !(name.kind == Tok::Ident && name.text == "function")) {
                 // The token's source is the block's head (kind Block, its keyword), so
                 // consumers can tell which block a value came from (`contained_by { box }`).
-                auto head = std::make_shared<grammar::Expr>();
-                head->kind = grammar::Expr::Kind::Block;
-                head->text = std::string(name.text);
-                head->nameRange = name.range;
-                head->range = name.range;
+                std::shared_ptr<const grammar::Expr> head;
                 out.kind = Token::Kind::Value;
-                out.range = name.range;
-                out.value = in.BuildBlockLive(name, consumer, &out.range);
-                head->range = out.range;
+                out.value = in.BuildBlockLive(name, consumer, &head);
+                out.range = head->range;
                 out.owner = head;
                 out.source = head.get();
                 if (out.value.Is(ValueKind::None)) return false;  // an ignored block
@@ -269,15 +264,15 @@ const KeywordInfo* FindBlockKeyword(Interp& in, std::string_view name, support::
 }  // namespace
 
 Value Interp::BuildBlockLive(const grammar::Token& name, const BlockState* context,
-                             support::SourceRange* extent) {
-    grammar::Expr header;
+                             std::shared_ptr<const grammar::Expr>* head) {
+    auto owned = std::make_shared<grammar::Expr>();
+    grammar::Expr& header = *owned;
     header.kind = grammar::Expr::Kind::Block;
     header.text = std::string(name.text);
     header.nameRange = name.range;
-    header.range = name.range;
     grammar::Token open = engine->Take();  // '{'
     header.range = engine->BlockExtent(name.range);
-    if (extent) *extent = header.range;
+    if (head) *head = owned;
     Stream s(*this, Tok::RBrace, open.range);
     s.SetOpenerName(header.text);
     const KeywordInfo* k = FindBlockKeyword(*this, header.text, name.range);
@@ -298,7 +293,6 @@ Value Interp::BuildBlockLive(const grammar::Token& name, const BlockState* conte
 }
 
 Value Interp::BuildBlock(const grammar::Expr& block, const BlockState* context) {
-    if (block.bound) return *Engine::BoundValue(block);
     support::SourceRange nameAt = block.nameRange.IsValid() ? block.nameRange : block.range;
     const KeywordInfo* k = FindBlockKeyword(*this, block.text, nameAt);
     if (!k) throw EvalError{};

@@ -99,48 +99,4 @@ std::vector<std::string_view> SymbolTable::VisibleNames() const {
     return names;
 }
 
-// ------------------------------------------------------------------------------ NodeCache
-
-namespace {
-std::size_t Hash(const void* p) {
-    auto x = reinterpret_cast<std::uintptr_t>(p);
-    x ^= x >> 33;
-    x *= 0xff51afd7ed558ccdULL;
-    x ^= x >> 33;
-    return static_cast<std::size_t>(x);
-}
-}  // namespace
-
-NodeCache::NodeCache() : slots(1024) {}
-
-std::uint32_t NodeCache::Find(const void* key) const {
-    std::size_t mask = slots.size() - 1;
-    for (std::size_t i = Hash(key) & mask;; i = (i + 1) & mask) {
-        if (slots[i].key == key) return slots[i].value;
-        if (!slots[i].key) return kMissing;
-    }
-}
-
-void NodeCache::Insert(const void* key, std::uint32_t value) {
-    if ((used + 1) * 2 > slots.size()) {
-        std::vector<Slot> old(slots.size() * 2);
-        old.swap(slots);
-        used = 0;
-        for (const Slot& s : old)
-            if (s.key) Insert(s.key, s.value);
-    }
-    std::size_t mask = slots.size() - 1;
-    for (std::size_t i = Hash(key) & mask;; i = (i + 1) & mask) {
-        if (slots[i].key == key) {
-            slots[i].value = value;
-            return;
-        }
-        if (!slots[i].key) {
-            slots[i] = {key, value};
-            ++used;
-            return;
-        }
-    }
-}
-
 }  // namespace snell::interp

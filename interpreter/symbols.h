@@ -85,22 +85,4 @@ class SymbolTable {
     int depth = 0;
 };
 
-/// A map from AST node addresses to small integers, for caching name resolution per node
-/// (the AST is immutable and outlives the run). Open addressing, linear probing.
-class NodeCache {
-  public:
-    static constexpr std::uint32_t kMissing = 0xFFFFFFFFu;
-    NodeCache();
-    std::uint32_t Find(const void* key) const;
-    void Insert(const void* key, std::uint32_t value);
-
-  private:
-    struct Slot {
-        const void* key = nullptr;
-        std::uint32_t value = 0;
-    };
-    std::vector<Slot> slots;
-    std::size_t used = 0;
-};
-
 }  // namespace snell::interp
