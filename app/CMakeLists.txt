@@ -10,7 +10,7 @@ add_library(snell_app STATIC
 target_include_directories(snell_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(snell_app PRIVATE SNELL_STDLIB_DIR="${SNELL_STDLIB_DIR}"
     SNELL_VERSION="${PROJECT_VERSION}")
-target_link_libraries(snell_app PUBLIC snell_interpreter snell_grammar snell_scene snell_support
+target_link_libraries(snell_app PUBLIC snell_interpreter snell_render snell_grammar snell_scene snell_support
     CLI11::CLI11 PRIVATE snell_options)
 include(${CMAKE_CURRENT_SOURCE_DIR}/render_sources.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/compare_sources.cmake OPTIONAL)

@@ -1,5 +1,7 @@
 #include "app/scene_input.h"
 
+#include "render/geometry_query.h"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -108,6 +110,7 @@ interp::Options SceneInput::InterpreterOptions() const {
     options.budget = budget;
     options.allowWrite = allowWrite;
     options.debugOut = &std::cout;
+    options.geometry = &render::RenderGeometryQuery();
     return options;
 }
 

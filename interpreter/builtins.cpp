@@ -152,6 +152,55 @@ double Tanh(double x) { return std::tanh(x); }
 double Asinh(double x) { return std::asinh(x); }
 double Exp(double x) { return std::exp(x); }
 
+/// The object argument `i` made ready for geometry queries (cached per object value: loops
+/// of trace() calls on one object build its shapes once).
+const scene::PreparedGeometry& Geometry(Args& a, std::size_t i) {
+    const Value& v = a.v[i];
+    if (v.Is(ValueKind::Deferred)) a.in.UseDeferred(v, a.call.args[i]->text, a.Range(i));
+    if (!v.Is(ValueKind::Object)) a.Wrong(i, "an object");
+    if (!a.in.options.geometry)
+        a.in.Fail(a.call.range, fmt::format("'{}' needs the renderer's geometry, which this "
+                                            "command does not provide", a.call.text));
+    auto& cache = a.in.preparedObjects;
+    for (std::size_t k = 0; k < cache.size(); ++k) {
+        if (cache[k].payload != v.PayloadPtr()) continue;
+        std::rotate(cache.begin() + k, cache.begin() + k + 1, cache.end());
+        return *cache.back().geometry;
+    }
+    std::string error;
+    std::shared_ptr<const scene::PreparedGeometry> g =
+        a.in.options.geometry->Prepare(v.Payload<ObjectValue>().object, &error);
+    if (!g) a.in.Fail(a.Range(i), fmt::format("{}: {}", a.call.text, error));
+    constexpr std::size_t kCached = 8;
+    if (cache.size() == kCached) cache.erase(cache.begin());
+    cache.push_back({v.PayloadPtr(), std::move(g)});
+    return *cache.back().geometry;
+}
+
+/// trace(Object, Origin, Direction [, Normal]): the first hit (<0, 0, 0> on a miss); the
+/// optional identifier receives the normal there (<0, 0, 0> on a miss), as POV-Ray.
+Value Trace(Args& a) {
+    for (std::size_t i = 0; i < 3; ++i) a.v.push_back(a.in.Eval(*a.call.args[i]));
+    const scene::PreparedGeometry& g = Geometry(a, 0);
+    glm::dvec3 dir = a.V(2);
+    if (glm::length(dir) == 0) a.Domain(2, "the direction is a zero vector");
+    scene::TraceHit hit = g.Trace(a.V(1), dir);
+    if (a.Count() == 4) {
+        const grammar::Expr& out = *a.call.args[3];
+        if (out.kind != grammar::Expr::Kind::Ident)
+            a.in.Fail(out.range, "the fourth argument of trace() must be an identifier, which "
+                                 "receives the normal");
+        a.in.symbols.Declare(a.in.symbols.Intern(out.text), Vec3(hit.normal));
+    }
+    return Vec3(hit.point);
+}
+
+Value Extent(Args& a, bool max) {
+    glm::dvec3 lo, hi;
+    Geometry(a, 0).Extents(&lo, &hi);
+    return Vec3(max ? hi : lo);
+}
+
 Value Domain1(Args& a, double (*f)(double), bool ok, std::string_view why) {
     if (!ok) a.Domain(0, why);
     return Finite(a, f(a.F(0)));
@@ -273,6 +322,8 @@ const Function kFunctions[] = {
      },
      false},
     {"floor", 1, 1, Unary<Floor>, false},
+    {"inside", 2, 2,
+     [](Args& a) { return Value::Float(Geometry(a, 0).Inside(a.V(1)) ? 1.0 : 0.0); }, false},
     {"int", 1, 1, Unary<Trunc>, false},
     {"ln", 1, 1,
      [](Args& a) {
@@ -294,6 +345,7 @@ const Function kFunctions[] = {
          return Value::Float(m);
      },
      false},
+    {"max_extent", 1, 1, [](Args& a) { return Extent(a, true); }, false},
     {"min", 1, -1,
      [](Args& a) {
          double m = a.F(0);
@@ -301,6 +353,7 @@ const Function kFunctions[] = {
          return Value::Float(m);
      },
      false},
+    {"min_extent", 1, 1, [](Args& a) { return Extent(a, false); }, false},
     {"mod", 2, 2,
      [](Args& a) {
          double d = a.F(1);
@@ -379,6 +432,7 @@ const Function kFunctions[] = {
      false},
     {"tan", 1, 1, Unary<Tan>, false},
     {"tanh", 1, 1, Unary<Tanh>, false},
+    {"trace", 3, 4, Trace, true},
     {"val", 1, 1,
      [](Args& a) {
          // Like POV-Ray (and C's strtod): the longest numeric prefix, 0 when there is none.

@@ -100,6 +100,7 @@ void Engine::Declare(const grammar::Token& d) {
     if (name.kind != Tok::Ident)
         parser.Unexpected(name, fmt::format("a name after {}", grammar::DirectiveName(d.dir)));
     SymbolId id = in.symbols.Intern(name.text);
+    const int scopeDepth = in.symbols.Depth();
     std::vector<grammar::ExprPtr> indices;
     while (Peek().kind == Tok::LBracket) {
         Take();
@@ -156,7 +157,7 @@ void Engine::Declare(const grammar::Token& d) {
     Rewind();
     auto bind = [&](Value value) {
         if (local)
-            in.symbols.Local(id, std::move(value));
+            in.symbols.LocalAt(id, std::move(value), scopeDepth);
         else
             in.symbols.Declare(id, std::move(value));
         if (deprecation) in.deprecated[id] = *deprecation;

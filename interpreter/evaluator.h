@@ -224,6 +224,14 @@ class Interp {
     };
     std::map<std::string, IncludedFile> includeCache;
 
+    /// Objects made ready for trace()/inside()/min_extent()/max_extent(), most recent last;
+    /// each keeps its object value's payload alive, so the key cannot be reused.
+    struct PreparedObject {
+        std::shared_ptr<void> payload;
+        std::shared_ptr<const scene::PreparedGeometry> geometry;
+    };
+    std::vector<PreparedObject> preparedObjects;
+
   private:
     friend class Stream;
     [[noreturn]] void StepsExceeded();

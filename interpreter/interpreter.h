@@ -1,5 +1,6 @@
 #pragma once
 
+#include "scene/geometry_query.h"
 #include "scene/scene.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
@@ -42,6 +43,9 @@ struct Options {
     std::vector<std::string> allowWrite;
     /// Where #debug text goes (null: discarded). #warning/#error go to the diagnostics.
     std::ostream* debugOut = nullptr;
+    /// Answers trace(), inside(), min_extent() and max_extent() (null: those are errors). The
+    /// renderer implements it; the application hands it over (interpreter/ never sees render/).
+    const scene::GeometryQuery* geometry = nullptr;
 };
 
 /// Evaluates the file into a scene. Errors and warnings go to `diags`; returns nullopt if any

@@ -53,6 +53,27 @@ void SymbolTable::Local(SymbolId id, Value value) {
     Push(id, {std::move(value), depth});
 }
 
+void SymbolTable::LocalAt(SymbolId id, Value value, int scopeDepth) {
+    if (scopeDepth >= depth) return Local(id, std::move(value));
+    std::vector<Binding>& stack = symbols[id].stack;
+    // Bindings are ordered by depth: the new one goes below those of the inner scopes.
+    std::size_t at = stack.size();
+    while (at > 0 && stack[at - 1].depth > scopeDepth) --at;
+    if (at > 0 && stack[at - 1].depth == scopeDepth) {
+        Assign(id, stack[at - 1], std::move(value));
+        return;
+    }
+    stack.insert(stack.begin() + static_cast<std::ptrdiff_t>(at), {std::move(value), scopeDepth});
+    if (scopeDepth == 0) return;
+    // Its log entry goes at the end of its scope's part of the log; the inner scopes' marks
+    // move up by one. Leaving a scope pops its log entries from the end, inner ones first, so
+    // the symbol's inner bindings are gone before this one is popped.
+    std::size_t pos = scopeMarks[static_cast<std::size_t>(scopeDepth)];
+    log.insert(log.begin() + static_cast<std::ptrdiff_t>(pos), id);
+    for (std::size_t k = static_cast<std::size_t>(scopeDepth); k < scopeMarks.size(); ++k)
+        ++scopeMarks[k];
+}
+
 void SymbolTable::BindParameter(SymbolId id, Value value, const SymbolId* origin) {
     Binding b{std::move(value), depth};
     if (origin && !symbols[*origin].stack.empty()) {

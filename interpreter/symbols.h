@@ -46,6 +46,10 @@ class SymbolTable {
 
     void Declare(SymbolId id, Value value);
     void Local(SymbolId id, Value value);
+    /// #local into the scope that was current at `scopeDepth` (<= Depth()): POV-Ray binds a
+    /// #local where the directive began, even when its value came from a macro whose body
+    /// (still running when the closing ';' is read) opened a scope of its own.
+    void LocalAt(SymbolId id, Value value, int scopeDepth);
     /// Binds a macro parameter in the current (new) scope. `origin` is the caller's symbol
     /// when the argument was a plain identifier (assignments are written back to it).
     void BindParameter(SymbolId id, Value value, const SymbolId* origin);

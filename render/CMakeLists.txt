@@ -9,6 +9,7 @@ add_library(snell_render STATIC
     clip.cpp
     csg.cpp
     differentials.cpp
+    geometry_query.cpp
     integrator.cpp
     light.cpp
     material.cpp

@@ -151,4 +151,10 @@ std::unique_ptr<RenderScene> BuildRenderScene(const scene::Scene& scene,
 std::unique_ptr<RenderScene> BuildRenderScene(scene::Scene&& scene, const TraceOptions& options,
                                               support::Diagnostics& diags);
 
+/// The shapes of one object alone (its transform applied), without materials or textures:
+/// only for geometric queries (render/geometry_query.h), never for shading. Null (with
+/// diagnostics) when nothing of it can be built.
+std::unique_ptr<RenderScene> BuildObjectGeometry(const scene::Object& object,
+                                                 support::Diagnostics& diags);
+
 }  // namespace snell::render

@@ -168,6 +168,8 @@ class Builder {
         : in(scene), consume(consume), options(options), diags(diags), out(out) {}
 
     bool Run();
+    /// Builds one object alone, without materials or textures (parse-time queries).
+    bool RunGeometry(const Object& o);
 
   private:
     /// Adds the primitives of `o` to prims (with their interior ids). Unions are flattened
@@ -202,6 +204,7 @@ class Builder {
     support::Diagnostics& diags;
     RenderScene& out;
     bool needInteriorIds = false;
+    bool geometryOnly = false;  ///< RunGeometry: every leaf gets material 0, never shaded
     std::unordered_map<std::string, std::uint32_t> materialIndex;
     /// Meshes already made, by their scene data (kept alive: the scene may be consumed).
     std::unordered_map<const scene::MeshData*, const TriangleMesh*> meshes;
@@ -246,6 +249,7 @@ const Affine* Builder::LocalFrame(const Transform& worldFromObject, const dvec3&
 }
 
 std::uint32_t Builder::MaterialFor(const Context& ctx) {
+    if (geometryOnly) return 0;
     const scene::Texture* tex = ctx.texture.get();
     // A patterned pigment or a normal depends on where the texture sits.
     bool pattern = tex->pigment.kind != scene::PigmentKind::Solid || tex->normal;
@@ -752,7 +756,31 @@ bool Builder::Run() {
     return true;
 }
 
+bool Builder::RunGeometry(const Object& o) {
+    geometryOnly = true;
+    out.interiorIor.push_back(1.0);
+    std::vector<const Primitive*> prims;
+    std::vector<std::uint32_t> ids;
+    Context ctx;
+    ctx.objectId = 1;
+    ctx.texture = scene::DefaultTexture();
+    ctx.interior = scene::DefaultInterior();
+    Visit(o, Transform(), ctx, false, &prims, &ids);
+    if (prims.empty()) return false;
+    out.aggregate.Build(std::move(prims));
+    return true;
+}
+
 }  // namespace
+
+std::unique_ptr<RenderScene> BuildObjectGeometry(const scene::Object& object,
+                                                 support::Diagnostics& diags) {
+    static const scene::Scene empty;
+    auto out = std::make_unique<RenderScene>();
+    TraceOptions options;
+    if (!Builder(empty, false, options, diags, *out).RunGeometry(object)) return nullptr;
+    return out;
+}
 
 std::unique_ptr<RenderScene> BuildRenderScene(const scene::Scene& scene,
                                               const TraceOptions& options,
