@@ -35,6 +35,8 @@ const char* ShapeName(scene::ShapeKind kind, const scene::Object& o) {
         case scene::ShapeKind::Poly: return std::get<scene::Poly>(o.shape).keyword.c_str();
         case scene::ShapeKind::Superellipsoid: return "superellipsoid";
         case scene::ShapeKind::Blob: return "blob";
+        case scene::ShapeKind::HeightField: return "height_field";
+        case scene::ShapeKind::BicubicPatch: return "bicubic_patch";
         case scene::ShapeKind::Csg:
             switch (o.AsCsg()->op) {
                 case scene::CsgOp::Union: return "union";

@@ -716,6 +716,29 @@ private:
                     out += " }";
                 }
             }
+            void operator()(const scene::BicubicPatch& b) {
+                out += "bicubic_patch { type " + std::to_string(b.type) + " flatness ";
+                AppendNumber(out, b.flatness);
+                out += " u_steps " + std::to_string(b.uSteps) + " v_steps " +
+                       std::to_string(b.vSteps);
+                for (const glm::dvec3& p : b.points) {
+                    out += " ";
+                    AppendVector(out, p);
+                }
+            }
+            void operator()(const scene::HeightField& h) {
+                if (h.function)
+                    out += "height_field { function " + std::to_string(h.functionWidth) + ", " +
+                           std::to_string(h.functionHeight) + " { " + h.functionText + " }";
+                else
+                    out += "height_field { " + h.format + " \"" +
+                           (h.resolvedPath.empty() ? h.path : h.resolvedPath) + "\"";
+                if (h.smooth) out += " smooth";
+                if (h.waterLevel != 0) {
+                    out += " water_level ";
+                    AppendNumber(out, h.waterLevel);
+                }
+            }
             void operator()(const scene::Superellipsoid& s) {
                 out += "superellipsoid { <";
                 AppendNumber(out, s.e);

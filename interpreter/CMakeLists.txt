@@ -20,6 +20,7 @@ add_library(snell_interpreter STATIC
     build_atmosphere.cpp
     function_compiler.cpp
     build_implicit.cpp
+    build_surfaces.cpp
 )
 target_include_directories(snell_interpreter PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(snell_interpreter PUBLIC snell_grammar snell_scene snell_function snell_support

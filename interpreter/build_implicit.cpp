@@ -337,7 +337,7 @@ const KeywordInfo kImplicitKeywords[] = {
     {"component", kObj, Component, nullptr, "component strength, radius, <centre>",
      "a sphere component of a blob (POV-Ray's old syntax)"},
     {"hierarchy", kObj, IgnoredBlobFlag, nullptr, "hierarchy [bool]",
-     "POV-Ray's blob bounding hierarchy (accepted; snell needs none)"},
+     "POV-Ray's blob and height_field bounding hierarchy (accepted; snell always has one)"},
     {"contained_by", 0, nullptr, BuildContainedBy, "contained_by { box {..} | sphere {..} }",
      "the container of an isosurface"},
     {"threshold", kObj, Threshold, nullptr, "threshold T",

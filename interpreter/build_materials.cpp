@@ -289,21 +289,7 @@ Value BuildImageMap(Interp& in, Stream& s, const grammar::Expr& block, const Blo
                                               "before the name (png, jpeg, tiff, exr...)",
                                               im.path));
     }
-    // Found like an include file.
-    std::vector<fs::path> dirs{fs::path(in.sources.Path(st.pathRange.file)).parent_path()};
-    for (const std::string& lib : in.options.libraryPaths) dirs.emplace_back(lib);
-    if (!in.options.stdlibPath.empty()) dirs.emplace_back(in.options.stdlibPath);
-    fs::path asked(im.path);
-    std::error_code ec;
-    if (asked.is_absolute()) {
-        if (fs::is_regular_file(asked, ec)) im.resolvedPath = asked.string();
-    } else {
-        for (const fs::path& d : dirs)
-            if (fs::is_regular_file(d / asked, ec)) {
-                im.resolvedPath = (d / asked).string();
-                break;
-            }
-    }
+    im.resolvedPath = FindDataFile(in, im.path, st.pathRange);
     if (im.resolvedPath.empty())
         in.Fail(st.pathRange, fmt::format("cannot find image file '{}'", im.path));
     return Value::Block(ValueKind::ImageMap, std::make_shared<scene::ImageMap>(std::move(im)));

@@ -402,24 +402,12 @@ std::string ReadString(Interp& in, Stream& s, std::string_view what, support::So
 /// (timrom.ttf, cyrvetic.ttf, crystal.ttf, povlogo.ttf) are installed; ".ttf" is added to a
 /// name without an extension, as POV-Ray does.
 std::string FindFont(Interp& in, const std::string& name, support::SourceRange at) {
-    namespace fs = std::filesystem;
-    std::vector<fs::path> dirs{fs::path(in.sources.Path(at.file)).parent_path()};
-    for (const std::string& lib : in.options.libraryPaths) dirs.emplace_back(lib);
-    if (!in.options.stdlibPath.empty()) dirs.emplace_back(in.options.stdlibPath);
-    dirs.emplace_back("/usr/share/fonts/truetype/povray");
-    std::error_code ec;
+    constexpr const char* kFonts = "/usr/share/fonts/truetype/povray";
+    std::string found = FindDataFile(in, name, at, kFonts);
     // POV-Ray adds ".ttf" to a name without an extension (`ttf "cyrvetic"`).
-    std::vector<fs::path> names{fs::path(name)};
-    if (!fs::path(name).has_extension()) names.emplace_back(name + ".ttf");
-    for (const fs::path& asked : names) {
-        if (asked.is_absolute()) {
-            if (fs::is_regular_file(asked, ec)) return asked.string();
-            continue;
-        }
-        for (const fs::path& d : dirs)
-            if (fs::is_regular_file(d / asked, ec)) return (d / asked).string();
-    }
-    return "";
+    if (found.empty() && !std::filesystem::path(name).has_extension())
+        found = FindDataFile(in, name + ".ttf", at, kFonts);
+    return found;
 }
 
 /// text { ttf "font.ttf" "string" thickness [, offset] [modifiers] }

@@ -440,9 +440,8 @@ constexpr std::string_view kUnsupportedBlocks[] = {
     "material_map",  "color_map",      "colour_map",   "pigment_map",
     "normal_map",    "texture_map",   "slope_map",      "warp",
     "spline",
-    "height_field",
     "parametric",
-    "julia_fractal", "bicubic_patch", 
+    "julia_fractal", 
     "ovus",          "lemon",          "sphere_sweep", "light_group",
 };
 

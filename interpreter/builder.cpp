@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 namespace snell::interp {
 
@@ -187,6 +188,21 @@ Arg ReadArg(Interp& in, Stream& s, ArgType type, std::string_view what) {
     a.owner = t.owner;
     a.value = Convert(in, t.value, type, t.range, what);
     return a;
+}
+
+std::string FindDataFile(Interp& in, const std::string& name, support::SourceRange at,
+                         const char* extraDir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::path asked(name);
+    if (asked.is_absolute()) return fs::is_regular_file(asked, ec) ? asked.string() : "";
+    std::vector<fs::path> dirs{fs::path(in.sources.Path(at.file)).parent_path()};
+    for (const std::string& lib : in.options.libraryPaths) dirs.emplace_back(lib);
+    if (!in.options.stdlibPath.empty()) dirs.emplace_back(in.options.stdlibPath);
+    if (extraDir) dirs.emplace_back(extraDir);
+    for (const fs::path& d : dirs)
+        if (fs::is_regular_file(d / asked, ec)) return (d / asked).string();
+    return "";
 }
 
 double ReadFloat(Interp& in, Stream& s, std::string_view what, support::SourceRange* at) {

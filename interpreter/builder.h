@@ -78,6 +78,11 @@ Value Convert(Interp& in, const Value& v, ArgType type, support::SourceRange ran
               std::string_view what);
 
 double ReadFloat(Interp& in, Stream& s, std::string_view what, support::SourceRange* at = nullptr);
+/// A file a scene names (image, font), found like an include file: an absolute name as it is,
+/// else in the folder of the file that names it (`at`), the -L folders, snell's stdlib, then
+/// `extraDir` if given. Empty when it is nowhere.
+std::string FindDataFile(Interp& in, const std::string& name, support::SourceRange at,
+                         const char* extraDir = nullptr);
 glm::dvec3 ReadVector(Interp& in, Stream& s, std::string_view what,
                       support::SourceRange* at = nullptr);
 scene::Colour ReadColour(Interp& in, Stream& s, std::string_view what,

@@ -11,7 +11,7 @@ const Registry& Registry::Get() {
 
 Registry::Registry() {
     for (auto family : {ObjectKeywords(), MaterialKeywords(), SceneKeywords(), TransformKeywords(),
-                        FunctionKeywords(), ImplicitKeywords()})
+                        FunctionKeywords(), ImplicitKeywords(), SurfaceKeywords()})
         rows.insert(rows.end(), family.begin(), family.end());
     for (std::size_t i = 0; i < rows.size(); ++i) byName[rows[i].name].push_back(i);
 }

@@ -100,6 +100,7 @@ std::span<const KeywordInfo> SceneKeywords();
 std::span<const KeywordInfo> AtmosphereKeywords();  ///< sky_sphere, fog (in SceneKeywords)
 std::span<const KeywordInfo> TransformKeywords();
 std::span<const KeywordInfo> FunctionKeywords();
+std::span<const KeywordInfo> SurfaceKeywords();  ///< build_surfaces.cpp
 std::span<const KeywordInfo> ImplicitKeywords();
 
 }  // namespace snell::interp

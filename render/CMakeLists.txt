@@ -10,6 +10,7 @@ add_library(snell_render STATIC
     csg.cpp
     differentials.cpp
     geometry_query.cpp
+    height_map.cpp
     integrator.cpp
     light.cpp
     material.cpp
@@ -23,7 +24,9 @@ add_library(snell_render STATIC
     shapes/cone.cpp
     shapes/cylinder.cpp
     shapes/disc.cpp
+    shapes/bicubic_patch.cpp
     shapes/font.cpp
+    shapes/height_field.cpp
     shapes/lathe.cpp
     shapes/mesh.cpp
     shapes/plane.cpp
@@ -36,9 +39,11 @@ add_library(snell_render STATIC
 )
 target_include_directories(snell_render PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Freetype REQUIRED)  # text { ttf } (Debian libfreetype-dev)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)  # height_field PNGs (Debian libspng-dev)
 target_link_libraries(snell_render
     PUBLIC snell_scene snell_function snell_support snell_texture glm::glm Threads::Threads
-    PRIVATE snell_options Freetype::Freetype)
+    PRIVATE snell_options Freetype::Freetype PkgConfig::SPNG)
 
 # The render driver's sources (film, sampler, image output) are listed by their owner.
 include(${CMAKE_CURRENT_SOURCE_DIR}/render_driver.cmake OPTIONAL)

@@ -12,6 +12,7 @@
 #include "render/shapes/cone.h"
 #include "render/shapes/cylinder.h"
 #include "render/shapes/disc.h"
+#include "render/shapes/height_field.h"
 #include "render/shapes/isosurface.h"
 #include "render/shapes/lathe.h"
 #include "render/shapes/mesh.h"
@@ -98,6 +99,7 @@ struct RenderScene {
     std::deque<MeshShape> meshShapes;
     std::deque<Poly> polys;
     std::deque<Blob> blobs;
+    std::deque<HeightField> heightFields;
     std::deque<CsgNode> csgNodes;
     std::deque<ClippedPrimitive> clipped;  ///< clipped_by
     std::deque<Affine> affines;

@@ -4,6 +4,9 @@
 // deduplicates materials by content, and decides which subsystems the scene needs.
 
 #include "render/render_scene.h"
+
+#include "render/height_map.h"
+#include "render/shapes/bicubic_patch.h"
 #include "render/shapes/font.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -45,6 +48,7 @@ std::size_t RenderScene::MemoryBytes() const {
              polys.size() * sizeof(Poly) + blobs.size() * sizeof(Blob);
     for (const TriangleMesh& m : meshes) bytes += m.MemoryBytes();
     bytes += meshShapes.size() * sizeof(MeshShape);
+    for (const HeightField& h : heightFields) bytes += h.MemoryBytes();
     for (const Profile& p : profiles)
         bytes += sizeof(Profile) + p.Segments().capacity() * sizeof(ProfileSegment);
     for (const CsgNode& c : csgNodes)
@@ -489,6 +493,26 @@ Shape* Builder::MakeShape(const Object& o, const Transform& worldFromObject) {
             const auto& b = std::get<scene::Blob>(o.shape);
             if (b.components.empty()) return degenerate("blob");
             Shape* sh = &out.blobs.emplace_back(b);
+            sh->worldFromObject = affine();
+            return sh;
+        }
+        case scene::ShapeKind::HeightField: {
+            const auto& h = std::get<scene::HeightField>(o.shape);
+            HeightGrid grid;
+            std::string error;
+            if (!LoadHeightGrid(h, &grid, &error)) {
+                diags.Error(o.range, "height_field: " + error);
+                return nullptr;
+            }
+            Shape* sh = &out.heightFields.emplace_back(grid.width, grid.depth, grid.values,
+                                                       h.smooth, h.waterLevel);
+            sh->worldFromObject = affine();
+            return sh;
+        }
+        case scene::ShapeKind::BicubicPatch: {
+            const auto& b = std::get<scene::BicubicPatch>(o.shape);
+            const TriangleMesh* mesh = &out.meshes.emplace_back(BicubicPatchMesh(b));
+            Shape* sh = &out.meshShapes.emplace_back(mesh);
             sh->worldFromObject = affine();
             return sh;
         }

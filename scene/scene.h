@@ -383,6 +383,33 @@ struct PolygonShape {
     std::vector<glm::dvec3> points;
 };
 
+/// `height_field { [type] "file" | function W, H { f } [smooth] [water_level L] }`: the unit
+/// square x, z in [0, 1] under heights y in [0, 1) from an image (its top row at z = 1) or
+/// from f(x, 1 - z, 0) sampled on a W x H grid; POV-Ray's two triangles per grid cell. The
+/// solid is what lies below the surface over the square (no bottom); hits below the water
+/// level are left out.
+struct HeightField {
+    std::string format;        ///< image: "png", "pgm", "ppm", "tga"...
+    std::string path;          ///< as written in the scene
+    std::string resolvedPath;  ///< found like an include file
+    std::shared_ptr<const fn::Program> function;  ///< instead of an image
+    std::string functionText;
+    int functionWidth = 0, functionHeight = 0;
+    bool smooth = false;
+    double waterLevel = 0.0;
+    bool hierarchy = true;  ///< POV-Ray's bounding hierarchy switch (snell always has one)
+};
+
+/// `bicubic_patch { type T [flatness F] [u_steps U] [v_steps V] <p1> ... <p16> }`: a Bezier
+/// patch (the points row by row), rendered as POV-Ray does: 2^U x 2^V cells of two smooth
+/// triangles each, their corners on the surface. A surface, not a solid.
+struct BicubicPatch {
+    int type = 0;
+    double flatness = 0.0;
+    int uSteps = 0, vSteps = 0;
+    std::array<glm::dvec3, 16> points{};
+};
+
 enum class CsgOp { Union, Merge, Intersection, Difference };
 
 struct Object;
@@ -502,13 +529,16 @@ enum class ShapeKind {
     Polygon,
     Poly,
     Superellipsoid,
-    Blob
+    Blob,
+    HeightField,
+    BicubicPatch
 };
 
 /// One node of the object tree: a primitive or a CSG of children.
 struct Object {
     std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg, Isosurface,
-                 Lathe, Sor, Mesh, PolygonShape, Poly, Superellipsoid, Blob>
+                 Lathe, Sor, Mesh, PolygonShape, Poly, Superellipsoid, Blob, HeightField,
+                 BicubicPatch>
         shape;
     /// Maps this object's own coordinates to its parent's (the world for top-level objects).
     Transform parentFromObject;

@@ -172,6 +172,25 @@ class TextPrinter {
             void operator()(const Superellipsoid& x) {
                 s = "superellipsoid e " + Num(x.e) + " n " + Num(x.n);
             }
+            /// The file's name without its folder: an export names it by its absolute path.
+            static std::string FileName(const std::string& path) {
+                std::size_t slash = path.find_last_of('/');
+                return slash == std::string::npos ? path : path.substr(slash + 1);
+            }
+            void operator()(const BicubicPatch& x) {
+                s = "bicubic_patch type " + std::to_string(x.type) + " flatness " +
+                    Num(x.flatness) + " u_steps " + std::to_string(x.uSteps) + " v_steps " +
+                    std::to_string(x.vSteps);
+                for (const glm::dvec3& p : x.points) s += " " + Vec(p);
+            }
+            void operator()(const HeightField& x) {
+                s = "height_field " +
+                    (x.function ? "function " + std::to_string(x.functionWidth) + " " +
+                                      std::to_string(x.functionHeight) + " { " +
+                                      x.functionText + " }"
+                                : x.format + " \"" + FileName(x.path) + "\"") +
+                    (x.smooth ? " smooth" : "") + " water_level " + Num(x.waterLevel);
+            }
             void operator()(const Isosurface& x) {
                 s = "isosurface function { " + x.functionText + " } contained_by " +
                     (x.sphereContainer ? "sphere " + Vec(x.center) + " " + Num(x.radius)
@@ -426,6 +445,20 @@ class JsonWriter {
             }
             void operator()(const Superellipsoid& x) {
                 s += "\"kind\":\"superellipsoid\",\"e\":" + N(x.e) + ",\"n\":" + N(x.n);
+            }
+            void operator()(const BicubicPatch& x) {
+                s += "\"kind\":\"bicubic_patch\",\"type\":" + std::to_string(x.type) +
+                     ",\"flatness\":" + N(x.flatness) + ",\"uSteps\":" + std::to_string(x.uSteps) +
+                     ",\"vSteps\":" + std::to_string(x.vSteps) + ",\"points\":[";
+                for (std::size_t i = 0; i < x.points.size(); ++i) s += (i ? "," : "") + V(x.points[i]);
+                s += "]";
+            }
+            void operator()(const HeightField& x) {
+                s += "\"kind\":\"height_field\",\"format\":" + Quote(x.format) +
+                     ",\"path\":" + Quote(x.path) + ",\"function\":" + Quote(x.functionText) +
+                     ",\"functionWidth\":" + std::to_string(x.functionWidth) +
+                     ",\"functionHeight\":" + std::to_string(x.functionHeight) +
+                     ",\"smooth\":" + B(x.smooth) + ",\"waterLevel\":" + N(x.waterLevel);
             }
             void operator()(const Isosurface& x) {
                 s += "\"kind\":\"isosurface\",\"function\":" + Quote(x.functionText) +

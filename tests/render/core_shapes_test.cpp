@@ -450,6 +450,120 @@ TEST(CoreClip, TheSurfaceIsKeptOnlyInsideTheClipAndTheInsideShows) {
     }
 }
 
+/// A 9 x 7 height field of hashed heights, as the renderer builds it.
+HeightField TestField(double waterLevel) {
+    std::vector<std::uint16_t> v;
+    for (int k = 0; k < 9 * 7; ++k) v.push_back(static_cast<std::uint16_t>((k * 40503u) % 65536));
+    return HeightField(9, 7, v, false, waterLevel);
+}
+
+TEST(CoreHeightField, HitsLieOnTheGridTrianglesAndSpansAgreeWithInside) {
+    HeightField hf = TestField(0.0);
+    std::mt19937_64 rng(77);
+    int hits = 0, bad = 0;
+    for (int i = 0; i < 2000; ++i) {
+        dvec3 target(Uniform(rng, 0, 1), Uniform(rng, 0, 1), Uniform(rng, 0, 1));
+        dvec3 origin = target - 3.0 * RandomDirection(rng);
+        Ray ray(origin, glm::normalize(target - origin));
+        Hit hit;
+        if (hf.Intersect(ray, &hit, false)) {
+            ++hits;
+            SurfaceInteraction si = hf.Interact(ray, hit, false);
+            // On the surface over its (x, z), within rounding.
+            if (std::abs(si.p.y - hf.SurfaceHeight(si.p.x, si.p.z)) > 1e-9) ++bad;
+        }
+        SpanList spans;
+        hf.Spans(ray, kInfinity, &spans);
+        for (int k = 0; k < 8; ++k) {
+            double t = Uniform(rng, 0, 6);
+            bool inSpan = false;
+            for (const Span& s : spans) inSpan = inSpan || (s.in.t < t && s.out.t > t);
+            bool inside = hf.Inside(ray(t));
+            // Points within rounding of a boundary may go either way.
+            bool nearEnd = false;
+            for (const Span& s : spans)
+                nearEnd = nearEnd || std::abs(s.in.t - t) < 1e-9 || std::abs(s.out.t - t) < 1e-9;
+            if (inSpan != inside && !nearEnd) ++bad;
+        }
+    }
+    EXPECT_GT(hits, 500);
+    EXPECT_EQ(bad, 0);
+}
+
+TEST(CoreHeightField, RaysThroughGridEdgesAndVerticesNeverPassThrough) {
+    HeightField hf = TestField(0.0);
+    int misses = 0;
+    // Straight down through every vertex, every edge midpoint and along the diagonals.
+    for (int j = 0; j <= 12; ++j)
+        for (int i = 0; i <= 16; ++i) {
+            double x = i / 16.0, z = j / 12.0;
+            Ray down(dvec3(x, 2, z), dvec3(0, -1, 0));
+            Hit hit;
+            if (!hf.Intersect(down, &hit, false)) ++misses;
+            // From above the square (the field has no side walls to enter through).
+            dvec3 back = 2.0 * glm::normalize(dvec3(0.5 - x, 4, 0.5 - z));
+            Ray slanted(dvec3(x, 0, z) + back, -glm::normalize(back));
+            Hit h2;
+            if (!hf.Intersect(slanted, &h2, false)) ++misses;
+        }
+    EXPECT_EQ(misses, 0);
+}
+
+TEST(CoreHeightField, HitsBelowTheWaterLevelAreLeftOut) {
+    HeightField hf = TestField(0.5);
+    std::mt19937_64 rng(5);
+    int hits = 0;
+    for (int i = 0; i < 500; ++i) {
+        Ray down(dvec3(Uniform(rng, 0, 1), 2, Uniform(rng, 0, 1)), dvec3(0, -1, 0));
+        Hit hit;
+        if (!hf.Intersect(down, &hit, false)) {
+            EXPECT_LT(hf.SurfaceHeight(down.o.x, down.o.z), 0.5 + 1e-12);
+            continue;
+        }
+        ++hits;
+        EXPECT_GE(down(hit.t).y, 0.5 - 1e-12);
+    }
+    EXPECT_GT(hits, 50);
+}
+
+// Not among the ShapeProperties cases: its smooth normals are shading normals, and a ray
+// spawned just inside their hemisphere may still cross the flat triangle (the shading
+// terminator), which that test counts as a spurious hit.
+TEST(CoreBicubicPatch, VerticesLieOnTheBezierSurfaceAndNormalsAreUnit) {
+    scene::BicubicPatch patch;  // a saddle
+    patch.uSteps = 3;
+    patch.vSteps = 2;
+    for (int r = 0; r < 4; ++r)
+        for (int k = 0; k < 4; ++k)
+            patch.points[static_cast<std::size_t>(r * 4 + k)] =
+                dvec3(k - 1.5, 0.4 * (k - 1.5) * (r - 1.5), r - 1.5);
+    scene::Object o = MakeObject(patch);
+    Built b = BuildOne(o, scene::Transform());
+    ASSERT_NE(b.shape, nullptr);
+    EXPECT_EQ(b.scene->meshes.front().TriangleCount(), 2u * 8 * 4);
+    // The saddle is y = 0.4 x z exactly (bilinear control net): every hit lies on it, and
+    // rays straight down through the 9 x 5 grid points never slip between triangles.
+    std::mt19937_64 rng(3);
+    for (int i = 0; i < 300; ++i) {
+        dvec3 p(Uniform(rng, -1.5, 1.5), 0, Uniform(rng, -1.5, 1.5));
+        Ray down(dvec3(p.x, 5, p.z), dvec3(0, -1, 0));
+        Hit hit;
+        ASSERT_TRUE(b.shape->Intersect(down, &hit, false));
+        SurfaceInteraction si = b.shape->Interact(down, hit, false);
+        // Flat triangles between grid points of a curved surface: close, not exact.
+        EXPECT_NEAR(si.p.y, 0.4 * si.p.x * si.p.z, 0.06);
+        EXPECT_NEAR(glm::length(si.n), 1.0, 1e-12);
+    }
+    for (int j = 0; j <= 4; ++j)
+        for (int i = 0; i <= 8; ++i) {
+            double u = -1.5 + 3.0 * i / 8, w = -1.5 + 3.0 * j / 4;
+            Ray down(dvec3(w, 5, u), dvec3(0, -1, 0));
+            Hit hit;
+            ASSERT_TRUE(b.shape->Intersect(down, &hit, false)) << i << " " << j;
+            EXPECT_NEAR(down(hit.t).y, 0.4 * w * u, 1e-12);
+        }
+}
+
 TEST(CoreSphere, DistantSphereHitsStayAccurate) {
     // numerics.md: a unit sphere 1e8 away. The naive quadratic loses ~0.87 of the radius;
     // the geometric discriminant keeps the hit on the surface to a few ULPs.

@@ -8,7 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace snell::render {
 namespace {
@@ -119,7 +122,8 @@ class CoreImageMap : public ::testing::Test {
   protected:
     void SetUp() override {
         dir = fs::temp_directory_path() /
-              ("snell_core_texture_" + std::to_string(::testing::UnitTest::GetInstance()
+              ("snell_core_texture_" + std::to_string(::getpid()) + "_" +
+               std::to_string(::testing::UnitTest::GetInstance()
                                                          ->current_test_info()
                                                          ->line()));
         fs::create_directories(dir);

@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 namespace snell::render {
 namespace {
 
@@ -32,9 +34,11 @@ double SrgbToLinear(double c) {
     return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
 }
 
+/// A folder of this test's own: the process id keeps concurrent runs (other worktrees, other
+/// ctest jobs) from removing each other's files.
 fs::path TestDir() {
     fs::path dir = fs::path(testing::TempDir()) /
-                   ("snell_texeval_" +
+                   ("snell_texeval_" + std::to_string(::getpid()) + "_" +
                     std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir);
     fs::create_directories(dir);
