@@ -37,6 +37,7 @@ const char* ShapeName(scene::ShapeKind kind, const scene::Object& o) {
         case scene::ShapeKind::Blob: return "blob";
         case scene::ShapeKind::HeightField: return "height_field";
         case scene::ShapeKind::BicubicPatch: return "bicubic_patch";
+        case scene::ShapeKind::SphereSweep: return "sphere_sweep";
         case scene::ShapeKind::Csg:
             switch (o.AsCsg()->op) {
                 case scene::CsgOp::Union: return "union";

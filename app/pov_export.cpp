@@ -716,6 +716,17 @@ private:
                     out += " }";
                 }
             }
+            void operator()(const scene::SphereSweep& w) {
+                static const char* kSplines[] = {"linear_spline", "b_spline", "cubic_spline"};
+                out += std::string("sphere_sweep { ") + kSplines[static_cast<int>(w.spline)] + " " +
+                       std::to_string(w.spheres.size());
+                for (const glm::dvec4& p : w.spheres) {
+                    out += ", ";
+                    AppendVector(out, glm::dvec3(p));
+                    out += ", ";
+                    AppendNumber(out, p.w);
+                }
+            }
             void operator()(const scene::BicubicPatch& b) {
                 out += "bicubic_patch { type " + std::to_string(b.type) + " flatness ";
                 AppendNumber(out, b.flatness);

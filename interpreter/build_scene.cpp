@@ -442,7 +442,7 @@ constexpr std::string_view kUnsupportedBlocks[] = {
     "spline",
     "parametric",
     "julia_fractal", 
-    "ovus",          "lemon",          "sphere_sweep", "light_group",
+    "ovus",          "lemon",          "light_group",
 };
 
 constexpr CtxSet kCam = ctx::Camera;

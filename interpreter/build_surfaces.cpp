@@ -1,4 +1,5 @@
-// Surfaces from data: height_field (an image or a function on a grid) and bicubic_patch.
+// Shapes from data: height_field (an image or a function on a grid), bicubic_patch and
+// sphere_sweep.
 
 #include "function/program.h"
 
@@ -194,6 +195,57 @@ Value BuildBicubicPatch(Interp& in, Stream& s, const grammar::Expr& b, const Blo
     return BuildFamilyShape(in, s, b, PatchInit, TakePatchPoint, CheckPatch);
 }
 
+// ------------------------------------------------------------------------------ sphere_sweep
+
+void SweepArgs(Interp& in, Stream& s, scene::Object& o) {
+    scene::SphereSweep w;
+    const Token& t = s.Peek();
+    if (t.IsKeyword("linear_spline"))
+        w.spline = scene::SweepSpline::Linear;
+    else if (t.IsKeyword("b_spline"))
+        w.spline = scene::SweepSpline::BSpline;
+    else if (t.IsKeyword("cubic_spline"))
+        w.spline = scene::SweepSpline::Cubic;
+    else
+        in.Fail(t.kind == Token::Kind::End ? s.EndRange() : t.range,
+                fmt::format("sphere_sweep needs linear_spline, b_spline or cubic_spline first, "
+                            "found {}",
+                            Describe(t)));
+    s.Take();
+    support::SourceRange at;
+    double n = ReadFloat(in, s, "the number of spheres (a float)", &at);
+    std::size_t least = w.spline == scene::SweepSpline::Linear ? 2 : 4;
+    if (!(n >= static_cast<double>(least)) || n > 1e6 || n != std::floor(n))
+        in.Fail(at, fmt::format("a {} sphere_sweep needs at least {} spheres, not {}",
+                                w.spline == scene::SweepSpline::Linear ? "linear_spline"
+                                                                        : "curved",
+                                least, n));
+    for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+        glm::dvec3 c = ReadVector(in, s, "the centre of a sphere (a vector)");
+        support::SourceRange rAt;
+        double r = ReadFloat(in, s, "the radius of a sphere (a float)", &rAt);
+        if (!(r >= 0) || !std::isfinite(r)) in.Fail(rAt, "a sphere's radius must be 0 or more");
+        w.spheres.emplace_back(c, r);
+    }
+    in.CountBytes(w.spheres.size() * sizeof(glm::dvec4));
+    o.shape = std::move(w);
+}
+
+void Tolerance(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    auto* w = std::get_if<scene::SphereSweep>(&ObjectOf(st).shape);
+    if (!w) in.Fail(kw.range, fmt::format("'tolerance' applies to sphere_sweep, not {}", st.Name()));
+    w->tolerance = ReadFloat(in, s, "the tolerance (a float)");
+}
+
+/// sphere_sweep { linear_spline | b_spline | cubic_spline N, <c1>, r1, ... <cN>, rN
+///                [tolerance T] [modifiers] }
+///   the space a sphere fills moving along the spline of centres and radii (at least 2
+///   spheres for linear_spline, 4 for the curves); tolerance is POV-Ray's self-shadowing
+///   distance, which snell does not need
+Value BuildSphereSweep(Interp& in, Stream& s, const grammar::Expr& b, const BlockState*) {
+    return BuildFamilyShape(in, s, b, SweepArgs, nullptr, nullptr);
+}
+
 constexpr CtxSet kObj = ctx::Object;
 
 const KeywordInfo kSurfaceKeywords[] = {
@@ -209,6 +261,11 @@ const KeywordInfo kSurfaceKeywords[] = {
     {"type", kObj, PatchType, nullptr, "type 0|1", "bicubic_patch: POV-Ray's storage type"},
     {"flatness", kObj, Flatness, nullptr, "flatness F",
      "bicubic_patch: POV-Ray's subdivision stop (snell always subdivides fully)"},
+    {"sphere_sweep", 0, nullptr, BuildSphereSweep,
+     "sphere_sweep { linear_spline | b_spline | cubic_spline N, <c>, r, ... [tolerance T] }",
+     "a sphere of varying radius swept along a spline"},
+    {"tolerance", kObj, Tolerance, nullptr, "tolerance T",
+     "sphere_sweep: POV-Ray's depth tolerance (accepted; snell needs none)"},
     {"u_steps", kObj, USteps, nullptr, "u_steps U", "bicubic_patch: 2^U cells along u"},
     {"v_steps", kObj, VSteps, nullptr, "v_steps V", "bicubic_patch: 2^V cells along v"},
 };

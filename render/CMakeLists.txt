@@ -32,6 +32,7 @@ add_library(snell_render STATIC
     shapes/plane.cpp
     shapes/prism.cpp
     shapes/sphere.cpp
+    shapes/sphere_sweep.cpp
     shapes/torus.cpp
     shapes/isosurface.cpp
     shapes/poly.cpp

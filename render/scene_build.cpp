@@ -7,6 +7,7 @@
 
 #include "render/height_map.h"
 #include "render/shapes/bicubic_patch.h"
+#include "render/shapes/sphere_sweep.h"
 #include "render/shapes/font.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -516,6 +517,7 @@ Shape* Builder::MakeShape(const Object& o, const Transform& worldFromObject) {
             sh->worldFromObject = affine();
             return sh;
         }
+        case scene::ShapeKind::SphereSweep:  // Visit: spheres and cones
         case scene::ShapeKind::Text:  // VisitText
         case scene::ShapeKind::Csg:
             break;
@@ -575,6 +577,13 @@ void Builder::Visit(const Object& o, const Transform& worldFromParent, Context c
         return;
     }
     if (o.Kind() == scene::ShapeKind::Text) return VisitText(o, worldFromObject, ctx, inCsg, prims, ids);
+    if (o.Kind() == scene::ShapeKind::SphereSweep) {
+        // A merge of spheres and cones in the sweep's place, with its texture and flags.
+        scene::Object solid = SphereSweepSolid(std::get<scene::SphereSweep>(o.shape));
+        solid.inverse = o.inverse;
+        solid.range = o.range;
+        return Visit(solid, worldFromObject, ctx, inCsg, prims, ids, false);
+    }
     Shape* shape = MakeShape(o, worldFromObject);
     if (!shape) return;
     shape->inverse = o.inverse;

@@ -14,6 +14,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "scene/transform.h"
 #include "support/page_allocator.h"
@@ -410,6 +411,16 @@ struct BicubicPatch {
     std::array<glm::dvec3, 16> points{};
 };
 
+enum class SweepSpline { Linear, BSpline, Cubic };
+/// `sphere_sweep { linear_spline | b_spline | cubic_spline N, <c>, r, ... [tolerance T] }`:
+/// the space a sphere of varying radius fills moving along the spline of centres and radii
+/// (x, y, z, radius per entry).
+struct SphereSweep {
+    SweepSpline spline = SweepSpline::Linear;
+    std::vector<glm::dvec4> spheres;
+    double tolerance = 1e-6;  ///< POV-Ray's depth tolerance (snell needs none)
+};
+
 enum class CsgOp { Union, Merge, Intersection, Difference };
 
 struct Object;
@@ -531,14 +542,15 @@ enum class ShapeKind {
     Superellipsoid,
     Blob,
     HeightField,
-    BicubicPatch
+    BicubicPatch,
+    SphereSweep
 };
 
 /// One node of the object tree: a primitive or a CSG of children.
 struct Object {
     std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg, Isosurface,
                  Lathe, Sor, Mesh, PolygonShape, Poly, Superellipsoid, Blob, HeightField,
-                 BicubicPatch>
+                 BicubicPatch, SphereSweep>
         shape;
     /// Maps this object's own coordinates to its parent's (the world for top-level objects).
     Transform parentFromObject;

@@ -177,6 +177,12 @@ class TextPrinter {
                 std::size_t slash = path.find_last_of('/');
                 return slash == std::string::npos ? path : path.substr(slash + 1);
             }
+            void operator()(const SphereSweep& x) {
+                static const char* kSplines[] = {"linear_spline", "b_spline", "cubic_spline"};
+                s = std::string("sphere_sweep ") + kSplines[static_cast<int>(x.spline)] + " " +
+                    std::to_string(x.spheres.size());
+                for (const glm::dvec4& p : x.spheres) s += " " + Vec(glm::dvec3(p)) + " " + Num(p.w);
+            }
             void operator()(const BicubicPatch& x) {
                 s = "bicubic_patch type " + std::to_string(x.type) + " flatness " +
                     Num(x.flatness) + " u_steps " + std::to_string(x.uSteps) + " v_steps " +
@@ -445,6 +451,13 @@ class JsonWriter {
             }
             void operator()(const Superellipsoid& x) {
                 s += "\"kind\":\"superellipsoid\",\"e\":" + N(x.e) + ",\"n\":" + N(x.n);
+            }
+            void operator()(const SphereSweep& x) {
+                s += "\"kind\":\"sphere_sweep\",\"spline\":" +
+                     std::to_string(static_cast<int>(x.spline)) + ",\"spheres\":[";
+                for (std::size_t i = 0; i < x.spheres.size(); ++i)
+                    s += (i ? "," : "") + V(glm::dvec3(x.spheres[i])) + "," + N(x.spheres[i].w);
+                s += "]";
             }
             void operator()(const BicubicPatch& x) {
                 s += "\"kind\":\"bicubic_patch\",\"type\":" + std::to_string(x.type) +

@@ -564,6 +564,78 @@ TEST(CoreBicubicPatch, VerticesLieOnTheBezierSurfaceAndNormalsAreUnit) {
         }
 }
 
+TEST(CoreSphereSweep, LinearSweepIsTheEnvelopeOfItsSpheresAndSpansAgreeWithInside) {
+    scene::SphereSweep sweep;
+    sweep.spheres = {{-1, 0, 0, 0.3}, {0, 0.8, 0, 0.5}, {1, 0, 0.3, 0.2}};
+    scene::Scene sc;
+    sc.objects.push_back(MakeObject(sweep));
+    auto built = testing::BuildCore(sc);
+    auto all = built->aggregate.All();
+    ASSERT_EQ(all.size(), 1u);
+    const Primitive* solid = all[0];
+    // Inside the envelope: within a sphere of radius r(s) around c(s) for some s on a segment
+    // (densely sampled; the sampled spheres lie inside the exact envelope).
+    auto nearInside = [&](const dvec3& p, double margin) {
+        for (std::size_t k = 0; k + 1 < sweep.spheres.size(); ++k)
+            for (int i = 0; i <= 2000; ++i) {
+                glm::dvec4 q = glm::mix(sweep.spheres[k], sweep.spheres[k + 1], i / 2000.0);
+                if (glm::length(p - dvec3(q)) < q.w + margin) return true;
+            }
+        return false;
+    };
+    std::mt19937_64 rng(11);
+    int bad = 0, inside = 0, hits = 0;
+    for (int i = 0; i < 300; ++i) {
+        dvec3 p(Uniform(rng, -1.4, 1.4), Uniform(rng, -0.5, 1.4), Uniform(rng, -0.6, 0.6));
+        bool in = solid->Inside(p);
+        inside += in;
+        if (in != nearInside(p, 0.0) && nearInside(p, 2e-3) == nearInside(p, -2e-3)) ++bad;
+        Ray ray(p, RandomDirection(rng));
+        SpanList spans;
+        solid->Spans(ray, kInfinity, &spans);
+        bool inSpan = false;
+        for (const Span& sp : spans) inSpan = inSpan || (sp.in.t < 0 && sp.out.t > 0);
+        if (inSpan != in) ++bad;
+        Ray toward(dvec3(p.x, 3, p.z), dvec3(0, -1, 0));
+        Hit hit;
+        if (solid->Intersect(toward, &hit, false)) {
+            ++hits;
+            dvec3 q = toward(hit.t);
+            // On the envelope: inside for a hair more, outside for a hair less.
+            if (!nearInside(q, 2e-3) || nearInside(q, -2e-3)) ++bad;
+        }
+    }
+    EXPECT_EQ(bad, 0);
+    EXPECT_GT(inside, 20);
+    EXPECT_GT(hits, 50);
+}
+
+TEST(CoreSphereSweep, CurvedSweepsFollowTheirSplines) {
+    // A b_spline of collinear, equally spaced spheres of one radius is a straight capsule
+    // from the second sphere's centre to the one before the last (the B-spline's ends there:
+    // (p0 + 4 p1 + p2) / 6); the Catmull-Rom cubic_spline runs from sphere 1 to sphere n - 2.
+    for (auto spline : {scene::SweepSpline::BSpline, scene::SweepSpline::Cubic}) {
+        scene::SphereSweep sweep;
+        sweep.spline = spline;
+        for (int k = 0; k < 5; ++k) sweep.spheres.emplace_back(k, 0, 0, 0.25);
+        scene::Scene sc;
+        sc.objects.push_back(MakeObject(sweep));
+        auto built = testing::BuildCore(sc);
+        const Primitive* solid = built->aggregate.All().at(0);
+        EXPECT_TRUE(solid->Inside(dvec3(2, 0.2, 0)));
+        EXPECT_FALSE(solid->Inside(dvec3(2, 0.3, 0)));
+        // Both splines start at x = 1 and end at x = 3 here.
+        EXPECT_TRUE(solid->Inside(dvec3(0.8, 0, 0)));
+        EXPECT_FALSE(solid->Inside(dvec3(0.7, 0, 0)));
+        EXPECT_TRUE(solid->Inside(dvec3(3.2, 0, 0)));
+        EXPECT_FALSE(solid->Inside(dvec3(3.3, 0, 0)));
+        Hit hit;
+        Ray down(dvec3(2.1, 3, 0), dvec3(0, -1, 0));
+        ASSERT_TRUE(solid->Intersect(down, &hit, false));
+        EXPECT_NEAR(down(hit.t).y, 0.25, 1e-9);
+    }
+}
+
 TEST(CoreSphere, DistantSphereHitsStayAccurate) {
     // numerics.md: a unit sphere 1e8 away. The naive quadratic loses ~0.87 of the radius;
     // the geometric discriminant keeps the hit on the surface to a few ULPs.
