@@ -297,10 +297,30 @@ private:
         }
     }
 
+    /// A layered texture inside a texture_map or a block pattern can only be written as an
+    /// identifier: declares each (inner ones first) as SnellLayeredN.
+    void DeclareLayeredEntries(const scene::Texture& t, int& next) {
+        for (const scene::TextureMapEntry& e : t.map) {
+            if (!e.texture) continue;
+            DeclareLayeredEntries(*e.texture, next);
+            if (e.texture->layers.empty() || textureNames.count(e.texture.get())) continue;
+            std::string name = "SnellLayered" + std::to_string(next++);
+            out += "#declare " + name + " =\n";
+            WriteTextureBody(*e.texture, 0, {});
+            out += "\n";
+            textureNames.emplace(e.texture.get(), std::move(name));
+        }
+        for (const auto& layer : t.layers)
+            if (layer) DeclareLayeredEntries(*layer, next);
+    }
+
     /// Textures used more than once get a #declare, named in first-use order (deterministic).
     void DeclareSharedTextures() {
         std::vector<const scene::Texture*> order;
         CountTextures(scene.objects, order);
+        int layered = 1;
+        for (const scene::Texture* t : order) DeclareLayeredEntries(*t, layered);
+        if (layered > 1) out += '\n';
         int next = 1;
         for (const scene::Texture* t : order) {
             if (textureUses[t] < 2) continue;
@@ -315,6 +335,12 @@ private:
 
     void WritePigment(const scene::Pigment& p) {
         out += "pigment { ";
+        WritePigmentBody(p);
+        out += " }";
+    }
+
+    /// What goes inside pigment { } (and into a pigment_map entry).
+    void WritePigmentBody(const scene::Pigment& p) {
         switch (p.kind) {
             case scene::PigmentKind::Solid: AppendColour(out, p.colour); break;
             case scene::PigmentKind::Checker:
@@ -327,7 +353,6 @@ private:
             case scene::PigmentKind::Pattern: WritePattern(p); break;
         }
         AppendTransform(out, p.textureFromPigment);
-        out += " }";
     }
 
     /// A pattern pigment: the keyword, its modifiers, its warps and its colour_map or list.
@@ -338,11 +363,31 @@ private:
         }
         const scene::Pattern& pat = *p.pattern;
         WritePatternHead(pat);
-        for (int i = 0; i < p.listCount; ++i) {
-            out += i ? ", " : " ";
-            AppendColour(out, p.listColours[static_cast<std::size_t>(i)]);
+        bool block = pat.kind == scene::PatternKind::Checker ||
+                     pat.kind == scene::PatternKind::Brick || pat.kind == scene::PatternKind::Hexagon;
+        if (block && p.pigmentMap) {
+            for (const scene::PigmentMapEntry& e : p.pigmentMap->entries) {
+                out += ' ';
+                WritePigment(e.pigment);
+            }
+        } else {
+            for (int i = 0; i < p.listCount; ++i) {
+                out += i ? ", " : " ";
+                AppendColour(out, p.listColours[static_cast<std::size_t>(i)]);
+            }
         }
         WritePatternModifiers(pat);
+        if (p.pigmentMap && !block) {
+            out += " pigment_map {";
+            for (const scene::PigmentMapEntry& e : p.pigmentMap->entries) {
+                out += " [";
+                AppendNumber(out, e.value);
+                out += ' ';
+                WritePigmentBody(e.pigment);
+                out += ']';
+            }
+            out += " }";
+        }
         if (p.colourMap) {
             out += " color_map {";
             for (const scene::MapEntry& e : p.colourMap->entries) {
@@ -500,8 +545,31 @@ private:
     /// `texture { pigment {...} finish {...} matrix <...> }`: the texture's own transform,
     /// then `placement` (where the object puts it), as one matrix.
     void WriteTextureBody(const scene::Texture& t, int depth, const scene::Transform& placement) {
+        if (!t.layers.empty()) {
+            // A layered texture: its layers one after the other, the bottom one first.
+            for (std::size_t i = 0; i < t.layers.size(); ++i) {
+                if (i) {
+                    out += '\n';
+                    Indent(depth);
+                }
+                WriteTextureBody(*t.layers[i], depth, placement * t.objectFromTexture);
+            }
+            return;
+        }
         out += "texture {\n";
+        WriteTextureInner(t, depth, placement);
+        Indent(depth);
+        out += '}';
+    }
+
+    /// The lines inside texture { } (each indented, ending with a newline).
+    void WriteTextureInner(const scene::Texture& t, int depth, const scene::Transform& placement) {
         Indent(depth + 1);
+        if (t.pattern) {
+            WritePatternedTexture(t, depth);
+            WriteTransformLine(placement * t.objectFromTexture, depth + 1);
+            return;
+        }
         WritePigment(t.pigment);
         out += '\n';
         std::size_t before = out.size();
@@ -518,8 +586,47 @@ private:
             out += '\n';
         }
         WriteTransformLine(placement * t.objectFromTexture, depth + 1);
-        Indent(depth);
-        out += '}';
+    }
+
+    /// A texture_map or a block pattern of textures (layered entries by their declared name).
+    void WritePatternedTexture(const scene::Texture& t, int depth) {
+        const scene::Pattern& pat = *t.pattern;
+        WritePatternHead(pat);
+        bool block = pat.kind == scene::PatternKind::Checker ||
+                     pat.kind == scene::PatternKind::Brick || pat.kind == scene::PatternKind::Hexagon;
+        if (!block) {
+            WritePatternModifiers(pat);
+            out += " texture_map {";
+        }
+        for (const scene::TextureMapEntry& e : t.map) {
+            const scene::Texture* entry = e.texture.get();
+            out += '\n';
+            Indent(depth + 2);
+            auto named = textureNames.find(entry);
+            if (named != textureNames.end() && !entry->layers.empty()) {
+                if (block) {
+                    out += "texture { " + named->second + " }";
+                } else {
+                    out += "[";
+                    AppendNumber(out, e.value);
+                    out += " " + named->second + "]";
+                }
+                continue;
+            }
+            if (block) {
+                if (entry) WriteTextureBody(*entry, depth + 2, {});
+                continue;
+            }
+            out += "[";
+            AppendNumber(out, e.value);
+            out += '\n';
+            if (entry) WriteTextureInner(*entry, depth + 2, {});
+            Indent(depth + 2);
+            out += ']';
+        }
+        if (!block) out += " }";
+        else WritePatternModifiers(pat);
+        out += '\n';
     }
 
     void WriteTexture(const scene::Object& o, int depth) {

@@ -79,9 +79,20 @@ class PigmentState : public PatternBlock {
         pigment = p;
         if (p.pattern) pattern = *p.pattern;
         colourMap = p.colourMap;
+        pigmentMap = p.pigmentMap;
         listColours = p.listColours;
         listCount = p.listCount;
+        listPigments = false;
+        if (p.kind == scene::PigmentKind::Checker) {
+            // Editable as the checker pattern (Finished() makes it a plain checker again).
+            pigment.kind = scene::PigmentKind::Pattern;
+            pattern = scene::Pattern{};
+            pattern.kind = scene::PatternKind::Checker;
+            listColours = {p.checker[0], p.checker[1], scene::Colour{}};
+            listCount = 2;
+        }
     }
+    bool TakeListEntry(Interp& in, Stream& s, int index) override;
     void StartPattern(scene::PatternKind kind) override {
         pigment.kind = scene::PigmentKind::Pattern;
         pattern.kind = kind;
@@ -97,6 +108,13 @@ class PigmentState : public PatternBlock {
         if (t.value.Is(ValueKind::ColourMap)) {
             colourMap =
                 std::make_shared<const scene::ColourMap>(t.value.Payload<scene::ColourMap>());
+            pigmentMap.reset();
+            return true;
+        }
+        if (t.value.Is(ValueKind::PigmentMap)) {
+            pigmentMap =
+                std::make_shared<const scene::PigmentMap>(t.value.Payload<scene::PigmentMap>());
+            colourMap.reset();
             return true;
         }
         if (t.value.Is(ValueKind::ImageMap)) {
@@ -119,25 +137,37 @@ class PigmentState : public PatternBlock {
     /// The pigment with the pattern state folded in.
     scene::Pigment Finished() {
         scene::Pigment p = pigment;
-        if (p.kind == scene::PigmentKind::Checker && patternModifiers) {
-            // Turbulence or a wave on a checker: the general pattern path evaluates it.
-            p.kind = scene::PigmentKind::Pattern;
-            pattern.kind = scene::PatternKind::Checker;
-            listColours = {p.checker[0], p.checker[1], scene::Colour{}};
-            listCount = 2;
+        bool list = IsBlockPattern(pattern.kind);
+        if (p.kind == scene::PigmentKind::Pattern && pattern.kind == scene::PatternKind::Checker &&
+            !patternModifiers && !listPigments && pattern.warps.empty()) {
+            // A plain checker of two colours: the renderer filters it in closed form.
+            p.kind = scene::PigmentKind::Checker;
+            p.checker = {listColours[0], listColours[1]};
         }
         if (p.kind == scene::PigmentKind::Pattern) {
             p.pattern = std::make_shared<const scene::Pattern>(pattern);
-            p.colourMap = colourMap;
+            p.colourMap = list ? nullptr : colourMap;
             p.listColours = listColours;
             p.listCount = listCount;
+            p.pigmentMap = list ? nullptr : pigmentMap;
+            if (list && listPigments) {
+                auto map = std::make_shared<scene::PigmentMap>();
+                for (int i = 0; i < listCount; ++i)
+                    map->entries.push_back({static_cast<double>(i), entries[static_cast<std::size_t>(i)]});
+                p.pigmentMap = std::move(map);
+            }
         } else {
             p.pattern.reset();
             p.colourMap.reset();
+            p.pigmentMap.reset();
         }
         return p;
     }
     scene::Pigment pigment;
+    std::shared_ptr<const scene::PigmentMap> pigmentMap;
+    /// A block pattern's entries as pigments (colours made solid), used when any is a pigment.
+    std::array<scene::Pigment, 3> entries{};
+    bool listPigments = false;
     scene::Transform placement;
     scene::Transform local;
     bool setsPattern = false;
@@ -148,16 +178,21 @@ bool IsColourToken(const Token& t) {
            t.IsValue(ValueKind::Vector);
 }
 
-// checker [colour [, colour]]
-void Checker(Interp& in, Stream& s, BlockState& st, const Token&) {
-    auto& p = static_cast<PigmentState&>(st);
-    p.pigment.kind = scene::PigmentKind::Checker;
-    // POV-Ray's defaults when no colours are given.
-    p.pigment.checker = {scene::Colour{{0, 0, 1}, 0, 0}, scene::Colour{{0, 1, 0}, 0, 0}};
-    for (int i = 0; i < 2 && IsColourToken(s.Peek()); ++i)
-        p.pigment.checker[static_cast<std::size_t>(i)] =
-            ContinueColour(in, s, ReadColour(in, s, "a checker colour"));
-    p.setsPattern = true;
+bool PigmentState::TakeListEntry(Interp& in, Stream& s, int index) {
+    auto i = static_cast<std::size_t>(index);
+    const Token& next = s.Peek();
+    if (IsColourToken(next)) {
+        listColours[i] = ContinueColour(in, s, ReadColour(in, s, "a colour of the pattern"));
+        entries[i] = scene::Pigment{};
+        entries[i].colour = listColours[i];
+        entries[i].range = next.range;
+        return true;
+    }
+    if (!next.IsValue(ValueKind::Pigment)) return false;
+    Token t = s.Take();
+    entries[i] = t.value.Payload<scene::Pigment>();
+    listPigments = true;
+    return true;
 }
 
 // quick_color C: a preview colour for POV-Ray's low quality modes; meaningless here.
@@ -179,19 +214,24 @@ void UnsupportedPattern(Interp& in, Stream& s, BlockState& st, const Token& kw) 
 constexpr std::string_view kUnsupportedPatterns[] = {
     "aoi",         "average",       "cells",      "crackle",    "cubic",   "density_file",
     "facets",      "image_pattern", "julia",      "magnet",     "mandel",  "pavement",
-    "pigment_map", "quilted",       "slope",      "solid",      "spiral2",
+    "quilted",     "slope",         "solid",      "spiral2",
     "square",      "tiling",        "triangular", "uv_mapping", "warp",
 };
 
-Value BuildPigment(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
-    PigmentState st(block, context);
-    ReadBody(in, s, st);
+/// The pigment a finished body describes.
+scene::Pigment CompletePigment(PigmentState& st) {
     // The block's own transforms apply where the pattern currently is: conjugate them by
     // the placement so that `translate x  pigment { scale 2 }` scales the moved pattern.
     scene::Transform local =
         st.placement.IsIdentity() ? st.local : st.placement.Inverted() * st.local * st.placement;
     st.pigment.textureFromPigment = local * st.pigment.textureFromPigment;
-    return Value::Block(ValueKind::Pigment, std::make_shared<scene::Pigment>(st.Finished()));
+    return st.Finished();
+}
+
+Value BuildPigment(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
+    PigmentState st(block, context);
+    ReadBody(in, s, st);
+    return Value::Block(ValueKind::Pigment, std::make_shared<scene::Pigment>(CompletePigment(st)));
 }
 
 // ------------------------------------------------------------------------------ image_map
@@ -576,52 +616,222 @@ Value BuildInterior(Interp& in, Stream& s, const grammar::Expr& block, const Blo
 // ------------------------------------------------------------------------------ texture
 
 /// texture { [Ident] [pigment { }] [finish { }] [normal { }] [modifiers] }
-///   Ident       a declared texture to start from
-///   modifiers   translate rotate scale matrix transform: move the whole texture
-class TextureState : public BlockState {
+/// texture { pattern texture_map { [V texture body] ... } [pattern modifiers] [modifiers] }
+/// texture { checker|brick|hexagon texture { } texture { } ... [modifiers] }
+/// texture { tiles texture { } tile2 texture { } }
+///   Ident        a declared texture to start from (a layered one too)
+///   texture_map  a patterned texture: each entry is shaded in full and the colours blended
+///   modifiers    translate rotate scale matrix transform: move the whole texture
+class TextureState : public PatternBlock {
   public:
     /// POV-Ray starts every texture { } from the default texture (`#default` included).
     TextureState(const grammar::Expr& block, const scene::Texture* defaults)
-        : BlockState(ctx::Texture, block) {
+        : PatternBlock(ctx::Texture, block) {
         if (defaults) value.texture = *defaults;
         value.texture.range = block.range;
     }
     void ApplyTransform(Interp&, const scene::Transform& t, support::SourceRange) override {
         value.texture.objectFromTexture = t * value.texture.objectFromTexture;
     }
+    void StartPattern(scene::PatternKind kind) override {
+        pattern.kind = kind;
+        has = true;
+    }
+    bool HasPattern() const override { return has; }
+    bool TakeListEntry(Interp&, Stream& s, int index) override {
+        if (!s.Peek().IsValue(ValueKind::Texture)) return false;
+        Token t = s.Take();
+        list[static_cast<std::size_t>(index)] =
+            std::make_shared<const scene::Texture>(t.value.Payload<TextureValue>().texture);
+        return true;
+    }
+    /// The plain texture that pigment, finish and normal items edit: the top layer of a
+    /// layered texture (copied once), else the texture itself.
+    scene::Texture& Plain() {
+        auto& layers = value.texture.layers;
+        if (layers.empty()) return value.texture;
+        if (!topCopied) {
+            layers.back() = std::make_shared<scene::Texture>(*layers.back());
+            topCopied = true;
+        }
+        return const_cast<scene::Texture&>(*layers.back());
+    }
+    const scene::Texture& Plain() const {
+        const auto& layers = value.texture.layers;
+        return layers.empty() ? value.texture : *layers.back();
+    }
     bool TakeValue(Interp& in, Stream&, Token& t) override {
         switch (t.value.Kind()) {
             case ValueKind::Texture:
                 value = t.value.Payload<TextureValue>();
                 value.texture.range = block.range;
+                topCopied = false;
+                return true;
+            case ValueKind::TextureMap:
+                map = t.value.Payload<TextureMapValue>().entries;
+                hasMap = true;
                 return true;
             case ValueKind::Pigment:
-                value.texture.pigment = t.value.Payload<scene::Pigment>();
+                Plain().pigment = t.value.Payload<scene::Pigment>();
                 return true;
             case ValueKind::Finish: {
                 const FinishValue& f = t.value.Payload<FinishValue>();
-                value.texture.finish = f.finish;
+                Plain().finish = f.finish;
                 if (f.ior) value.finishIor = f.ior;
                 return true;
             }
             case ValueKind::Normal:
-                value.texture.normal = TextureNormalOf(t.value.Payload<NormalValue>());
+                Plain().normal = TextureNormalOf(t.value.Payload<NormalValue>());
                 return true;
             default:
                 return false;
         }
     }
-    const scene::Pigment* CurrentPigment() const override { return &value.texture.pigment; }
-    const scene::Finish* CurrentFinish() const override { return &value.texture.finish; }
-    const scene::Normal* CurrentNormal() const override { return value.texture.normal.get(); }
+    const scene::Pigment* CurrentPigment() const override { return &Plain().pigment; }
+    const scene::Finish* CurrentFinish() const override { return &Plain().finish; }
+    const scene::Normal* CurrentNormal() const override { return Plain().normal.get(); }
     scene::Transform PigmentPlacement() const override { return value.texture.objectFromTexture; }
     TextureValue value;
+    std::array<std::shared_ptr<const scene::Texture>, 3> list{};
+    std::vector<scene::TextureMapEntry> map;
+    bool has = false, hasMap = false, topCopied = false;
 };
+
+/// A block pattern's texture that was not given: the default texture.
+std::shared_ptr<const scene::Texture> DefaultEntry(Interp& in) {
+    return in.defaultTexture ? in.defaultTexture : scene::DefaultTexture();
+}
+
+/// The texture a finished body describes (a patterned one gets its entries).
+TextureValue CompleteTexture(Interp& in, TextureState& st) {
+    scene::Texture& t = st.value.texture;
+    if (st.patternModifiers && !st.has)
+        in.Warn(st.block.range, "pattern modifiers in a texture without a pattern have no effect");
+    if (!st.has) return std::move(st.value);
+    t.pattern = std::make_shared<const scene::Pattern>(st.pattern);
+    t.layers.clear();
+    t.map.clear();
+    if (IsBlockPattern(st.pattern.kind)) {
+        for (int i = 0; i < st.listCount; ++i) {
+            auto e = st.list[static_cast<std::size_t>(i)];
+            if (!e) e = DefaultEntry(in);
+            t.map.push_back({static_cast<double>(i), std::move(e)});
+        }
+    } else if (st.hasMap) {
+        t.map = st.map;
+    } else {
+        in.Fail(st.block.range, fmt::format("a texture with the '{}' pattern needs a texture_map",
+                                            scene::PatternKindName(st.pattern.kind)));
+    }
+    return std::move(st.value);
+}
 
 Value BuildTexture(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
     TextureState st(block, in.defaultTexture.get());
     ReadBody(in, s, st);
-    return Value::Block(ValueKind::Texture, std::make_shared<TextureValue>(std::move(st.value)));
+    return Value::Block(ValueKind::Texture,
+                        std::make_shared<TextureValue>(CompleteTexture(in, st)));
+}
+
+/// tiles { texture { } tile2 texture { } }: the old form of a checker of two textures (a
+/// texture value, so the enclosing texture { } becomes this patterned texture).
+class TilesState : public BlockState {
+  public:
+    using BlockState::BlockState;
+    bool TakeValue(Interp&, Stream&, Token& t) override {
+        if (!t.value.Is(ValueKind::Texture)) return false;
+        // POV-Ray puts the first texture where checker puts its second one (measured).
+        tiles[second ? 0 : 1] =
+            std::make_shared<const scene::Texture>(t.value.Payload<TextureValue>().texture);
+        return true;
+    }
+    std::array<std::shared_ptr<const scene::Texture>, 2> tiles{};
+    bool second = false;
+};
+
+void Tile2(Interp&, Stream&, BlockState& st, const Token&) {
+    static_cast<TilesState&>(st).second = true;
+}
+
+Value BuildTiles(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
+    TilesState st(ctx::Tiles, block);
+    ReadBody(in, s, st);
+    auto value = std::make_shared<TextureValue>();
+    scene::Texture& t = value->texture;
+    t.range = block.range;
+    auto pattern = std::make_shared<scene::Pattern>();
+    pattern->kind = scene::PatternKind::Checker;
+    t.pattern = std::move(pattern);
+    for (std::size_t i = 0; i < 2; ++i) {
+        auto e = st.tiles[i];
+        if (!e) e = DefaultEntry(in);
+        t.map.push_back({static_cast<double>(i), std::move(e)});
+    }
+    return Value::Block(ValueKind::Texture, std::move(value));
+}
+
+// ------------------------------------------------------------------------------ maps
+
+/// pigment_map { [Ident] [V pigment body] ... } and texture_map { [Ident] [V texture body] }:
+/// each entry's body is read as the inside of a pigment { } or texture { } block (from the
+/// default one). Entries come in increasing order; between two, both are evaluated and
+/// blended.
+class BodyMapState : public BlockState {
+  public:
+    BodyMapState(const grammar::Expr& block, ValueKind kind) : BlockState(0, block), kind(kind) {}
+    bool TakeValue(Interp& in, Stream&, Token& t) override {
+        if (t.value.Is(ValueKind::PigmentMap) && kind == ValueKind::PigmentMap) {
+            pigments = t.value.Payload<scene::PigmentMap>();
+            return true;
+        }
+        if (t.value.Is(ValueKind::TextureMap) && kind == ValueKind::TextureMap) {
+            textures = t.value.Payload<TextureMapValue>();
+            return true;
+        }
+        if (!t.source || t.source->kind != grammar::Expr::Kind::Entry) return false;
+        const grammar::Expr& entry = *t.source;
+        Stream es(in, grammar::Tok::RBracket, entry.range);
+        es.SetEndRange(EntryEndRange(entry));
+        double v = ReadFloat(in, es, "the entry's value (a float)");
+        if (kind == ValueKind::PigmentMap) {
+            PigmentState ps(entry, nullptr);
+            ReadBody(in, es, ps);
+            pigments.entries.push_back({v, CompletePigment(ps)});
+        } else {
+            TextureState ts(entry, in.defaultTexture.get());
+            ReadBody(in, es, ts);
+            textures.entries.push_back(
+                {v, std::make_shared<const scene::Texture>(CompleteTexture(in, ts).texture)});
+        }
+        if (pigments.entries.size() > 256 || textures.entries.size() > 256)
+            in.Fail(entry.range, fmt::format("a {} has at most 256 entries", KindName(kind)));
+        return true;
+    }
+    ValueKind kind;
+    scene::PigmentMap pigments;
+    TextureMapValue textures;
+};
+
+template <class Entries>
+void SortEntries(Interp& in, const grammar::Expr& block, Entries& e) {
+    auto less = [](const auto& a, const auto& b) { return a.value < b.value; };
+    if (std::is_sorted(e.begin(), e.end(), less)) return;
+    in.Warn(block.range, fmt::format("{} entries are not in increasing order; sorted", block.text));
+    std::stable_sort(e.begin(), e.end(), less);
+}
+
+Value BuildBodyMap(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
+    bool pigment = block.text == "pigment_map";
+    BodyMapState st(block, pigment ? ValueKind::PigmentMap : ValueKind::TextureMap);
+    ReadBody(in, s, st);
+    if (pigment) {
+        SortEntries(in, block, st.pigments.entries);
+        return Value::Block(ValueKind::PigmentMap,
+                            std::make_shared<scene::PigmentMap>(std::move(st.pigments)));
+    }
+    SortEntries(in, block, st.textures.entries);
+    return Value::Block(ValueKind::TextureMap,
+                        std::make_shared<TextureMapValue>(std::move(st.textures)));
 }
 
 // ------------------------------------------------------------------------------ normal
@@ -804,11 +1014,16 @@ const KeywordInfo kMaterialKeywords[] = {
      "bumps keep their depth when scaled (ignored)"},
     {"material", 0, nullptr, BuildMaterial, "material { [Ident] texture interior }",
      "a texture and an interior together"},
+    {"pigment_map", 0, nullptr, BuildBodyMap, "pigment_map { [value pigment body] ... }",
+     "the pigments of a pattern's values"},
+    {"texture_map", 0, nullptr, BuildBodyMap, "texture_map { [value texture body] ... }",
+     "the textures of a pattern's values (each shaded, then blended)"},
+    {"tiles", 0, nullptr, BuildTiles, "tiles { texture { } tile2 texture { } }",
+     "old form of a checker of two textures"},
+    {"tile2", ctx::Tiles, Tile2, nullptr, "tile2 texture { }", "the second texture of tiles"},
     {"image_map", 0, nullptr, BuildImageMap,
      "image_map { [format] \"file\" map_type interpolate once }", "an image as a pigment pattern"},
 
-    {"checker", kPig, Checker, nullptr, "checker [colour [, colour]]",
-     "alternating unit cubes of two colours"},
     {"quick_color", kPig, QuickColour, nullptr, "quick_color colour", "preview colour (ignored)"},
     {"quick_colour", kPig, QuickColour, nullptr, "quick_colour colour", "preview colour (ignored)"},
 
@@ -863,6 +1078,45 @@ const KeywordInfo kMaterialKeywords[] = {
 };
 
 }  // namespace
+
+namespace {
+
+/// Appends the plain layers of `t`, placed by `outer`, bottom first. False when `t` is a
+/// patterned texture (POV-Ray does not accept one as a layer).
+bool AppendLayers(const scene::Texture& t, const scene::Transform& outer,
+                  std::vector<std::shared_ptr<const scene::Texture>>& out) {
+    if (t.pattern) return false;
+    if (!t.layers.empty()) {
+        scene::Transform placed = outer * t.objectFromTexture;
+        for (const auto& layer : t.layers)
+            if (layer && !AppendLayers(*layer, placed, out)) return false;
+        return true;
+    }
+    if (outer.IsIdentity()) {
+        out.push_back(std::make_shared<const scene::Texture>(t));
+    } else {
+        auto copy = std::make_shared<scene::Texture>(t);
+        copy->objectFromTexture = outer * t.objectFromTexture;
+        out.push_back(std::move(copy));
+    }
+    return true;
+}
+
+}  // namespace
+
+TextureValue LayerTextures(Interp& in, const TextureValue& bottom,
+                           const scene::Transform& bottomPlacement, const TextureValue& top,
+                           const scene::Transform& topPlacement, support::SourceRange at) {
+    TextureValue r;
+    r.texture.range = top.texture.range;
+    if (!AppendLayers(bottom.texture, bottomPlacement, r.texture.layers) ||
+        !AppendLayers(top.texture, topPlacement, r.texture.layers))
+        in.Fail(at, "a patterned texture (texture_map, or a checker, brick or hexagon of "
+                    "textures) cannot be a layer of a layered texture (POV-Ray does not accept "
+                    "it either); declare the layers inside one of its entries instead");
+    r.finishIor = top.finishIor ? top.finishIor : bottom.finishIor;
+    return r;
+}
 
 std::shared_ptr<const scene::Normal> TextureNormalOf(const NormalValue& v) {
     if (!v.normal.pattern) return nullptr;

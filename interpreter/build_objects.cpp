@@ -40,6 +40,17 @@ struct ObjectPart {
 ///     when a texture is attached, the object's transform so far is inverted into
 ///     Object::objectFromTexture, so later transforms apply to both;
 ///   - CSG children without a texture inherit the CSG's (null texture = inherit).
+/// True for a plain texture whose pigment is one colour with no filter or transmit: as the
+/// top of a layered texture it hides every layer under it.
+bool HidesBelow(const scene::Texture& t) {
+    auto opaque = [](const scene::Colour& c) { return c.filter == 0 && c.transmit == 0; };
+    if (!t.IsPlain()) return false;
+    if (t.pigment.kind == scene::PigmentKind::Solid) return opaque(t.pigment.colour);
+    if (t.pigment.kind == scene::PigmentKind::Checker)
+        return opaque(t.pigment.checker[0]) && opaque(t.pigment.checker[1]);
+    return false;
+}
+
 class ObjectState : public BlockState {
   public:
     ObjectState(Interp& in, const grammar::Expr& block, bool csg)
@@ -91,23 +102,31 @@ class ObjectState : public BlockState {
     }
 
     void AttachTexture(Interp& in, const TextureValue& tv, support::SourceRange at) {
-        // POV-Ray would layer the new texture over the one this object already has.
-        if (textureAt.IsValid() || editedAt.IsValid()) {
-            bool second = textureAt.IsValid();
-            support::Diagnostic d{support::Severity::Warning,
-                                  at,
-                                  second ? "a second texture replaces the first: layered textures "
-                                           "are not supported"
-                                         : "this texture replaces the pigment or finish given "
-                                           "before (POV-Ray would layer it on top; snell does not)",
-                                  {}};
-            d.Note(second ? textureAt : editedAt, second ? "the first texture" : "given here");
-            in.Warn(std::move(d));
+        scene::Transform placement = v.object.parentFromObject.Inverted();
+        if (tex && (textureAt.IsValid() || editedAt.IsValid())) {
+            // POV-Ray's layered texture: the new texture goes on top of the one before.
+            if (HidesBelow(tv.texture)) {
+                bool second = textureAt.IsValid();
+                support::Diagnostic d{support::Severity::Warning, at,
+                                      "this texture is layered over the one before and hides "
+                                      "it: its pigment has no filter or transmit",
+                                      {}};
+                d.Note(second ? textureAt : editedAt,
+                       second ? "the texture below" : "the pigment or finish below");
+                in.Warn(std::move(d));
+            }
+            TextureValue bottom;
+            bottom.texture = *tex;
+            TextureValue layered =
+                LayerTextures(in, bottom, v.object.objectFromTexture, tv, placement, at);
+            tex = std::make_shared<scene::Texture>(std::move(layered.texture));
+            v.object.objectFromTexture = scene::Transform();
+        } else {
+            tex = std::make_shared<scene::Texture>(tv.texture);
+            v.object.objectFromTexture = std::move(placement);
         }
         textureAt = at;
         editedAt = {};
-        tex = std::make_shared<scene::Texture>(tv.texture);
-        v.object.objectFromTexture = v.object.parentFromObject.Inverted();
         if (tv.finishIor) {
             finishIor = tv.finishIor;
             finishIorAt = at;

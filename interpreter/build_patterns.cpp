@@ -17,15 +17,10 @@ using scene::PatternKind;
 
 PatternBlock& Pat(BlockState& st) { return static_cast<PatternBlock&>(st); }
 
-bool IsColourValue(const Token& t) {
-    return t.IsValue(ValueKind::Colour) || t.IsValue(ValueKind::Float) ||
-           t.IsValue(ValueKind::Vector);
-}
-
-/// Up to `n` colours after a list pattern's keyword (brick, hexagon).
-void ReadListColours(Interp& in, Stream& s, PatternBlock& b, int n, std::string_view what) {
-    for (int i = 0; i < n && IsColourValue(s.Peek()); ++i)
-        b.listColours[static_cast<std::size_t>(i)] = ReadColour(in, s, what);
+/// Up to `n` entries after a block pattern's keyword (checker, brick, hexagon).
+void ReadListEntries(Interp& in, Stream& s, PatternBlock& b, int n) {
+    for (int i = 0; i < n && b.TakeListEntry(in, s, i); ++i) {
+    }
 }
 
 /// POV-Ray keeps these in single precision (measured: see function/README.md).
@@ -93,7 +88,17 @@ void Brick(Interp& in, Stream& s, BlockState& st, const Token&) {
     b.listColours = {scene::Colour{glm::dvec3(0.5), 0, 0}, scene::Colour{{0.6, 0.15, 0.15}, 0, 0},
                      scene::Colour{}};
     b.listCount = 2;
-    if (st.where == ctx::Pigment) ReadListColours(in, s, b, 2, "a brick colour");
+    ReadListEntries(in, s, b, 2);
+}
+
+/// checker [entry [, entry]]: blue and green by default.
+void Checker(Interp& in, Stream& s, BlockState& st, const Token&) {
+    PatternBlock& b = Pat(st);
+    b.StartPattern(PatternKind::Checker);
+    b.listColours = {scene::Colour{{0, 0, 1}, 0, 0}, scene::Colour{{0, 1, 0}, 0, 0},
+                     scene::Colour{}};
+    b.listCount = 2;
+    ReadListEntries(in, s, b, 2);
 }
 
 /// hexagon [colour [, colour [, colour]]]: blue, green and red by default.
@@ -103,7 +108,7 @@ void Hexagon(Interp& in, Stream& s, BlockState& st, const Token&) {
     b.listColours = {scene::Colour{{0, 0, 1}, 0, 0}, scene::Colour{{0, 1, 0}, 0, 0},
                      scene::Colour{{1, 0, 0}, 0, 0}};
     b.listCount = 3;
-    if (st.where == ctx::Pigment) ReadListColours(in, s, b, 3, "a hexagon colour");
+    ReadListEntries(in, s, b, 3);
 }
 
 /// spiral1 N: N arms winding around the z axis.
@@ -306,7 +311,7 @@ Value BuildSlopeMap(Interp& in, Stream& s, const grammar::Expr& block, const Blo
     return Value::Block(ValueKind::SlopeMap, std::make_shared<SlopeMapValue>(std::move(st.map)));
 }
 
-constexpr CtxSet kPig = ctx::Pigment | ctx::Normal;
+constexpr CtxSet kPig = ctx::Pigment | ctx::Normal | ctx::Texture;
 
 const KeywordInfo kRows[] = {
     {"color_map", 0, nullptr, BuildColourMap, "color_map { [value colour] ... }",
@@ -333,6 +338,8 @@ const KeywordInfo kRows[] = {
     {"mortar", kPig, Mortar, nullptr, "mortar F", "width of the mortar (0.5)"},
     {"hexagon", kPig, Hexagon, nullptr, "hexagon [colour [, colour [, colour]]]",
      "three colours of hexagons in the xz plane"},
+    {"checker", ctx::Pigment | ctx::Texture, Checker, nullptr, "checker [colour [, colour]]",
+     "alternating unit cubes of two colours (pigments, textures)"},
 };
 
 }  // namespace
@@ -341,12 +348,16 @@ std::vector<Token> MapEntryTokens(Interp& in, const grammar::Expr& entry) {
     // The one place that streams a map entry's items (colour_map, slope_map), read live up
     // to the entry's ']'.
     Stream s(in, grammar::Tok::RBracket, entry.range);
-    s.SetEndRange({entry.range.file,
-                   entry.range.end > entry.range.begin ? entry.range.end - 1 : entry.range.end,
-                   entry.range.end});
+    s.SetEndRange(EntryEndRange(entry));
     std::vector<Token> items;
     while (!s.AtEnd()) items.push_back(s.Take());
     return items;
+}
+
+support::SourceRange EntryEndRange(const grammar::Expr& entry) {
+    return {entry.range.file,
+            entry.range.end > entry.range.begin ? entry.range.end - 1 : entry.range.end,
+            entry.range.end};
 }
 
 std::span<const KeywordInfo> PatternKeywords() {

@@ -21,6 +21,10 @@ class PatternBlock : public BlockState {
     virtual void StartPattern(scene::PatternKind kind) = 0;
     /// True when the block already has a pattern that modifiers can apply to.
     virtual bool HasPattern() const = 0;
+    /// The entry `index` of a block pattern's list (checker, brick, hexagon), if the next
+    /// item is one this block takes (a colour or pigment in a pigment, a texture in a
+    /// texture). False: nothing was read.
+    virtual bool TakeListEntry(Interp& in, Stream& s, int index) { return false; }
 
     scene::Pattern pattern;
     std::shared_ptr<const scene::ColourMap> colourMap;
@@ -31,8 +35,16 @@ class PatternBlock : public BlockState {
     bool patternModifiers = false;
 };
 
+/// checker, brick and hexagon: their values are the index of a list entry, not a map value.
+inline bool IsBlockPattern(scene::PatternKind k) {
+    return k == scene::PatternKind::Checker || k == scene::PatternKind::Brick ||
+           k == scene::PatternKind::Hexagon;
+}
+
 /// The items of a map entry `[ ... ]` (colour_map, slope_map), evaluated.
 std::vector<Token> MapEntryTokens(Interp& in, const grammar::Expr& entry);
+/// Where a map entry's body ends (its ']'), for the entry's stream.
+support::SourceRange EntryEndRange(const grammar::Expr& entry);
 
 /// What a texture keeps of a `normal { }`: null when it perturbs nothing (no pattern, or one
 /// snell does not render).

@@ -116,6 +116,13 @@ Value EvalLongVector(Interp& in, const grammar::Expr& e);
 /// The object an object-context modifier applies to.
 scene::Object& ObjectOf(BlockState& state);
 
+/// POV-Ray's layered texture: `top` over `bottom` (either may be layered already), each
+/// placed by its transform (the object's texture placement when it was attached). A patterned
+/// texture as a layer is an error at `at`.
+TextureValue LayerTextures(Interp& in, const TextureValue& bottom,
+                           const scene::Transform& bottomPlacement, const TextureValue& top,
+                           const scene::Transform& topPlacement, support::SourceRange at);
+
 /// Runs `#default { ... }`: changes the default texture for the objects that follow.
 void RunDefault(Interp& in, Stream& s);
 

@@ -141,9 +141,12 @@ void Engine::Declare(const grammar::Token& d) {
                 break;
             }
             Value layer = in.BuildBlockLive(kw, nullptr);
-            in.Warn(kw.range, fmt::format("layered textures are not supported: only the first "
-                                          "layer of '{}' is used",
-                                          name.text));
+            if (!layer.Is(ValueKind::Texture)) break;
+            TextureValue layered =
+                LayerTextures(in, v.Payload<TextureValue>(), {}, layer.Payload<TextureValue>(), {},
+                              kw.range);
+            v = Value::Block(ValueKind::Texture,
+                             std::make_shared<TextureValue>(std::move(layered)));
         }
         TakeSemicolon();
     } catch (const EvalError&) {

@@ -42,6 +42,7 @@ constexpr CtxSet Default = 1u << 13;
 constexpr CtxSet Normal = 1u << 14;
 constexpr CtxSet SkySphere = 1u << 15;
 constexpr CtxSet Fog = 1u << 16;
+constexpr CtxSet Tiles = 1u << 17;  ///< tiles { texture { } tile2 texture { } }
 /// Blocks that take translate/rotate/scale/matrix/transform.
 constexpr CtxSet Transformable =
     Object | Texture | Pigment | Camera | Light | Transform | Material | Normal | SkySphere | Fog;

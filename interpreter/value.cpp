@@ -36,6 +36,12 @@ std::string_view KindName(ValueKind kind) {
             return "color_map";
         case ValueKind::SlopeMap:
             return "slope_map";
+        case ValueKind::PigmentMap:
+            return "pigment_map";
+        case ValueKind::NormalMap:
+            return "normal_map";
+        case ValueKind::TextureMap:
+            return "texture_map";
         case ValueKind::SkySphere:
             return "sky_sphere";
         case ValueKind::File:

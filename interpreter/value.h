@@ -53,6 +53,9 @@ enum class ValueKind : std::uint8_t {
     SkySphere,   ///< `sky_sphere { ... }` (payload scene::SkySphere)
     ObjectPart,  ///< clipped_by, bounded_by, mesh2's lists: parts of an object block
     File,        ///< `#fopen F "name" read|write|append` (payload FileHandle, file_io.cpp)
+    PigmentMap,  ///< `pigment_map { [v pigment] ... }` (payload scene::PigmentMap)
+    NormalMap,   ///< `normal_map { [v normal] ... }` (payload scene::NormalMap)
+    TextureMap,  ///< `texture_map { [v texture] ... }` (payload TextureMapValue)
 };
 
 /// "float", "vector", "object"... for messages.
@@ -86,6 +89,10 @@ struct ReflectionValue {
 struct NormalValue {
     scene::Normal normal;
     bool unsupported = false;  ///< held something snell does not render (it stays smooth)
+};
+
+struct TextureMapValue {
+    std::vector<scene::TextureMapEntry> entries;
 };
 
 struct SlopeMapValue {

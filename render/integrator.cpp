@@ -2,6 +2,7 @@
 
 #include "render/aov.h"
 #include "render/differentials.h"
+#include "render/inline_vector.h"
 #include "render/shading.h"
 
 namespace snell::render {
@@ -159,142 +160,113 @@ double WhittedIntegrator::RelativeIor(const InteriorStack& interiors, std::uint3
 dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteraction& si,
                                double weight, int level, const InteriorStack& interiors,
                                RayStats& stats) const {
-    const Material& mat = scene.materials[si.shape->material];
-    const scene::Finish& fin = mat.Finish();
+    return ShadeMaterial(scene.materials[si.shape->material], ray, si, weight, level, interiors,
+                         stats);
+}
+
+dvec3 WhittedIntegrator::ShadeMaterial(const Material& mat, const RayDifferential& ray,
+                                       const SurfaceInteraction& si, double weight, int level,
+                                       const InteriorStack& interiors, RayStats& stats) const {
+    if (!mat.patterned) return ShadeLayers(mat, ray, si, weight, level, interiors, stats);
+    // A texture_map shades both textures in full and blends the colours (POV-Ray).
+    MapSpan span = mat.EntriesAt(si.p);
+    const Material& a = mat.entries[span.lo];
+    if (span.lo == span.hi) return ShadeMaterial(a, ray, si, weight, level, interiors, stats);
+    const Material& b = mat.entries[span.hi];
+    dvec3 ca = ShadeMaterial(a, ray, si, weight * (1.0 - span.t), level, interiors, stats);
+    dvec3 cb = ShadeMaterial(b, ray, si, weight * span.t, level, interiors, stats);
+    return (1.0 - span.t) * ca + span.t * cb;
+}
+
+/// What the light loop and the reflections need of one layer of a texture.
+struct WhittedIntegrator::LayerShading {
+    const Material* mat = nullptr;
+    PigmentColour pig;
+    dvec3 n{0.0};             ///< the layer's (perturbed) normal, facing the viewer
+    dvec3 att{1.0};           ///< filter of the layers above times the layer's opacity
+    dvec3 above{1.0};         ///< what the layers above let through
+    dvec3 reflectivity{0.0};
+    double reflWeight = 0.0;
+};
+
+dvec3 WhittedIntegrator::ShadeLayers(const Material& top, const RayDifferential& ray,
+                                     const SurfaceInteraction& si, double weight, int level,
+                                     const InteriorStack& interiors, RayStats& stats) const {
     // Distance filter: the footprint grows with the path length from the camera only.
     double width = ray.spread > 0 ? (ray.distance + si.t) * ray.spread : 0.0;
-    PigmentColour pig = PigmentAt(mat, si, width, stats);
-    if (stats.aovs && mat.HasPattern())
-        RecordLookupFootprint(mat, scene.textureFilter, si, width, stats.aovs);
-    // POV-Ray shades with the normal turned towards the viewer, then perturbed by the
-    // texture's normal pattern (lighting, highlights, reflection and refraction all use it).
-    dvec3 n = glm::dot(si.n, ray.d) > 0 ? -si.n : si.n;
-    if (mat.normal) {
-        n = PerturbNormal(*mat.normal, mat.normalPlacement, si.p, n);
-        ++stats.normalPerturbations;
-    }
-    double cosI = std::clamp(-glm::dot(ray.d, n), 0.0, 1.0);
     RayTreeRecorder* rec = stats.recorder;
-    if (rec) {
-        RayNode& node = rec->Current();
-        node.shadingNormal = n;
-        node.cosI = cosI;
-        if (mat.HasPattern())
-            node.lookupFootprint = PatternFootprint(mat, scene.textureFilter, si, width);
-    }
+    const Material& shapeMat = scene.materials[si.shape->material];
+    if (stats.aovs && top.HasPattern() && &top == &shapeMat)
+        RecordLookupFootprint(top, scene.textureFilter, si, width, stats.aovs);
+    // POV-Ray shades with the normal turned towards the viewer, then perturbed by each layer's
+    // normal pattern (lighting, highlights, reflection and refraction all use it).
+    dvec3 facing = glm::dot(si.n, ray.d) > 0 ? -si.n : si.n;
 
-    // Reflectivity (ComputeReflectivity) and the weight of the reflected ray.
-    const scene::Reflection& refl = fin.reflection;
-    dvec3 reflectivity(0.0);
-    double reflWeight = weight;
-    if (mat.reflective) {
-        if (refl.fresnel) {
-            double eta = RelativeIor(interiors, si.shape->interiorId, mat.ior);
-            double f = FresnelReflectance(fin.fresnelMode, cosI, eta);
-            reflectivity = f * refl.max + (1.0 - f) * refl.min;
-            reflWeight *= MaxComponent(reflectivity);
-            if (rec) RecordFresnel(fin.fresnelMode, cosI, eta, f, &rec->Current());
+    // The layers from the top down while they let enough through (POV-Ray's layered texture:
+    // a lower layer is filtered by the ones above it; reflections are not).
+    InlineVector<LayerShading, 2> layers;
+    dvec3 filCol(1.0);
+    double trans = 1.0;
+    dvec3 colour(0.0);
+    for (std::size_t i = 0; i <= top.below.size() && (i == 0 || trans > scene.adcBailout); ++i) {
+        const Material& mat = i == 0 ? top : top.below[i - 1];
+        const scene::Finish& fin = mat.Finish();
+        LayerShading L;
+        L.mat = &mat;
+        if (&mat == &shapeMat || !mat.HasPattern()) {
+            L.pig = PigmentAt(mat, si, width, stats);
         } else {
-            reflWeight *= std::max(MaxComponent(refl.max), MaxComponent(refl.min));
-            double frac = refl.falloff != 1.0 ? std::pow(1.0 - cosI, refl.falloff) : 1.0 - cosI;
-            if (std::abs(frac) < kPovEpsilon)
-                reflectivity = refl.min;
-            else if (std::abs(frac - 1.0) < kPovEpsilon)
-                reflectivity = refl.max;
-            else
-                reflectivity = frac * refl.max + (1.0 - frac) * refl.min;
+            SurfaceInteraction lsi = si;
+            lsi.pTexture = mat.PigmentPoint(si.p);
+            L.pig = PigmentAt(mat, lsi, width, stats);
         }
-        if (refl.metallic != 0) {
-            double f = MetallicFresnel(cosI);
-            reflectivity *= dvec3(1.0) + refl.metallic * (1.0 - f) * (pig.rgb - dvec3(1.0));
+        L.n = facing;
+        if (mat.normal) {
+            L.n = PerturbNormal(*mat.normal, mat.normalPlacement, si.p, facing);
+            ++stats.normalPerturbations;
         }
+        double cosI = std::clamp(-glm::dot(ray.d, L.n), 0.0, 1.0);
+        if (rec && i == 0) {
+            RayNode& node = rec->Current();
+            node.shadingNormal = L.n;
+            node.cosI = cosI;
+            if (mat.HasPattern())
+                node.lookupFootprint = PatternFootprint(mat, scene.textureFilter, si, width);
+        }
+        L.reflWeight = weight * trans;
+        if (mat.reflective) L.reflectivity = Reflectivity(mat, cosI, L.pig, interiors, si, &L.reflWeight, rec);
+        // The layer's own brightness is reduced by its transparency (3.7: opacity).
+        const PigmentColour& pig = L.pig;
+        double opacity = scene.languageVersion < 3.7
+                             ? 1.0 - (pig.filter * MaxComponent(pig.rgb) + pig.transmit)
+                             : 1.0 - pig.filter - pig.transmit;
+        L.above = filCol;
+        L.att = filCol * opacity;
+        colour += pig.rgb * fin.ambient * scene.ambientLight * L.att + pig.rgb * fin.emission * L.att;
+        // What the layer lets through (filter tints, transmit does not).
+        filCol *= pig.Transmitted();
+        if (fin.conserveEnergy && mat.reflective)
+            filCol *= glm::min(dvec3(1.0), dvec3(1.0) - L.reflectivity);
+        trans = std::min(1.0, std::abs(Greyscale(filCol)));
+        layers.push_back(L);
     }
-
-    // The layer's own brightness is reduced by its transparency (3.7: opacity).
-    double att = scene.languageVersion < 3.7
-                     ? 1.0 - (pig.filter * MaxComponent(pig.rgb) + pig.transmit)
-                     : 1.0 - pig.filter - pig.transmit;
-    dvec3 colour = pig.rgb * fin.ambient * scene.ambientLight * att + pig.rgb * fin.emission * att;
     if (rec) {
         rec->Current().local = colour;
-        rec->Current().reflectivity = reflectivity;
+        rec->Current().reflectivity = layers[0].reflectivity;
     }
 
-    if (fin.diffuse != 0 || fin.specular != 0 || fin.phong != 0) {
-        for (std::size_t li = 0; li < scene.lights.size(); ++li) {
-            const RenderLight& light = scene.lights[li];
-            dvec3 l;
-            double dist;
-            if (light.parallel) {
-                // Parallel light arrives along one direction; shadow rays end at the plane
-                // through the light perpendicular to it, and points beyond that plane are lit
-                // unshadowed (measured).
-                l = -light.axis;
-                dist = glm::dot(light.position - si.p, l);
-            } else {
-                dvec3 toLight = light.position - si.p;
-                dist = glm::length(toLight);
-                if (!(dist > 0) || !std::isfinite(dist)) continue;
-                l = toLight / dist;
-            }
-            double cosL = glm::dot(n, l);
-            // double_illuminate: a light behind the surface lights it as if from the front.
-            dvec3 nl = n;
-            if (cosL < -kPovEpsilon && si.shape->doubleIlluminate) {
-                nl = -n;
-                cosL = -cosL;
-            }
-            if (cosL < kPovEpsilon) {  // light behind the surface
-                if (rec) RecordUntracedLight(li, si, l, dist, light.colour, RayEnd::Behind, rec);
-                continue;
-            }
-            dvec3 lc = light.colour;
-            if (light.spot || light.fadePower > 0) {
-                double a = light.Attenuation(l, dist);
-                if (!(a > 0)) {  // outside the spotlight's cone: no light, no shadow ray
-                    if (rec) RecordUntracedLight(li, si, l, dist, dvec3(0.0), RayEnd::Behind, rec);
-                    continue;
-                }
-                lc *= a;
-            }
-            if (scene.shadows && !light.shadowless && dist > 0)
-                lc = LightThrough(si, l, dist, lc, li, stats);
-            else if (rec)
-                RecordUntracedLight(li, si, l, dist, lc, RayEnd::Unshadowed, rec);
-            if (IsBlack(lc)) continue;
-            dvec3 before = colour;
-            if (fin.diffuse > 0)
-                colour += DiffuseIntensity(fin.diffuse, fin.brilliance, cosL) * att * pig.rgb * lc;
-            // POV-Ray's shadowless lights are fill lights: no highlights.
-            double highlight = 0;
-            if (!light.shadowless && fin.phong > 0)
-                highlight += PhongIntensity(fin.phong, fin.phongSize, ray.d, nl, l);
-            if (!light.shadowless && fin.specular > 0)
-                highlight += SpecularIntensity(fin.specular, mat.specularExponent, ray.d, nl, l);
-            if (highlight > 0) {
-                if (fin.metallic > 0) {
-                    double f = MetallicFresnel(cosL);
-                    colour += highlight * lc *
-                              (dvec3(1.0) + fin.metallic * (1.0 - f) * (pig.rgb - dvec3(1.0)));
-                } else {
-                    colour += highlight * lc;
-                }
-            }
-            // The light's share goes to its shadow-ray node (the one that just ended).
-            if (rec) rec->LastEnded().local = colour - before;
-        }
+    bool lit = false;
+    for (const LayerShading& L : layers) {
+        const scene::Finish& f = L.mat->Finish();
+        lit = lit || f.diffuse != 0 || f.specular != 0 || f.phong != 0;
     }
-
-    // What the surface lets through (filter tints, transmit does not).
-    dvec3 filCol = pig.Transmitted();
-    if (fin.conserveEnergy && mat.reflective)
-        filCol *= glm::min(dvec3(1.0), dvec3(1.0) - reflectivity);
-    double trans = std::min(1.0, std::abs(Greyscale(filCol)));
+    if (lit) Lights(layers.data(), layers.size(), si, ray, stats, colour);
 
     bool tir = false;
     if (trans > scene.adcBailout) {
         double w1 = MaxAbsComponent(filCol);
-        dvec3 transmitted = Refract(ray, si, n, weight * w1, level, interiors, &tir, stats);
+        dvec3 transmitted =
+            Refract(ray, si, layers[0].n, weight * w1, level, interiors, &tir, stats);
         // Total internal reflection is not filtered by the surface colour (POV-Ray).
         colour += tir ? transmitted : transmitted * filCol;
         if (rec) {
@@ -302,20 +274,137 @@ dvec3 WhittedIntegrator::Shade(const RayDifferential& ray, const SurfaceInteract
             if (!tir) rec->Current().transmission = filCol;
         }
     }
-    if (!tir && NonZero(reflectivity)) {
-        dvec3 rc = Reflect(ray, si, n, reflWeight, level, interiors, stats);
-        if (rec) rec->LastEnded().factor = reflectivity;
+    if (tir) return colour;
+    for (const LayerShading& L : layers) {
+        if (!NonZero(L.reflectivity)) continue;
+        dvec3 rc = Reflect(ray, si, L.n, L.reflWeight, level, interiors, stats);
+        if (rec) rec->LastEnded().factor = L.reflectivity;
         dvec3 linear = rc;
-        if (mat.reflectExponent != 1.0) {
-            rc = dvec3(std::pow(std::max(rc.x, 0.0), mat.reflectExponent),
-                       std::pow(std::max(rc.y, 0.0), mat.reflectExponent),
-                       std::pow(std::max(rc.z, 0.0), mat.reflectExponent));
+        double exponent = L.mat->reflectExponent;
+        if (exponent != 1.0) {
+            rc = dvec3(std::pow(std::max(rc.x, 0.0), exponent),
+                       std::pow(std::max(rc.y, 0.0), exponent),
+                       std::pow(std::max(rc.z, 0.0), exponent));
         }
-        colour += reflectivity * rc;
+        colour += L.reflectivity * rc;
         // reflection^(1/exponent) is not linear in the child: the difference stays here.
-        if (rec && mat.reflectExponent != 1.0) rec->Current().local += reflectivity * (rc - linear);
+        if (rec && exponent != 1.0) rec->Current().local += L.reflectivity * (rc - linear);
     }
     return colour;
+}
+
+dvec3 WhittedIntegrator::Reflectivity(const Material& mat, double cosI, const PigmentColour& pig,
+                                      const InteriorStack& interiors, const SurfaceInteraction& si,
+                                      double* reflWeight, RayTreeRecorder* rec) const {
+    // ComputeReflectivity, and the weight of the reflected ray.
+    const scene::Finish& fin = mat.Finish();
+    const scene::Reflection& refl = fin.reflection;
+    dvec3 reflectivity(0.0);
+    if (refl.fresnel) {
+        double eta = RelativeIor(interiors, si.shape->interiorId, mat.ior);
+        double f = FresnelReflectance(fin.fresnelMode, cosI, eta);
+        reflectivity = f * refl.max + (1.0 - f) * refl.min;
+        *reflWeight *= MaxComponent(reflectivity);
+        if (rec) RecordFresnel(fin.fresnelMode, cosI, eta, f, &rec->Current());
+    } else {
+        *reflWeight *= std::max(MaxComponent(refl.max), MaxComponent(refl.min));
+        double frac = refl.falloff != 1.0 ? std::pow(1.0 - cosI, refl.falloff) : 1.0 - cosI;
+        if (std::abs(frac) < kPovEpsilon)
+            reflectivity = refl.min;
+        else if (std::abs(frac - 1.0) < kPovEpsilon)
+            reflectivity = refl.max;
+        else
+            reflectivity = frac * refl.max + (1.0 - frac) * refl.min;
+    }
+    if (refl.metallic != 0) {
+        double f = MetallicFresnel(cosI);
+        reflectivity *= dvec3(1.0) + refl.metallic * (1.0 - f) * (pig.rgb - dvec3(1.0));
+    }
+    return reflectivity;
+}
+
+void WhittedIntegrator::Lights(const LayerShading* layers, std::size_t count,
+                               const SurfaceInteraction& si, const RayDifferential& ray,
+                               RayStats& stats, dvec3& colour) const {
+    RayTreeRecorder* rec = stats.recorder;
+    for (std::size_t li = 0; li < scene.lights.size(); ++li) {
+        const RenderLight& light = scene.lights[li];
+        dvec3 l;
+        double dist;
+        if (light.parallel) {
+            // Parallel light arrives along one direction; shadow rays end at the plane
+            // through the light perpendicular to it, and points beyond that plane are lit
+            // unshadowed (measured).
+            l = -light.axis;
+            dist = glm::dot(light.position - si.p, l);
+        } else {
+            dvec3 toLight = light.position - si.p;
+            dist = glm::length(toLight);
+            if (!(dist > 0) || !std::isfinite(dist)) continue;
+            l = toLight / dist;
+        }
+        // The light after its cone and its shadow rays, found for the first layer it lights.
+        bool traced = false, dark = false;
+        dvec3 lc = light.colour;
+        dvec3 before = colour;
+        for (std::size_t k = 0; k < count && !dark; ++k) {
+            const LayerShading& L = layers[k];
+            const scene::Finish& fin = L.mat->Finish();
+            if (fin.diffuse == 0 && fin.specular == 0 && fin.phong == 0) continue;
+            double cosL = glm::dot(L.n, l);
+            // double_illuminate: a light behind the surface lights it as if from the front.
+            dvec3 nl = L.n;
+            if (cosL < -kPovEpsilon && si.shape->doubleIlluminate) {
+                nl = -L.n;
+                cosL = -cosL;
+            }
+            if (cosL < kPovEpsilon) {  // light behind the surface
+                if (rec && k == 0 && !traced)
+                    RecordUntracedLight(li, si, l, dist, light.colour, RayEnd::Behind, rec);
+                continue;
+            }
+            if (!traced) {
+                traced = true;
+                if (light.spot || light.fadePower > 0) {
+                    double a = light.Attenuation(l, dist);
+                    if (!(a > 0)) {  // outside the spotlight's cone: no light, no shadow ray
+                        if (rec)
+                            RecordUntracedLight(li, si, l, dist, dvec3(0.0), RayEnd::Behind, rec);
+                        dark = true;
+                        continue;
+                    }
+                    lc *= a;
+                }
+                if (scene.shadows && !light.shadowless && dist > 0)
+                    lc = LightThrough(si, l, dist, lc, li, stats);
+                else if (rec)
+                    RecordUntracedLight(li, si, l, dist, lc, RayEnd::Unshadowed, rec);
+                if (IsBlack(lc)) dark = true;
+                if (dark) continue;
+            }
+            const PigmentColour& pig = L.pig;
+            if (fin.diffuse > 0)
+                colour += DiffuseIntensity(fin.diffuse, fin.brilliance, cosL) * L.att * pig.rgb * lc;
+            // POV-Ray's shadowless lights are fill lights: no highlights.
+            double highlight = 0;
+            if (!light.shadowless && fin.phong > 0)
+                highlight += PhongIntensity(fin.phong, fin.phongSize, ray.d, nl, l);
+            if (!light.shadowless && fin.specular > 0)
+                highlight += SpecularIntensity(fin.specular, L.mat->specularExponent, ray.d, nl, l);
+            if (highlight > 0) {
+                // Highlights are filtered by the layers above, not by the layer's opacity.
+                if (fin.metallic > 0) {
+                    double f = MetallicFresnel(cosL);
+                    colour += highlight * lc * L.above *
+                              (dvec3(1.0) + fin.metallic * (1.0 - f) * (pig.rgb - dvec3(1.0)));
+                } else {
+                    colour += highlight * lc * L.above;
+                }
+            }
+        }
+        // The light's share goes to its shadow-ray node (the one that ended last).
+        if (rec && traced && !dark) rec->LastEnded().local = colour - before;
+    }
 }
 
 dvec3 WhittedIntegrator::Reflect(const RayDifferential& ray, const SurfaceInteraction& si,
@@ -391,6 +480,23 @@ dvec3 WhittedIntegrator::Refract(const RayDifferential& ray, const SurfaceIntera
     return Li(r, weight, level, false, next, stats, RayKind::Refracted);
 }
 
+dvec3 WhittedIntegrator::Transmittance(const Material& mat, SurfaceInteraction& si,
+                                       RayStats& stats) const {
+    if (mat.patterned) {
+        MapSpan span = mat.EntriesAt(si.p);
+        dvec3 a = Transmittance(mat.entries[span.lo], si, stats);
+        if (span.lo == span.hi) return a;
+        return (1.0 - span.t) * a + span.t * Transmittance(mat.entries[span.hi], si, stats);
+    }
+    si.pTexture = mat.PigmentPoint(si.p);
+    dvec3 t = PigmentAt(mat, si, 0.0, stats).Transmitted();
+    for (const Material& layer : mat.below) {
+        si.pTexture = layer.PigmentPoint(si.p);
+        t *= PigmentAt(layer, si, 0.0, stats).Transmitted();
+    }
+    return t;
+}
+
 dvec3 WhittedIntegrator::LightThrough(const SurfaceInteraction& si, const dvec3& l, double dist,
                                       const dvec3& colour, std::size_t lightIndex,
                                       RayStats& stats) const {
@@ -438,8 +544,7 @@ dvec3 WhittedIntegrator::LightThrough(const SurfaceInteraction& si, const dvec3&
         if (mat.opaque) return done(dvec3(0.0), hit.shape);
         SurfaceInteraction occ = hit.shape->Interact(shadow, hit, false);
         if (!scene.offset.robust) occ.p = shadow(hit.t);
-        occ.pTexture = mat.PigmentPoint(occ.p);
-        filter *= PigmentAt(mat, occ, 0.0, stats).Transmitted();
+        filter *= Transmittance(mat, occ, stats);
         if (rec) rec->Current().occluders.push_back(ShadowOccluder{hit.t, hit.shape, filter});
         if (IsBlack(filter)) return done(dvec3(0.0), hit.shape);
         dvec3 o = scene.offset.Origin(occ, l);

@@ -29,11 +29,33 @@ class WhittedIntegrator {
                        const dvec3& colour, std::size_t lightIndex, RayStats& stats) const;
 
   private:
+    /// What a shadow ray keeps of the light passing the surface at si (all layers; a
+    /// texture_map blends its entries'). Fills si.pTexture on the way.
+    dvec3 Transmittance(const Material& mat, SurfaceInteraction& si, RayStats& stats) const;
     /// The material's pigment at si, counting pattern lookups in `stats`.
     PigmentColour PigmentAt(const Material& mat, const SurfaceInteraction& si, double distanceWidth,
                             RayStats& stats) const;
     dvec3 Shade(const RayDifferential& ray, const SurfaceInteraction& si, double weight, int level,
                 const InteriorStack& interiors, RayStats& stats) const;
+    /// A patterned texture blends its entries' shaded colours; others go to ShadeLayers.
+    dvec3 ShadeMaterial(const Material& mat, const RayDifferential& ray,
+                        const SurfaceInteraction& si, double weight, int level,
+                        const InteriorStack& interiors, RayStats& stats) const;
+    /// POV-Ray's lighted texture: the layers from `top` down (ambient, lights, what they let
+    /// through), then refraction through all of them and each layer's reflection.
+    dvec3 ShadeLayers(const Material& top, const RayDifferential& ray,
+                      const SurfaceInteraction& si, double weight, int level,
+                      const InteriorStack& interiors, RayStats& stats) const;
+    struct LayerShading;
+    /// Adds the light sources' diffuse and highlight terms of the layers to `colour`; each
+    /// light's shadow rays are traced once, for the first layer it lights.
+    void Lights(const LayerShading* layers, std::size_t count, const SurfaceInteraction& si,
+                const RayDifferential& ray, RayStats& stats, dvec3& colour) const;
+    /// The layer's reflectivity at incidence cosine cosI (POV-Ray's ComputeReflectivity);
+    /// scales *reflWeight, the reflected ray's weight, by it.
+    dvec3 Reflectivity(const Material& mat, double cosI, const PigmentColour& pig,
+                       const InteriorStack& interiors, const SurfaceInteraction& si,
+                       double* reflWeight, RayTreeRecorder* rec) const;
     dvec3 Reflect(const RayDifferential& ray, const SurfaceInteraction& si, const dvec3& n,
                   double weight, int level, const InteriorStack& interiors, RayStats& stats,
                   RayKind kind = RayKind::Reflected) const;

@@ -6,9 +6,34 @@ namespace {
 
 PigmentColour FromScene(const scene::Colour& c) { return {c.rgb, c.filter, c.transmit}; }
 
-bool IsOpaque(const scene::Colour& c) { return c.filter == 0 && c.transmit == 0; }
-
 }  // namespace
+
+bool TextureOpaque(const scene::Texture& t) {
+    if (t.pattern) {
+        for (const scene::TextureMapEntry& e : t.map)
+            if (e.texture && !TextureOpaque(*e.texture)) return false;
+        return true;
+    }
+    if (!t.layers.empty()) {
+        for (const auto& layer : t.layers)
+            if (layer && TextureOpaque(*layer)) return true;
+        return false;
+    }
+    return PigmentOpaque(t.pigment);
+}
+
+bool TextureVaries(const scene::Texture& t) {
+    if (t.pattern) return true;
+    for (const auto& layer : t.layers)
+        if (layer && TextureVaries(*layer)) return true;
+    return t.pigment.kind != scene::PigmentKind::Solid;
+}
+
+MapSpan Material::EntriesAt(const dvec3& pWorld) const {
+    const scene::Pattern& pat = *patterned->pattern;
+    return PatternSpan(pat.kind, patterned->map,
+                       PatternValue(pat, worldFromPattern.InversePoint(pWorld)));
+}
 
 PigmentColour Material::Evaluate(const TextureEvaluator* textures, scene::TextureFilter filter,
                                  const SurfaceInteraction& si, double distanceWidth,
@@ -32,6 +57,33 @@ PigmentColour Material::Evaluate(const TextureEvaluator* textures, scene::Textur
 Material MakeMaterial(std::shared_ptr<const scene::Texture> texture,
                       const scene::Transform& worldFromTexture,
                       std::shared_ptr<const scene::Interior> interior) {
+    if (texture->pattern && !texture->map.empty()) {
+        Material m;
+        m.interior = interior;
+        m.ior = m.interior ? m.interior->ior : 1.0;
+        scene::Transform worldFromPattern = worldFromTexture * texture->objectFromTexture;
+        m.worldFromPattern = Affine(worldFromPattern.Matrix(), worldFromPattern.Inverse());
+        for (const scene::TextureMapEntry& e : texture->map) {
+            m.entries.push_back(MakeMaterial(e.texture ? e.texture : scene::DefaultTexture(),
+                                             worldFromPattern, interior));
+            m.reflective = m.reflective || m.entries.back().reflective;
+        }
+        m.opaque = TextureOpaque(*texture);
+        m.patterned = texture.get();
+        m.texture = std::move(texture);
+        return m;
+    }
+    if (!texture->layers.empty()) {
+        scene::Transform worldFromLayers = worldFromTexture * texture->objectFromTexture;
+        const auto& layers = texture->layers;
+        Material top = MakeMaterial(layers.back(), worldFromLayers, interior);
+        for (std::size_t i = layers.size() - 1; i-- > 0;) {
+            top.below.push_back(MakeMaterial(layers[i], worldFromLayers, interior));
+            top.reflective = top.reflective || top.below.back().reflective;
+        }
+        top.opaque = TextureOpaque(*texture);
+        return top;
+    }
     Material m;
     m.texture = std::move(texture);
     m.interior = std::move(interior);
@@ -50,20 +102,7 @@ Material MakeMaterial(std::shared_ptr<const scene::Texture> texture,
         m.normalPlacement =
             NormalPlacement::From(worldFromNormal.Matrix(), worldFromNormal.Inverse());
     }
-    switch (pig.kind) {
-        case scene::PigmentKind::Solid:
-            m.opaque = IsOpaque(pig.colour);
-            break;
-        case scene::PigmentKind::Checker:
-            m.opaque = IsOpaque(pig.checker[0]) && IsOpaque(pig.checker[1]);
-            break;
-        case scene::PigmentKind::ImageMap:
-            m.opaque = false;
-            break;
-        case scene::PigmentKind::Pattern:
-            m.opaque = PatternOpaque(pig);
-            break;
-    }
+    m.opaque = PigmentOpaque(pig);
     const scene::Finish& f = m.texture->finish;
     auto nonZero = [](const glm::dvec3& c) { return c.x != 0 || c.y != 0 || c.z != 0; };
     m.reflective = nonZero(f.reflection.max) || nonZero(f.reflection.min);

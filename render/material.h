@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 namespace snell::render {
 
@@ -43,6 +44,15 @@ struct Material {
     bool reflective = false;         ///< some reflection colour is non-zero
     double specularExponent = 20.0;  ///< POV-Ray's 1 / roughness
     double reflectExponent = 1.0;    ///< POV-Ray's 1 / exponent
+    /// Layered texture: the layers under this one (which is the top layer), top down, each
+    /// a plain layer. `opaque` and `reflective` above then describe all the layers.
+    std::vector<Material> below;
+    /// Patterned texture (texture_map, a block pattern of textures): the texture holding the
+    /// pattern and its map, where the pattern sits, and one material per map entry; the
+    /// fields above describe no layer of their own then.
+    const scene::Texture* patterned = nullptr;
+    Affine worldFromPattern;
+    std::vector<Material> entries;
 
     const scene::Finish& Finish() const { return texture->finish; }
     const scene::Pigment& Pigment() const { return texture->pigment; }
@@ -57,7 +67,26 @@ struct Material {
     PigmentColour Evaluate(const TextureEvaluator* textures, scene::TextureFilter filter,
                            const SurfaceInteraction& si, double distanceWidth,
                            TextureStats& stats) const;
+    /// Patterned texture: the entries to blend at world point p.
+    MapSpan EntriesAt(const dvec3& pWorld) const;
+    /// Calls visit(const Material&) on every plain layer this material can shade with.
+    template <class Visit>
+    void ForEachLayer(Visit&& visit) const {
+        if (patterned) {
+            for (const Material& e : entries) e.ForEachLayer(visit);
+            return;
+        }
+        visit(*this);
+        for (const Material& b : below) visit(b);
+    }
 };
+
+/// True when nothing the texture can show has filter or transmit: a layered texture lets
+/// nothing through when one layer is opaque, a patterned one when all its entries are opaque.
+bool TextureOpaque(const scene::Texture& texture);
+/// True when the texture's look depends on the point: a non-solid pigment in some layer or
+/// entry, or a patterned texture.
+bool TextureVaries(const scene::Texture& texture);
 
 /// Builds the material record of a texture placed by `worldFromTexture` with an interior.
 Material MakeMaterial(std::shared_ptr<const scene::Texture> texture,

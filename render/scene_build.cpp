@@ -107,24 +107,9 @@ struct Context {
     std::uint32_t objectId = 0;  ///< the top-level object (Shape::objectId)
 };
 
-bool TextureTransparent(const scene::Texture& t) {
-    auto clear = [](const scene::Colour& c) { return c.filter != 0 || c.transmit != 0; };
-    switch (t.pigment.kind) {
-        case scene::PigmentKind::Solid:
-            return clear(t.pigment.colour);
-        case scene::PigmentKind::Checker:
-            return clear(t.pigment.checker[0]) || clear(t.pigment.checker[1]);
-        case scene::PigmentKind::ImageMap:
-            return true;
-        case scene::PigmentKind::Pattern:
-            return !PatternOpaque(t.pigment);
-    }
-    return false;
-}
-
 bool AnyPattern(const scene::ObjectList& objects) {
     for (const Object& o : objects) {
-        if (o.texture && o.texture->pigment.kind != scene::PigmentKind::Solid) return true;
+        if (o.texture && TextureVaries(*o.texture)) return true;
         if (const scene::Csg* csg = o.AsCsg())
             if (AnyPattern(csg->children)) return true;
     }
@@ -140,7 +125,7 @@ bool NeedsRefraction(const std::vector<Material>& materials) {
 
 bool AnyTransparent(const scene::ObjectList& objects) {
     for (const Object& o : objects) {
-        if (o.texture && TextureTransparent(*o.texture)) return true;
+        if (o.texture && !TextureOpaque(*o.texture)) return true;
         if (const scene::Csg* csg = o.AsCsg())
             if (AnyTransparent(csg->children)) return true;
     }
@@ -257,7 +242,7 @@ std::uint32_t Builder::MaterialFor(const Context& ctx) {
     if (geometryOnly) return 0;
     const scene::Texture* tex = ctx.texture.get();
     // A patterned pigment or a normal depends on where the texture sits.
-    bool pattern = tex->pigment.kind != scene::PigmentKind::Solid || tex->normal;
+    bool pattern = tex->pigment.kind != scene::PigmentKind::Solid || tex->normal || !tex->IsPlain();
     // Solid pigments do not depend on where the texture sits, so their leaves can share.
     if (lastCacheable && !pattern && tex == lastTexture.get() &&
         ctx.interior.get() == lastInterior.get())
@@ -272,6 +257,8 @@ std::uint32_t Builder::MaterialFor(const Context& ctx) {
     key.AddPointer(pig.pattern.get());
     key.AddPointer(pig.colourMap.get());
     key.AddPointer(tex->normal.get());
+    // Layered and patterned textures are told apart by their node (their parts are shared).
+    key.AddPointer(tex->IsPlain() ? nullptr : tex);
     const scene::Finish& f = tex->finish;
     key.Add(f.ambient);
     key.Add(f.emission);
@@ -753,8 +740,11 @@ bool Builder::Run() {
     for (const Material& m : out.materials) {
         if (!m.opaque) out.transparency = true;
         if (m.reflective) f.reflection = true;
-        if (m.HasPattern()) f.textures = true;
-        if (m.normal) f.normals = true;
+        m.ForEachLayer([&](const Material& layer) {
+            if (layer.HasPattern()) f.textures = true;
+            if (layer.normal) f.normals = true;
+        });
+        if (m.patterned) f.textures = true;
     }
     out.transparentShadows = out.shadows && out.transparency;
     out.textureFilter = EffectiveTextureFilter(options.textureFilter, in.globals.textureFilter);
@@ -764,9 +754,11 @@ bool Builder::Run() {
     // Only rays that can meet a filtered pattern pay for differentials (or path lengths).
     out.differentials = false;
     for (const Material& m : out.materials) {
-        if (!m.HasPattern()) continue;
-        if (NeedsDifferentials(m.Pigment(), out.textureFilter)) out.differentials = true;
-        if (NeedsDistanceWidth(m.Pigment(), out.textureFilter)) out.distanceWidths = true;
+        m.ForEachLayer([&](const Material& layer) {
+            if (!layer.HasPattern()) return;
+            if (NeedsDifferentials(layer.Pigment(), out.textureFilter)) out.differentials = true;
+            if (NeedsDistanceWidth(layer.Pigment(), out.textureFilter)) out.distanceWidths = true;
+        });
     }
     double dirLength = glm::length(out.camera.direction);
     out.pixelAngle = dirLength > 0 ? glm::length(out.camera.right) / dirLength : 0.0;

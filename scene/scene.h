@@ -120,6 +120,22 @@ struct Pattern {
     /// Index of the classic turbulence in `warps` (-1: none). Marble, wood, agate and the
     /// spirals read it themselves instead of warping the point.
     int classicTurbulence = -1;
+    // crackle and cells
+    glm::dvec3 form{-1, 1, 0};  ///< crackle: weights of the three nearest distances
+    double offset = 0.0;        ///< crackle: added to every distance
+    bool solid = false;         ///< crackle: one value per cell
+    // mandel, julia, magnet
+    int iterations = 0;
+    double exponent = 2.0;
+    glm::dvec2 juliaParam{0.0};  ///< julia: the complex constant
+    int magnetType = 1;          ///< magnet 1 or 2
+    int interiorType = 0, exteriorType = 1;
+    double interiorFactor = 1.0, exteriorFactor = 1.0;
+    // slope: the direction (unit) and optional altitude direction, each with its range
+    glm::dvec3 slopeDirection{0, 1, 0};
+    glm::dvec2 slopeRange{0, 1};
+    glm::dvec3 altitudeDirection{0.0};  ///< zero: no altitude term
+    glm::dvec2 altitudeRange{0, 1};
 };
 
 /// A colour_map.
@@ -145,6 +161,7 @@ struct ImageMap {
     support::SourceRange range;
 };
 
+struct PigmentMap;
 struct Pigment {
     PigmentKind kind = PigmentKind::Solid;
     Colour colour;                          ///< Solid
@@ -156,8 +173,23 @@ struct Pigment {
     std::shared_ptr<const ColourMap> colourMap;
     std::array<Colour, 3> listColours{};
     int listCount = 0;             ///< colours given as a list (brick 2, hexagon 3)
+    /// Pattern: a pigment_map, or the pigments of a checker/brick/hexagon list (entry i at
+    /// value i), used instead of the colours: the entries' pigments are evaluated at the
+    /// point after the pattern's warps, each in its own placement, and blended.
+    std::shared_ptr<const PigmentMap> pigmentMap;
+    /// uv_mapping: the pattern is evaluated at the surface's <u, v, 0> instead of the point.
+    bool uvMapping = false;
     Transform textureFromPigment;  ///< the pigment's own modifiers
     support::SourceRange range;
+};
+
+/// One pigment_map entry: the pigment at `value` (entries sorted by value).
+struct PigmentMapEntry {
+    double value = 0.0;
+    Pigment pigment;
+};
+struct PigmentMap {
+    std::vector<PigmentMapEntry> entries;
 };
 
 /// `reflection { Cmin, Cmax fresnel falloff exponent metallic }` after POV-Ray's rules.
@@ -208,22 +240,53 @@ struct SlopeEntry {
 /// `normal { pattern [amount] bump_size accuracy slope_map transforms }`: perturbs the surface
 /// normal (render/texture/normal.h). bumps, dents, ripples, waves and wrinkles have their own
 /// formulas; any other pattern tilts the normal against its gradient, sampled as POV-Ray does.
+struct NormalMap;
 struct Normal {
     std::shared_ptr<const scene::Pattern> pattern;  ///< null: no perturbation
     double amount = 0.5;     ///< bump_size (the float after the pattern keyword)
     double accuracy = 0.02;  ///< the sampling distance of the gradient
     std::vector<SlopeEntry> slopeMap;  ///< empty: the pattern's value is the height
+    /// A normal_map or a list of normals (entry i at value i): the entries' perturbed normals
+    /// are blended by the pattern's value; `amount` and slopeMap are unused then.
+    std::shared_ptr<const NormalMap> normalMap;
+    bool uvMapping = false;
     Transform textureFromNormal;       ///< the normal's own modifiers
     support::SourceRange range;
 };
 
+struct NormalMapEntry {
+    double value = 0.0;
+    Normal normal;
+};
+struct NormalMap {
+    std::vector<NormalMapEntry> entries;
+};
+
+struct Texture;
+/// One texture_map entry (or the i-th texture of a block pattern, at value i).
+struct TextureMapEntry {
+    double value = 0.0;
+    std::shared_ptr<const Texture> texture;
+};
+
+/// A texture is one of three things: a plain texture (pigment, finish, normal); a patterned
+/// texture (`pattern` set: texture_map or a checker/brick/hexagon of textures), whose entries
+/// are each shaded in full and their colours blended, as POV-Ray does; or a layered texture
+/// (`layers` not empty: plain textures, the bottom one first). The transforms of a patterned
+/// or layered texture apply to everything in it.
 struct Texture {
     Pigment pigment;
     Finish finish;
     /// Null: the surface normal as it is.
     std::shared_ptr<const Normal> normal;
+    std::shared_ptr<const Pattern> pattern;  ///< patterned texture
+    std::vector<TextureMapEntry> map;        ///< patterned texture: entries sorted by value
+    bool uvMapping = false;                  ///< patterned texture: the pattern at <u, v, 0>
+    std::vector<std::shared_ptr<const Texture>> layers;  ///< layered texture, bottom first
     Transform objectFromTexture;  ///< the texture's own modifiers
     support::SourceRange range;
+
+    bool IsPlain() const { return !pattern && layers.empty(); }
 };
 
 struct Interior {

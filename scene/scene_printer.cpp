@@ -81,6 +81,8 @@ class TextPrinter {
         if (p.kind == PigmentKind::Pattern && p.pattern) {
             s += std::string(" ") + PatternKindName(p.pattern->kind);
             if (p.colourMap) s += " color_map[" + std::to_string(p.colourMap->entries.size()) + "]";
+            if (p.pigmentMap)
+                s += " pigment_map[" + std::to_string(p.pigmentMap->entries.size()) + "]";
         }
         if (p.kind == PigmentKind::ImageMap && p.image) {
             const ImageMap& im = *p.image;
@@ -90,6 +92,11 @@ class TextPrinter {
         Line(depth, s);
         if (!p.textureFromPigment.IsIdentity())
             Line(depth + 1, "textureFromPigment " + Matrix(p.textureFromPigment));
+        if (p.kind == PigmentKind::Pattern && p.pigmentMap)
+            for (const PigmentMapEntry& e : p.pigmentMap->entries) {
+                Line(depth + 1, "[" + Num(e.value) + "]");
+                PrintPigment(depth + 2, e.pigment);
+            }
     }
 
     void PrintFinish(int depth, const Finish& f) {
@@ -124,6 +131,24 @@ class TextPrinter {
     }
 
     void PrintTexture(int depth, const Texture& t) {
+        if (!t.IsPlain()) {
+            std::string s = "texture @" + Where(sources, t.range);
+            if (t.pattern)
+                s += std::string(" ") + PatternKindName(t.pattern->kind) + " texture_map[" +
+                     std::to_string(t.map.size()) + "]";
+            else
+                s += " layers[" + std::to_string(t.layers.size()) + "]";
+            Line(depth, s);
+            if (!t.objectFromTexture.IsIdentity())
+                Line(depth + 1, "objectFromTexture " + Matrix(t.objectFromTexture));
+            for (const TextureMapEntry& e : t.map) {
+                Line(depth + 1, "[" + Num(e.value) + "]");
+                if (e.texture) PrintTexture(depth + 2, *e.texture);
+            }
+            for (const auto& layer : t.layers)
+                if (layer) PrintTexture(depth + 1, *layer);
+            return;
+        }
         Line(depth, "texture @" + Where(sources, t.range));
         PrintPigment(depth + 1, t.pigment);
         PrintFinish(depth + 1, t.finish);
@@ -399,9 +424,25 @@ class JsonWriter {
                ",\"at\":" + At(f.range) + "}";
     }
     std::string TextureJson(const scene::Texture& t) {
-        return "{\"pigment\":" + PigmentJson(t.pigment) + ",\"finish\":" + FinishJson(t.finish) +
-               ",\"hasNormal\":" + B(t.normal != nullptr) +
-               ",\"objectFromTexture\":" + M(t.objectFromTexture) + ",\"at\":" + At(t.range) + "}";
+        std::string s = "{\"pigment\":" + PigmentJson(t.pigment) +
+                        ",\"finish\":" + FinishJson(t.finish) +
+                        ",\"hasNormal\":" + B(t.normal != nullptr);
+        if (t.pattern) {
+            s += ",\"pattern\":" + Quote(PatternKindName(t.pattern->kind)) + ",\"map\":[";
+            for (std::size_t i = 0; i < t.map.size(); ++i)
+                s += (i ? "," : "") + std::string("{\"value\":") + N(t.map[i].value) +
+                     ",\"texture\":" + (t.map[i].texture ? TextureJson(*t.map[i].texture) : "null") +
+                     "}";
+            s += "]";
+        }
+        if (!t.layers.empty()) {
+            s += ",\"layers\":[";
+            for (std::size_t i = 0; i < t.layers.size(); ++i)
+                s += (i ? "," : "") + (t.layers[i] ? TextureJson(*t.layers[i]) : "null");
+            s += "]";
+        }
+        return s + ",\"objectFromTexture\":" + M(t.objectFromTexture) + ",\"at\":" + At(t.range) +
+               "}";
     }
     std::string ObjectJson(const scene::Object& o) {
         std::string s = "{";

@@ -337,21 +337,15 @@ double PatternValue(const scene::Pattern& pat, const glm::dvec3& pIn) {
 scene::Colour MapColour(const scene::ColourMap& map, double value) {
     const auto& e = map.entries;
     if (e.empty()) return {};
-    if (value <= e.front().value) return e.front().colour;
-    for (std::size_t i = 1; i < e.size(); ++i) {
-        if (value > e[i].value) continue;
-        const scene::MapEntry& a = e[i - 1];
-        const scene::MapEntry& b = e[i];
-        double span = b.value - a.value;
-        if (span <= 0.0) return b.colour;
-        double t = (value - a.value) / span;
-        scene::Colour c;
-        c.rgb = a.colour.rgb + (b.colour.rgb - a.colour.rgb) * t;
-        c.filter = a.colour.filter + (b.colour.filter - a.colour.filter) * t;
-        c.transmit = a.colour.transmit + (b.colour.transmit - a.colour.transmit) * t;
-        return c;
-    }
-    return e.back().colour;
+    MapSpan span = SearchMap(e, value);
+    const scene::Colour& a = e[span.lo].colour;
+    if (span.lo == span.hi) return a;
+    const scene::Colour& b = e[span.hi].colour;
+    scene::Colour c;
+    c.rgb = a.rgb + (b.rgb - a.rgb) * span.t;
+    c.filter = a.filter + (b.filter - a.filter) * span.t;
+    c.transmit = a.transmit + (b.transmit - a.transmit) * span.t;
+    return c;
 }
 
 const scene::ColourMap& DefaultColourMap(PatternKind kind) {
@@ -399,18 +393,33 @@ const scene::ColourMap& DefaultColourMap(PatternKind kind) {
     }
 }
 
-bool PatternOpaque(const scene::Pigment& pigment) {
-    auto clear = [](const scene::Colour& c) { return c.filter != 0 || c.transmit != 0; };
-    if (!pigment.pattern) return true;
+bool PigmentOpaque(const scene::Pigment& pigment) {
+    auto opaque = [](const scene::Colour& c) { return c.filter == 0 && c.transmit == 0; };
+    switch (pigment.kind) {
+        case scene::PigmentKind::Solid:
+            return opaque(pigment.colour);
+        case scene::PigmentKind::Checker:
+            return opaque(pigment.checker[0]) && opaque(pigment.checker[1]);
+        case scene::PigmentKind::ImageMap:
+            return false;
+        case scene::PigmentKind::Pattern:
+            break;
+    }
+    if (!pigment.pattern) return opaque(pigment.colour);
+    if (pigment.pigmentMap) {
+        for (const scene::PigmentMapEntry& e : pigment.pigmentMap->entries)
+            if (!PigmentOpaque(e.pigment)) return false;
+        return true;
+    }
     if (IsListPattern(pigment.pattern->kind)) {
         for (int i = 0; i < pigment.listCount; ++i)
-            if (clear(pigment.listColours[static_cast<std::size_t>(i)])) return false;
+            if (!opaque(pigment.listColours[static_cast<std::size_t>(i)])) return false;
         return true;
     }
     const scene::ColourMap& map =
         pigment.colourMap ? *pigment.colourMap : DefaultColourMap(pigment.pattern->kind);
     for (const scene::MapEntry& e : map.entries)
-        if (clear(e.colour)) return false;
+        if (!opaque(e.colour)) return false;
     return true;
 }
 

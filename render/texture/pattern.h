@@ -4,6 +4,9 @@
 
 #include <glm/vec3.hpp>
 
+#include <algorithm>
+#include <cstddef>
+
 /// POV-Ray 3.7's procedural patterns: the value in [0, 1] at a point of pattern space, and the
 /// colour a colour_map gives it. Every formula was reproduced from the manual and checked
 /// against values printed by the reference binary (`#debug` of `function { pattern { ... } }`,
@@ -31,6 +34,35 @@ struct WaveSource {
 constexpr int kWaveSourceCount = 10;
 const WaveSource* WaveSources();
 
+/// Where a pattern value falls in a map: the entries `lo` and `hi` to blend with weight `t`
+/// of `hi` (lo == hi: that entry alone).
+struct MapSpan {
+    std::size_t lo = 0, hi = 0;
+    double t = 0.0;
+};
+
+/// POV-Ray's map search over entries with a `value` member (colour_map, pigment_map,
+/// normal_map, texture_map): the first entry at or below the first value, the last above the
+/// last one, else the two neighbours around `value` (the upper one alone where two entries
+/// share a value). `entries` must not be empty.
+template <class Entries>
+MapSpan SearchMap(const Entries& entries, double value) {
+    std::size_t n = entries.size();
+    if (value <= entries[0].value) return {0, 0, 0.0};
+    for (std::size_t i = 1; i < n; ++i) {
+        if (value > entries[i].value) continue;
+        double span = entries[i].value - entries[i - 1].value;
+        if (span <= 0.0) return {i, i, 0.0};
+        return {i - 1, i, (value - entries[i - 1].value) / span};
+    }
+    return {n - 1, n - 1, 0.0};
+}
+
+/// The entry of a block pattern's list (checker, brick, hexagon: the value is the index) or
+/// the map search of any other pattern, for maps of `count` entries.
+template <class Entries>
+MapSpan PatternSpan(scene::PatternKind kind, const Entries& entries, double value);
+
 /// The colour of `map` at `value` (POV-Ray's rules: clamped to the first and last entries,
 /// linear between neighbours, all five channels).
 scene::Colour MapColour(const scene::ColourMap& map, double value);
@@ -46,8 +78,17 @@ scene::WaveType DefaultWave(scene::PatternKind kind);
 /// continuous value; their colours come from a list, not a map.
 bool IsListPattern(scene::PatternKind kind);
 
-/// True when no colour the pigment's pattern can give has filter or transmit.
-bool PatternOpaque(const scene::Pigment& pigment);
+template <class Entries>
+MapSpan PatternSpan(scene::PatternKind kind, const Entries& entries, double value) {
+    if (!IsListPattern(kind)) return SearchMap(entries, value);
+    long last = static_cast<long>(entries.size()) - 1;
+    auto i = static_cast<std::size_t>(std::clamp(static_cast<long>(value), 0L, last));
+    return {i, i, 0.0};
+}
+
+/// True when no colour the pigment can give has filter or transmit (image maps may always
+/// have some; a pigment_map is opaque when all its pigments are).
+bool PigmentOpaque(const scene::Pigment& pigment);
 
 /// The colour of a Pattern pigment at `p` (pattern space): the map's colour at the pattern's
 /// value, or the listed colour of a checker/brick/hexagon cell.

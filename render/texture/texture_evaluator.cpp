@@ -3,6 +3,10 @@
 #include "render/texture/image_mapping.h"
 #include "render/texture/image_texture.h"
 
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+#include <glm/vec4.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -58,6 +62,35 @@ ImageInterpolation InterpolationOf(int interpolate) {
 }
 
 bool IsFiltered(scene::TextureFilter f) { return f != scene::TextureFilter::None; }
+
+/// The context seen from a pigment placed by `textureFromPigment` inside the current one.
+TextureContext Placed(const TextureContext& ctx, const scene::Transform& textureFromPigment) {
+    if (textureFromPigment.IsIdentity()) return ctx;
+    TextureContext c = ctx;
+    const glm::dmat4& inv = textureFromPigment.Inverse();
+    glm::dmat3 linear(inv);
+    c.p = glm::dvec3(inv * glm::dvec4(ctx.p, 1.0));
+    c.dpdx = linear * ctx.dpdx;
+    c.dpdy = linear * ctx.dpdy;
+    // Normals map by the transpose of the forward map's linear part.
+    c.n = glm::transpose(glm::dmat3(textureFromPigment.Matrix())) * ctx.n;
+    return c;
+}
+
+/// Every image_map a pigment uses, pigment_map entries included.
+void CollectImages(const scene::Pigment& p, std::vector<const scene::ImageMap*>& out) {
+    if (p.kind == scene::PigmentKind::ImageMap && p.image) out.push_back(p.image.get());
+    if (p.pigmentMap)
+        for (const scene::PigmentMapEntry& e : p.pigmentMap->entries) CollectImages(e.pigment, out);
+}
+
+void CollectImages(const scene::Texture& t, std::vector<const scene::ImageMap*>& out) {
+    CollectImages(t.pigment, out);
+    for (const scene::TextureMapEntry& e : t.map)
+        if (e.texture) CollectImages(*e.texture, out);
+    for (const auto& layer : t.layers)
+        if (layer) CollectImages(*layer, out);
+}
 
 }  // namespace
 
@@ -120,16 +153,13 @@ std::unique_ptr<TextureEvaluator> TextureEvaluator::Create(const scene::Scene& s
 
     std::vector<const scene::ImageMap*> maps;
     auto visit = [&](const scene::Object& object, auto& self) -> void {
-        if (object.texture && object.texture->pigment.kind == scene::PigmentKind::ImageMap &&
-            object.texture->pigment.image)
-            maps.push_back(object.texture->pigment.image.get());
+        if (object.texture) CollectImages(*object.texture, maps);
         if (const scene::Csg* csg = object.AsCsg())
             for (const scene::Object& child : csg->children) self(child, self);
     };
     for (const scene::Object& object : scene.objects) visit(object, visit);
     if (scene.skySphere)
-        for (const scene::Pigment& p : scene.skySphere->pigments)
-            if (p.kind == scene::PigmentKind::ImageMap && p.image) maps.push_back(p.image.get());
+        for (const scene::Pigment& p : scene.skySphere->pigments) CollectImages(p, maps);
     if (maps.empty()) return evaluator;
 
     ImageTextureOptions imageOptions;
@@ -178,9 +208,28 @@ scene::Colour TextureEvaluator::Evaluate(const scene::Pigment& pigment, const Te
             return Finite(impl->Image(pigment, ctx, stats));
         case scene::PigmentKind::Pattern:
             ++stats.lookups;
+            if (pigment.pigmentMap && pigment.pattern) return Finite(MapPigment(pigment, ctx, stats));
             return Finite(PatternColour(pigment, ctx.p));
     }
     return Finite(pigment.colour);
+}
+
+scene::Colour TextureEvaluator::MapPigment(const scene::Pigment& pigment, const TextureContext& ctx,
+                                           TextureStats& stats) const {
+    const auto& entries = pigment.pigmentMap->entries;
+    if (entries.empty()) return {};
+    const scene::Pattern& pat = *pigment.pattern;
+    MapSpan span = PatternSpan(pat.kind, entries, PatternValue(pat, ctx.p));
+    // The entries see the point the pattern's warps moved (POV-Ray), in their own placement.
+    TextureContext warped = ctx;
+    warped.p = WarpedPoint(pat, ctx.p);
+    auto at = [&](std::size_t i) {
+        const scene::Pigment& e = entries[i].pigment;
+        return Evaluate(e, Placed(warped, e.textureFromPigment), stats);
+    };
+    scene::Colour a = at(span.lo);
+    if (span.lo == span.hi) return a;
+    return Blend(a, at(span.hi), span.t);
 }
 
 scene::Colour TextureEvaluator::Impl::Checker(const scene::Pigment& pigment,

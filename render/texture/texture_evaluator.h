@@ -92,6 +92,10 @@ class TextureEvaluator {
 
   private:
     TextureEvaluator();
+    /// A pattern pigment with a pigment_map or a list of pigments: the entries around the
+    /// pattern's value, each evaluated at the warped point in its own placement, blended.
+    scene::Colour MapPigment(const scene::Pigment& pigment, const TextureContext& ctx,
+                             TextureStats& stats) const;
     struct Impl;
     std::unique_ptr<Impl> impl;
 };

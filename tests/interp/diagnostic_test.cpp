@@ -110,16 +110,20 @@ TEST(Deferred, OutsideADeclarationTheErrorIsImmediate) {
     EXPECT_EQ(e.diags.ErrorCount(), 1u);
 }
 
-TEST(Deferred, LayeredTextureDeclarationsKeepTheFirstLayer) {
+TEST(Deferred, LayeredTextureDeclarations) {
     Eval e(
         "#declare PinkAlabaster = texture { pigment { rgb 1 } }\n"
-        "texture { pigment { granite color_map { [0 rgb 0] [1 rgb 1] } } }\n"
-        "sphere { 0, 1 texture { PinkAlabaster } }\n");
+        "texture { pigment { granite color_map { [0 rgb 0] [1 rgbt 1] } } }\n"
+        "sphere { 0, 1 texture { PinkAlabaster finish { phong 1 } } }\n");
     ASSERT_TRUE(e.Ok()) << e.Messages();
-    EXPECT_EQ(e.Headlines(),
-              "test.pov:2:1: warning: layered textures are not supported: only the first layer of "
-              "'PinkAlabaster' is used\n");
-    EXPECT_EQ(e.Object(0).texture->pigment.colour.rgb, glm::dvec3(1));
+    EXPECT_EQ(e.Headlines(), "");
+    const scene::Texture& t = *e.Object(0).texture;
+    ASSERT_EQ(t.layers.size(), 2u);
+    EXPECT_EQ(t.layers[0]->pigment.colour.rgb, glm::dvec3(1));
+    // A finish after a layered texture identifier edits the top layer.
+    EXPECT_EQ(t.layers[1]->pigment.kind, scene::PigmentKind::Pattern);
+    EXPECT_EQ(t.layers[1]->finish.phong, 1.0);
+    EXPECT_EQ(t.layers[0]->finish.phong, 0.0);
 }
 
 TEST(Deferred, IgnoredBlocksMayBeDeclared) {

@@ -240,21 +240,81 @@ TEST(Material, SecondPigmentThatReplacesTheFirstWarns) {
               "               ^~~~~~~~~~~~~~~~~\n");
 }
 
-TEST(Material, SecondTextureWarnsThatLayersAreNotSupported) {
-    Eval e("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }\n");
-    EXPECT_TRUE(e.Ok());
-    EXPECT_EQ(e.Headlines(),
-              "test.pov:1:45: warning: a second texture replaces the first: layered textures are "
-              "not supported\n");
-    EXPECT_EQ(e.Object(0).texture->pigment.colour.rgb, glm::dvec3(0));
+TEST(Material, SecondTextureIsLayeredOnTop) {
+    Eval e("sphere { 0, 1 texture { pigment { rgb 1 } } translate x\n"
+           "  texture { pigment { rgbt <1, 0, 0, 0.5> } } }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    EXPECT_EQ(e.Headlines(), "");
+    const scene::Texture& t = *e.Object(0).texture;
+    ASSERT_EQ(t.layers.size(), 2u);
+    EXPECT_EQ(t.layers[0]->pigment.colour.rgb, glm::dvec3(1));
+    EXPECT_EQ(t.layers[1]->pigment.colour.transmit, 0.5);
+    // Each layer stays where the object was when it was attached.
+    EXPECT_TRUE(t.layers[0]->objectFromTexture.IsIdentity());
+    EXPECT_EQ(t.layers[1]->objectFromTexture.ApplyPoint(glm::dvec3(0)), glm::dvec3(-1, 0, 0));
+    EXPECT_TRUE(e.Object(0).objectFromTexture.IsIdentity());
 }
 
-TEST(Material, TextureAfterADirectPigmentWarns) {
+TEST(Material, OpaqueTopLayerWarnsThatItHidesTheOneBelow) {
     Eval e("sphere { 0, 1 pigment { rgb 1 } texture { pigment { rgb 0 } } }\n");
     EXPECT_TRUE(e.Ok());
     EXPECT_EQ(e.Headlines(),
-              "test.pov:1:33: warning: this texture replaces the pigment or finish given before "
-              "(POV-Ray would layer it on top; snell does not)\n");
+              "test.pov:1:33: warning: this texture is layered over the one before and hides it: "
+              "its pigment has no filter or transmit\n");
+    EXPECT_EQ(e.Object(0).texture->layers.size(), 2u);
+}
+
+TEST(Material, PigmentMapsAndBlockPatternsOfPigments) {
+    Eval e("#declare P = pigment { gradient x pigment_map { [0.5 checker rgb 1 rgb 0 scale 2]\n"
+           "  [0 rgb <1, 0, 0>] } }\n"
+           "sphere { 0, 1 pigment { P } }\n"
+           "sphere { 0, 1 pigment { hexagon pigment { P } pigment { rgb 1 } rgb 0.5 } }\n"
+           "sphere { 0, 1 pigment { checker rgb 1 rgb 0 } }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    EXPECT_EQ(e.Headlines(), "test.pov:1:35: warning: pigment_map entries are not in increasing "
+                             "order; sorted\n");
+    const scene::Pigment& p = e.Object(0).texture->pigment;
+    ASSERT_TRUE(p.pigmentMap);
+    ASSERT_EQ(p.pigmentMap->entries.size(), 2u);
+    EXPECT_EQ(p.pigmentMap->entries[0].pigment.colour.rgb, glm::dvec3(1, 0, 0));
+    EXPECT_EQ(p.pigmentMap->entries[1].pigment.kind, scene::PigmentKind::Checker);
+    EXPECT_DOUBLE_EQ(p.pigmentMap->entries[1].pigment.textureFromPigment.Matrix()[0][0], 2.0);
+    const scene::Pigment& h = e.Object(1).texture->pigment;
+    ASSERT_TRUE(h.pigmentMap);
+    ASSERT_EQ(h.pigmentMap->entries.size(), 3u);
+    EXPECT_TRUE(h.pigmentMap->entries[0].pigment.pigmentMap);
+    EXPECT_EQ(h.pigmentMap->entries[2].pigment.colour.rgb, glm::dvec3(0.5));
+    EXPECT_EQ(h.pigmentMap->entries[2].value, 2.0);
+    // Two colours stay the closed-form checker.
+    EXPECT_EQ(e.Object(2).texture->pigment.kind, scene::PigmentKind::Checker);
+}
+
+TEST(Material, PatternedTextures) {
+    Eval e("#declare T = texture { pigment { rgb 1 } finish { phong 1 } }\n"
+           "sphere { 0, 1 texture { checker texture { T } texture { pigment { rgb 0 } } scale 2 } }\n"
+           "sphere { 0, 1 texture { gradient y texture_map { [0 T] [1 pigment { rgb 0.5 }] } } }\n"
+           "sphere { 0, 1 texture { tiles { texture { T } tile2 texture { T } } } }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    const scene::Texture& c = *e.Object(0).texture;
+    ASSERT_TRUE(c.pattern);
+    EXPECT_EQ(c.pattern->kind, scene::PatternKind::Checker);
+    ASSERT_EQ(c.map.size(), 2u);
+    EXPECT_EQ(c.map[0].texture->finish.phong, 1.0);
+    EXPECT_DOUBLE_EQ(c.objectFromTexture.Matrix()[0][0], 2.0);
+    const scene::Texture& g = *e.Object(1).texture;
+    ASSERT_TRUE(g.pattern);
+    ASSERT_EQ(g.map.size(), 2u);
+    EXPECT_EQ(g.map[1].value, 1.0);
+    EXPECT_EQ(g.map[1].texture->pigment.colour.rgb, glm::dvec3(0.5));
+    EXPECT_EQ(e.Object(2).texture->map.size(), 2u);
+}
+
+TEST(Material, PatternedTextureCannotBeALayer) {
+    Eval e("#declare C = texture { checker texture { } texture { } }\n"
+           "sphere { 0, 1 texture { C } texture { pigment { rgbt 0.5 } } }\n");
+    EXPECT_FALSE(e.Ok());
+    EXPECT_NE(e.Messages().find("cannot be a layer of a layered texture"), std::string::npos)
+        << e.Messages();
 }
 
 TEST(Material, NormalsKeepPatternAmountAndPlacement) {
