@@ -412,6 +412,25 @@ private:
             out += ' ';
             AppendNumber(out, pat.param);
         }
+        if (pat.kind == scene::PatternKind::Julia) {
+            out += " <";
+            AppendNumber(out, pat.juliaParam.x);
+            out += ", ";
+            AppendNumber(out, pat.juliaParam.y);
+            out += ">,";
+        }
+        if (pat.kind == scene::PatternKind::Mandel || pat.kind == scene::PatternKind::Julia) {
+            out += ' ' + std::to_string(pat.iterations);
+            if (pat.exponent != 2) out += " exponent " + std::to_string(static_cast<int>(pat.exponent));
+            for (bool exterior : {true, false}) {
+                int type = exterior ? pat.exteriorType : pat.interiorType;
+                double factor = exterior ? pat.exteriorFactor : pat.interiorFactor;
+                if (type == (exterior ? 1 : 0) && factor == 1.0) continue;
+                out += exterior ? " exterior " : " interior ";
+                out += std::to_string(type) + ", ";
+                AppendNumber(out, factor);
+            }
+        }
     }
 
     /// The pattern's modifiers: agate_turb, brick size, turbulence, frequency, phase, waves.

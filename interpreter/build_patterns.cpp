@@ -118,6 +118,54 @@ void Spiral1(Interp& in, Stream& s, BlockState& st, const Token&) {
     b.pattern.param = ReadFloat(in, s, "the number of arms of spiral1 (a float)");
 }
 
+/// The iteration count of a fractal pattern (at least 1).
+int ReadIterations(Interp& in, Stream& s) {
+    support::SourceRange at;
+    double v = ReadFloat(in, s, "the number of iterations (a float)", &at);
+    if (!(v >= 1) || v > 1e9) in.Fail(at, fmt::format("{} iterations is not in 1..1e9", v));
+    return static_cast<int>(v);
+}
+
+/// mandel N: the Mandelbrot set of the point's (x, y), N iterations.
+void Mandel(Interp& in, Stream& s, BlockState& st, const Token&) {
+    PatternBlock& b = Pat(st);
+    b.StartPattern(PatternKind::Mandel);
+    b.pattern.iterations = ReadIterations(in, s);
+}
+
+/// julia <a, b>, N: the Julia set of the constant a + b i, N iterations.
+void Julia(Interp& in, Stream& s, BlockState& st, const Token&) {
+    PatternBlock& b = Pat(st);
+    b.StartPattern(PatternKind::Julia);
+    glm::dvec3 c = ReadVector(in, s, "the julia constant (a 2-vector)");
+    b.pattern.juliaParam = {c.x, c.y};
+    b.pattern.iterations = ReadIterations(in, s);
+}
+
+// exponent N (2..33): the power of z in mandel and julia
+void FractalExponent(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    RequirePattern(in, st, kw);
+    support::SourceRange at;
+    double v = ReadFloat(in, s, "the exponent (an integer 2..33)", &at);
+    if (v < 2 || v > 33) in.Fail(at, fmt::format("exponent {} is outside 2..33", v));
+    Pat(st).pattern.exponent = std::floor(v);
+}
+
+// exterior TYPE, FACTOR | interior TYPE, FACTOR: how a fractal pattern colours its points
+void FractalColouring(Interp& in, Stream& s, BlockState& st, const Token& kw) {
+    RequirePattern(in, st, kw);
+    bool exterior = kw.name == "exterior";
+    support::SourceRange at;
+    double type = ReadFloat(in, s, fmt::format("the {} type (an integer)", kw.name), &at);
+    int t = static_cast<int>(type);
+    // POV-Ray 3.7 knows types 0..6 for both (later versions add exterior 7 and 8).
+    if (t < 0 || t > 6) in.Fail(at, fmt::format("{} type {} is outside 0..6", kw.name, type));
+    double factor = ReadFloat(in, s, fmt::format("the {} factor (a float)", kw.name));
+    scene::Pattern& p = Pat(st).pattern;
+    (exterior ? p.exteriorType : p.interiorType) = t;
+    (exterior ? p.exteriorFactor : p.interiorFactor) = factor;
+}
+
 void BrickSize(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     RequirePattern(in, st, kw);
     support::SourceRange at;
@@ -338,6 +386,15 @@ const KeywordInfo kRows[] = {
     {"mortar", kPig, Mortar, nullptr, "mortar F", "width of the mortar (0.5)"},
     {"hexagon", kPig, Hexagon, nullptr, "hexagon [colour [, colour [, colour]]]",
      "three colours of hexagons in the xz plane"},
+    {"mandel", kPig, Mandel, nullptr, "mandel ITERATIONS",
+     "the Mandelbrot set over x, y (exponent, exterior, interior)"},
+    {"julia", kPig, Julia, nullptr, "julia <a, b>, ITERATIONS",
+     "the Julia set of a + b i over x, y (exponent, exterior, interior)"},
+    {"exponent", kPig, FractalExponent, nullptr, "exponent N", "power of mandel/julia (2)"},
+    {"exterior", kPig, FractalColouring, nullptr, "exterior TYPE, FACTOR",
+     "value outside a fractal's set: 0..6 (1: iterations to escape)"},
+    {"interior", kPig, FractalColouring, nullptr, "interior TYPE, FACTOR",
+     "value inside a fractal's set: 0..6 (0: 1)"},
     {"checker", ctx::Pigment | ctx::Texture, Checker, nullptr, "checker [colour [, colour]]",
      "alternating unit cubes of two colours (pigments, textures)"},
 };

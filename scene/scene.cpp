@@ -85,7 +85,8 @@ const char* PatternKindName(PatternKind k) {
         "agate",       "boxed",   "bozo",     "brick",   "bumps",    "cells",     "crackle",
         "cylindrical", "dents",   "gradient", "granite", "hexagon",  "leopard",   "marble",
         "onion",       "planar",  "quilted",  "radial",  "ripples",  "spherical", "spiral1",
-        "spiral2",     "spotted", "waves",    "wood",    "wrinkles", "checker"};
+        "spiral2",     "spotted", "waves",    "wood",    "wrinkles", "checker",
+        "mandel",      "julia"};
     auto i = static_cast<std::size_t>(k);
     return i < std::size(names) ? names[i] : "?";
 }

@@ -71,7 +71,9 @@ enum class PatternKind {
     Waves,
     Wood,
     Wrinkles,
-    Checker
+    Checker,
+    Mandel,
+    Julia
 };
 
 /// How a pattern's value is shaped before the map lookup (`ramp_wave`...).

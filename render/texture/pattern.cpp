@@ -197,6 +197,66 @@ double Spiral1(const scene::Pattern& pat, const glm::dvec3& p) {
     return r + pat.param * turns + p.z + turb;
 }
 
+/// The complex power z^e (e >= 2) by repeated multiplication, as an integer exponent.
+void ComplexPower(double& zr, double& zi, int e) {
+    double r = zr, i = zi;
+    for (int k = 1; k < e; ++k) {
+        double t = r * zr - i * zi;
+        i = r * zi + i * zr;
+        r = t;
+    }
+    zr = r;
+    zi = i;
+}
+
+/// Colouring types 2..6 of both kinds: re, im, re^2, im^2 or |z| of the last z, times f.
+double LastPointValue(int type, double f, double zr, double zi) {
+    switch (type) {
+        case 2: return zr * f;
+        case 3: return zi * f;
+        case 4: return zr * zr * f;
+        case 5: return zi * zi * f;
+        case 6: return std::sqrt(zr * zr + zi * zi) * f;
+        default: return 0.0;
+    }
+}
+
+/// The value of a point outside the set, escaped after `n` of `max` iterations at z.
+double FractalExterior(const scene::Pattern& pat, int n, int max, double zr, double zi) {
+    if (pat.exteriorType == 0) return pat.exteriorFactor;
+    if (pat.exteriorType == 1) return static_cast<double>(n) / max;
+    return LastPointValue(pat.exteriorType, pat.exteriorFactor, zr, zi);
+}
+
+/// The value of a point of the set (no escape): `minNorm` is the smallest |z|^2 of the orbit.
+double FractalInterior(const scene::Pattern& pat, double minNorm, double zr, double zi) {
+    if (pat.interiorType == 0) return pat.interiorFactor;
+    if (pat.interiorType == 1) return std::sqrt(minNorm) * pat.interiorFactor;
+    return LastPointValue(pat.interiorType, pat.interiorFactor, zr, zi);
+}
+
+/// mandel and julia: z <- z^exponent + c from z = (x, y) (mandel: c = (x, y), julia: the
+/// pattern's constant) until |z|^2 > 4 or the iterations run out.
+double Fractal(const scene::Pattern& pat, const glm::dvec3& p) {
+    bool julia = pat.kind == PatternKind::Julia;
+    double cr = julia ? pat.juliaParam.x : p.x, ci = julia ? pat.juliaParam.y : p.y;
+    double zr = p.x, zi = p.y;
+    int max = std::max(pat.iterations, 1);
+    int e = std::clamp(static_cast<int>(pat.exponent), 2, 33);
+    double minNorm = zr * zr + zi * zi;
+    // The starting point is not tested: the count is of the iterations before the one that
+    // escaped (measured with function { pattern { mandel N } }).
+    for (int n = 0; n < max; ++n) {
+        ComplexPower(zr, zi, e);
+        zr += cr;
+        zi += ci;
+        double norm = zr * zr + zi * zi;
+        if (norm > 4.0) return FractalExterior(pat, n, max, zr, zi);
+        minNorm = std::min(minNorm, norm);
+    }
+    return FractalInterior(pat, minNorm, zr, zi);
+}
+
 /// The raw value before frequency, phase and wave.
 double Raw(const scene::Pattern& pat, const glm::dvec3& p) {
     fn::NoiseGenerator g = Generator(pat);
@@ -251,6 +311,9 @@ double Raw(const scene::Pattern& pat, const glm::dvec3& p) {
             return Hexagon(p);
         case PatternKind::Spiral1:
             return Spiral1(pat, p);
+        case PatternKind::Mandel:
+        case PatternKind::Julia:
+            return Fractal(pat, p);
         default:
             return 0.0;
     }

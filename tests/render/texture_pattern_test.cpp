@@ -229,6 +229,48 @@ TEST(Pattern, ClippedOctavesMatchPovray) {
     }
 }
 
+scene::Pattern Fractal(PatternKind k, int iterations, glm::dvec2 c = {}, int exponent = 2) {
+    scene::Pattern p = P(k);
+    p.iterations = iterations;
+    p.juliaParam = c;
+    p.exponent = exponent;
+    return p;
+}
+
+TEST(Pattern, FractalsMatchPovray) {
+    // `#debug str(F(x, y, 0), 0, 6)` (6 decimals) with F = function { pattern { ... } } for
+    // mandel 30; julia <0.353, 0.288>, 30 interior 1, 1; mandel 20 exponent 3 exterior 6, 0.2;
+    // julia <-0.5, 0.5>, 40 exterior 2, 0.5 interior 2, 0.8.
+    scene::Pattern m = Fractal(PatternKind::Mandel, 30);
+    scene::Pattern j = Fractal(PatternKind::Julia, 30, {0.353, 0.288});
+    j.interiorType = 1;
+    scene::Pattern m3 = Fractal(PatternKind::Mandel, 20, {}, 3);
+    m3.exteriorType = 6;
+    m3.exteriorFactor = 0.2;
+    scene::Pattern j2 = Fractal(PatternKind::Julia, 40, {-0.5, 0.5});
+    j2.exteriorType = 2;
+    j2.exteriorFactor = 0.5;
+    j2.interiorType = 2;
+    j2.interiorFactor = 0.8;
+    struct Row {
+        glm::dvec2 p;
+        double v[4];
+    };
+    const Row rows[] = {{{3, 0}, {0, 0, 0.999950, 0.249960}},
+                        {{2.1, 0}, {0, 0, 0.272180, 0.954990}},
+                        {{1.5, 0.5}, {0, 0, 0.060650, 0.75}},
+                        {{1, 1}, {0, 0, 0.632456, 0.75}},
+                        {{0.5, 0.5}, {0.1, 0.023269, 1, 0.548838}},
+                        {{-0.75, 0.1}, {1, 0.066667, 0.464297, 0.700902}},
+                        {{0.3, 0.02}, {0.833333, 0.088079, 1, 0.783184}},
+                        {{0, 0}, {1, 0, 1, 0.755590}}};
+    const scene::Pattern* patterns[4] = {&m, &j, &m3, &j2};
+    for (const Row& r : rows)
+        for (int k = 0; k < 4; ++k)
+            EXPECT_NEAR(PatternValue(*patterns[k], {r.p.x, r.p.y, 0.0}), r.v[k], 6e-7)
+                << "pattern " << k << " at " << r.p.x << ", " << r.p.y;
+}
+
 TEST(Pattern, ColourMapBlendsAndClamps) {
     scene::ColourMap m;
     m.entries.push_back({0.2, scene::Colour{{1, 0, 0}, 0, 0}});
