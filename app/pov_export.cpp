@@ -464,10 +464,37 @@ private:
 
     void WriteNormal(const scene::Normal& n) {
         out += "normal { ";
+        WriteNormalBody(n);
+        out += " }";
+    }
+
+    /// What goes inside normal { } (and into a normal_map entry).
+    void WriteNormalBody(const scene::Normal& n) {
         WritePatternHead(*n.pattern);
-        out += ' ';
-        AppendNumber(out, n.amount);
+        const scene::PatternKind k = n.pattern->kind;
+        bool block = k == scene::PatternKind::Checker || k == scene::PatternKind::Brick ||
+                     k == scene::PatternKind::Hexagon;
+        if (n.normalMap && block) {
+            for (const scene::NormalMapEntry& e : n.normalMap->entries) {
+                out += ' ';
+                WriteNormal(e.normal);
+            }
+        } else if (!n.normalMap) {
+            out += ' ';
+            AppendNumber(out, n.amount);
+        }
         WritePatternModifiers(*n.pattern);
+        if (n.normalMap && !block) {
+            out += " normal_map {";
+            for (const scene::NormalMapEntry& e : n.normalMap->entries) {
+                out += " [";
+                AppendNumber(out, e.value);
+                out += ' ';
+                WriteNormalBody(e.normal);
+                out += ']';
+            }
+            out += " }";
+        }
         AppendIfSet(out, "accuracy", n.accuracy, 0.02);
         if (!n.slopeMap.empty()) {
             out += " slope_map {";
@@ -483,7 +510,6 @@ private:
             out += " }";
         }
         AppendTransform(out, n.textureFromNormal);
-        out += " }";
     }
 
     void WriteImageMap(const scene::ImageMap* image) {

@@ -776,6 +776,8 @@ Value BuildTiles(Interp& in, Stream& s, const grammar::Expr& block, const BlockS
 /// each entry's body is read as the inside of a pigment { } or texture { } block (from the
 /// default one). Entries come in increasing order; between two, both are evaluated and
 /// blended.
+scene::Normal ReadNormalEntry(Interp& in, Stream& s, const grammar::Expr& entry);
+
 class BodyMapState : public BlockState {
   public:
     BodyMapState(const grammar::Expr& block, ValueKind kind) : BlockState(0, block), kind(kind) {}
@@ -788,6 +790,10 @@ class BodyMapState : public BlockState {
             textures = t.value.Payload<TextureMapValue>();
             return true;
         }
+        if (t.value.Is(ValueKind::NormalMap) && kind == ValueKind::NormalMap) {
+            normals = t.value.Payload<scene::NormalMap>();
+            return true;
+        }
         if (!t.source || t.source->kind != grammar::Expr::Kind::Entry) return false;
         const grammar::Expr& entry = *t.source;
         Stream es(in, grammar::Tok::RBracket, entry.range);
@@ -797,18 +803,22 @@ class BodyMapState : public BlockState {
             PigmentState ps(entry, nullptr);
             ReadBody(in, es, ps);
             pigments.entries.push_back({v, CompletePigment(ps)});
+        } else if (kind == ValueKind::NormalMap) {
+            normals.entries.push_back({v, ReadNormalEntry(in, es, entry)});
         } else {
             TextureState ts(entry, in.defaultTexture.get());
             ReadBody(in, es, ts);
             textures.entries.push_back(
                 {v, std::make_shared<const scene::Texture>(CompleteTexture(in, ts).texture)});
         }
-        if (pigments.entries.size() > 256 || textures.entries.size() > 256)
+        if (pigments.entries.size() > 256 || textures.entries.size() > 256 ||
+            normals.entries.size() > 256)
             in.Fail(entry.range, fmt::format("a {} has at most 256 entries", KindName(kind)));
         return true;
     }
     ValueKind kind;
     scene::PigmentMap pigments;
+    scene::NormalMap normals;
     TextureMapValue textures;
 };
 
@@ -822,8 +832,16 @@ void SortEntries(Interp& in, const grammar::Expr& block, Entries& e) {
 
 Value BuildBodyMap(Interp& in, Stream& s, const grammar::Expr& block, const BlockState*) {
     bool pigment = block.text == "pigment_map";
-    BodyMapState st(block, pigment ? ValueKind::PigmentMap : ValueKind::TextureMap);
+    bool normal = block.text == "normal_map";
+    BodyMapState st(block, pigment  ? ValueKind::PigmentMap
+                           : normal ? ValueKind::NormalMap
+                                    : ValueKind::TextureMap);
     ReadBody(in, s, st);
+    if (normal) {
+        SortEntries(in, block, st.normals.entries);
+        return Value::Block(ValueKind::NormalMap,
+                            std::make_shared<scene::NormalMap>(std::move(st.normals)));
+    }
     if (pigment) {
         SortEntries(in, block, st.pigments.entries);
         return Value::Block(ValueKind::PigmentMap,
@@ -866,8 +884,19 @@ class NormalState : public PatternBlock {
         has = true;
     }
     bool HasPattern() const override { return has; }
+    bool TakeListEntry(Interp&, Stream& s, int index) override {
+        if (!s.Peek().IsValue(ValueKind::Normal)) return false;
+        Token t = s.Take();
+        list[static_cast<std::size_t>(index)] = t.value.Payload<NormalValue>().normal;
+        listNormals = true;
+        return true;
+    }
     bool TakeValue(Interp& in, Stream&, Token& t) override {
         switch (t.value.Kind()) {
+            case ValueKind::NormalMap:
+                normal.normalMap =
+                    std::make_shared<const scene::NormalMap>(t.value.Payload<scene::NormalMap>());
+                return true;
             case ValueKind::Normal: {
                 const NormalValue& v = t.value.Payload<NormalValue>();
                 if (v.unsupported) smooth = true;
@@ -889,6 +918,8 @@ class NormalState : public PatternBlock {
     }
     scene::Normal normal;
     scene::Transform placement, local;
+    std::array<scene::Normal, 3> list{};
+    bool listNormals = false;
     bool has = false;
     bool smooth = false;  ///< something snell does not render: no perturbation
 };
@@ -916,9 +947,7 @@ void UnsupportedNormalPattern(Interp& in, Stream& s, BlockState& st, const Token
     n.smooth = true;
 }
 
-Value BuildNormal(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
-    NormalState st(block, context);
-    ReadBody(in, s, st);
+NormalValue CompleteNormal(NormalState& st) {
     NormalValue v;
     v.normal = st.normal;
     v.unsupported = st.smooth;
@@ -928,13 +957,32 @@ Value BuildNormal(Interp& in, Stream& s, const grammar::Expr& block, const Block
                                      : st.placement.Inverted() * st.local * st.placement;
         v.normal.textureFromNormal = local * v.normal.textureFromNormal;
         v.normal.pattern = std::make_shared<const scene::Pattern>(st.pattern);
+        if (IsBlockPattern(st.pattern.kind) && st.listNormals) {
+            auto map = std::make_shared<scene::NormalMap>();
+            for (int i = 0; i < st.listCount; ++i)
+                map->entries.push_back({static_cast<double>(i), st.list[static_cast<std::size_t>(i)]});
+            v.normal.normalMap = std::move(map);
+        }
     } else {
         v.normal.pattern.reset();
+        v.normal.normalMap.reset();
     }
-    return Value::Block(ValueKind::Normal, std::make_shared<NormalValue>(std::move(v)));
+    return v;
 }
 
-/// normal_map { }, bump_map { }: not rendered; the normal they are in stays smooth.
+Value BuildNormal(Interp& in, Stream& s, const grammar::Expr& block, const BlockState* context) {
+    NormalState st(block, context);
+    ReadBody(in, s, st);
+    return Value::Block(ValueKind::Normal, std::make_shared<NormalValue>(CompleteNormal(st)));
+}
+
+scene::Normal ReadNormalEntry(Interp& in, Stream& s, const grammar::Expr& entry) {
+    NormalState st(entry, nullptr);
+    ReadBody(in, s, st);
+    return CompleteNormal(st).normal;
+}
+
+/// bump_map { }: not rendered; the normal it is in stays smooth.
 Value BuildUnsupportedNormalBlock(Interp& in, Stream&, const grammar::Expr& block,
                                   const BlockState*) {
     in.Warn(block.nameRange.IsValid() ? block.nameRange : block.range,
@@ -1003,8 +1051,8 @@ const KeywordInfo kMaterialKeywords[] = {
      "what is inside a solid: index of refraction"},
     {"normal", 0, nullptr, BuildNormal, "normal { pattern [amount] bump_size slope_map }",
      "bumps: perturbs the surface normal by a pattern"},
-    {"normal_map", 0, nullptr, BuildUnsupportedNormalBlock, "normal_map { [value normal] }",
-     "normals blended by a pattern (not supported: the surface stays smooth)"},
+    {"normal_map", 0, nullptr, BuildBodyMap, "normal_map { [value normal body] ... }",
+     "the normals of a pattern's values (their perturbed normals blended)"},
     {"bump_map", 0, nullptr, BuildUnsupportedNormalBlock, "bump_map { png \"file\" }",
      "an image as bump heights (not supported: the surface stays smooth)"},
     {"bump_size", ctx::Normal, BumpSize, nullptr, "bump_size F", "depth of the bumps (0.5)"},
@@ -1136,8 +1184,6 @@ std::span<const KeywordInfo> MaterialKeywords() {
             r.push_back({name, ctx::Normal, UnsupportedNormalPattern, nullptr, name,
                          "a POV-Ray pattern snell does not render as a normal (smooth)"});
         }
-        r.push_back({"checker", ctx::Normal, UnsupportedNormalPattern, nullptr, "checker",
-                     "a block pattern normal (not supported: smooth)"});
         return r;
     }();
     return rows;

@@ -395,7 +395,7 @@ const KeywordInfo kRows[] = {
      "value outside a fractal's set: 0..6 (1: iterations to escape)"},
     {"interior", kPig, FractalColouring, nullptr, "interior TYPE, FACTOR",
      "value inside a fractal's set: 0..6 (0: 1)"},
-    {"checker", ctx::Pigment | ctx::Texture, Checker, nullptr, "checker [colour [, colour]]",
+    {"checker", kPig, Checker, nullptr, "checker [colour [, colour]]",
      "alternating unit cubes of two colours (pigments, textures)"},
 };
 

@@ -154,7 +154,11 @@ class TextPrinter {
         PrintFinish(depth + 1, t.finish);
         if (t.normal)
             Line(depth + 1, std::string("normal ") + PatternKindName(t.normal->pattern->kind) +
-                                " " + Num(t.normal->amount));
+                                " " + Num(t.normal->amount) +
+                                (t.normal->normalMap
+                                     ? " normal_map[" +
+                                           std::to_string(t.normal->normalMap->entries.size()) + "]"
+                                     : std::string()));
         if (!t.objectFromTexture.IsIdentity())
             Line(depth + 1, "objectFromTexture " + Matrix(t.objectFromTexture));
     }

@@ -101,12 +101,44 @@ double SlopeMapHeight(const std::vector<scene::SlopeEntry>& map, double value) {
     return map.back().height;
 }
 
+NormalPlacement NormalPlacement::Inner(const scene::Transform& outerFromInner) const {
+    if (outerFromInner.IsIdentity()) return *this;
+    NormalPlacement p;
+    const glm::dmat4& inv = outerFromInner.Inverse();
+    p.patternFromWorld = inv * patternFromWorld;
+    p.worldFromPatternLinear = worldFromPatternLinear * glm::dmat3(outerFromInner.Matrix());
+    p.patternFromWorldLinear = glm::dmat3(inv) * patternFromWorldLinear;
+    return p;
+}
+
+namespace {
+
+/// A normal_map or a block pattern of normals: the entries' perturbed normals around the
+/// pattern's value, blended and normalised.
+glm::dvec3 MapNormal(const scene::Normal& normal, const NormalPlacement& placement,
+                     const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& q) {
+    const auto& entries = normal.normalMap->entries;
+    const scene::Pattern& pat = *normal.pattern;
+    MapSpan span = PatternSpan(pat.kind, entries, PatternValue(pat, q));
+    auto at = [&](std::size_t i) {
+        const scene::Normal& e = entries[i].normal;
+        return PerturbNormal(e, placement.Inner(e.textureFromNormal), p, n);
+    };
+    glm::dvec3 a = at(span.lo);
+    if (span.lo == span.hi) return a;
+    return SafeUnit(a + (at(span.hi) - a) * span.t, n);
+}
+
+}  // namespace
+
 glm::dvec3 PerturbNormal(const scene::Normal& normal, const NormalPlacement& placement,
                          const glm::dvec3& p, const glm::dvec3& n) {
     if (!normal.pattern) return n;
     const scene::Pattern& pat = *normal.pattern;
     // Normals map by the inverse transpose: into pattern space by A^T, back by A^-T.
     glm::dvec3 q(placement.patternFromWorld * glm::dvec4(p, 1.0));
+    if (normal.normalMap && !normal.normalMap->entries.empty())
+        return MapNormal(normal, placement, p, n, q);
     glm::dvec3 np = SafeUnit(glm::transpose(placement.worldFromPatternLinear) * n, n);
     glm::dvec3 bump(0.0);
     if (HasOwnBumpFormula(pat.kind)) {

@@ -28,6 +28,9 @@ struct NormalPlacement {
 
     static NormalPlacement From(const glm::dmat4& worldFromPattern,
                                 const glm::dmat4& patternFromWorld);
+    /// The placement of a normal nested in this one (a normal_map entry) by its own
+    /// transform `outerFromInner`.
+    NormalPlacement Inner(const scene::Transform& outerFromInner) const;
 };
 
 /// The normal `n` (unit, world space, facing the viewer) perturbed by `normal` at the world

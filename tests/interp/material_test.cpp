@@ -309,6 +309,25 @@ TEST(Material, PatternedTextures) {
     EXPECT_EQ(e.Object(2).texture->map.size(), 2u);
 }
 
+TEST(Material, NormalMapsAndBlockPatternsOfNormals) {
+    Eval e("sphere { 0, 1 normal { gradient y normal_map { [0.3 bumps 0.9 scale 0.5] [0.7 dents] } } }\n"
+           "sphere { 0, 1 normal { checker normal { bumps } normal { ripples 0.4 } scale 2 } }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    EXPECT_EQ(e.Headlines(), "");
+    const scene::Normal& g = *e.Object(0).texture->normal;
+    ASSERT_TRUE(g.normalMap);
+    ASSERT_EQ(g.normalMap->entries.size(), 2u);
+    EXPECT_EQ(g.normalMap->entries[0].normal.pattern->kind, scene::PatternKind::Bumps);
+    EXPECT_DOUBLE_EQ(g.normalMap->entries[0].normal.amount, 0.9);
+    EXPECT_DOUBLE_EQ(g.normalMap->entries[0].normal.textureFromNormal.Matrix()[0][0], 0.5);
+    const scene::Normal& c = *e.Object(1).texture->normal;
+    EXPECT_EQ(c.pattern->kind, scene::PatternKind::Checker);
+    ASSERT_TRUE(c.normalMap);
+    ASSERT_EQ(c.normalMap->entries.size(), 2u);
+    EXPECT_DOUBLE_EQ(c.normalMap->entries[1].normal.amount, 0.4);
+    EXPECT_DOUBLE_EQ(c.textureFromNormal.Matrix()[0][0], 2.0);
+}
+
 TEST(Material, PatternedTextureCannotBeALayer) {
     Eval e("#declare C = texture { checker texture { } texture { } }\n"
            "sphere { 0, 1 texture { C } texture { pigment { rgbt 0.5 } } }\n");
