@@ -205,7 +205,9 @@ void QuickColour(Interp& in, Stream& s, BlockState&, const Token&) {
 void UnsupportedPattern(Interp& in, Stream& s, BlockState& st, const Token& kw) {
     // A stand-in pattern, so the modifiers that follow (frequency, turbulence...) do not add
     // errors of their own: the named feature is the one error.
-    if (auto* b = dynamic_cast<PatternBlock*>(&st)) b->StartPattern(scene::PatternKind::Bozo);
+    // (Not in a texture: a patterned texture would then ask for a texture_map of its own.)
+    if (auto* b = dynamic_cast<PatternBlock*>(&st); b && st.where != ctx::Texture)
+        b->StartPattern(scene::PatternKind::Bozo);
     in.FailUnsupported(kw.range,
                        fmt::format("the '{}' pattern is not supported by snell", kw.name));
 }
