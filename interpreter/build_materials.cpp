@@ -800,7 +800,10 @@ class BodyMapState : public BlockState {
         const grammar::Expr& entry = *t.source;
         Stream es(in, grammar::Tok::RBracket, entry.range);
         es.SetEndRange(EntryEndRange(entry));
-        double v = ReadFloat(in, es, "the entry's value (a float)");
+        // An entry may leave out its value under `average` (a weight, 1 by default).
+        double v = es.Peek().IsValue(ValueKind::Float)
+                       ? ReadFloat(in, es, "the entry's value (a float)")
+                       : 1.0;
         if (kind == ValueKind::PigmentMap) {
             PigmentState ps(entry, nullptr);
             ReadBody(in, es, ps);
