@@ -3,6 +3,7 @@ add_library(snell_app STATIC
     check_command.cpp
     help_command.cpp
     os_util.cpp
+    animation.cpp
     pov_args.cpp
     scene_input.cpp
     ${SNELL_APP_EXTRA_SOURCES}

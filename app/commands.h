@@ -22,6 +22,8 @@ struct CommandState {
 void RegisterCheckCommands(CLI::App& app, CommandState& state);
 /// `snell render` (the render driver).
 void RegisterRenderCommand(CLI::App& app, CommandState& state);
+/// `snell merge` (pieces of `render --tile K/N` into images).
+void RegisterMergeCommand(CLI::App& app, CommandState& state);
 /// `snell compare` (snell against POV-Ray 3.7) and `snell export-pov`.
 void RegisterCompareCommands(CLI::App& app, CommandState& state);
 /// `snell converge` (error against run time of the sampling and texture-filter settings).

@@ -23,9 +23,14 @@ int main(int argc, char** argv) {
         "$SNELL_INCLUDE and $POVRAY_INCLUDE (colon-separated), then snell's stdlib.\n"
         "For POV-Ray's own include files (Debian povray-includes):\n"
         "  export SNELL_INCLUDE=/usr/share/povray-3.7/include   (or -L that folder)");
+    // Usage errors read like every other snell error.
+    app.failure_message([](const CLI::App*, const CLI::Error& e) {
+        return std::string("snell: error: ") + e.what() + "\nRun with --help for more information.\n";
+    });
     CommandState state;
     RegisterCheckCommands(app, state);
     RegisterRenderCommand(app, state);
+    RegisterMergeCommand(app, state);
     RegisterCompareCommands(app, state);
     RegisterConvergeCommand(app, state);
     RegisterTracePixelCommand(app);
@@ -33,16 +38,21 @@ int main(int argc, char** argv) {
 
     std::vector<std::string> names;
     for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
-    if (LooksLikePovCommandLine(args, names)) {
-        std::vector<std::string> translated{"render"};
+    {
         std::string error;
         std::vector<std::string> notes;
-        if (!TranslatePovArguments(args, translated, error, notes)) {
+        bool ok = true;
+        if (LooksLikePovCommandLine(args, names)) {
+            std::vector<std::string> translated{"render"};
+            ok = TranslatePovArguments(args, translated, error, notes);
+            args = std::move(translated);
+        }
+        ok = ok && ExpandIniOptions(args, error, notes);
+        for (const std::string& n : notes) std::cerr << "snell: " << n << "\n";
+        if (!ok) {
             std::cerr << "snell: error: " << error << "\n";
             return kUsageError;
         }
-        for (const std::string& n : notes) std::cerr << "snell: note: " << n << "\n";
-        args = std::move(translated);
     }
 
     if (std::string error; !TranslateTracePixel(args, &error)) {

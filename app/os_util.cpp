@@ -18,6 +18,26 @@ namespace snell::app {
 
 namespace fs = std::filesystem;
 
+bool ParseNumber(const std::string& text, double* value) {
+    try {
+        std::size_t used = 0;
+        *value = std::stod(text, &used);
+        return used == text.size();
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
+bool ParseInt(const std::string& text, int* value) {
+    try {
+        std::size_t used = 0;
+        *value = std::stoi(text, &used);
+        return used == text.size();
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
 bool WriteFileAtomically(const std::string& path, const std::string& text, std::string* error) {
     std::string temp = path + ".tmp" + std::to_string(::getpid());
     {

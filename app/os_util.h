@@ -16,6 +16,11 @@ inline double SecondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+/// The whole of `text` as a number (no trailing characters). False if it is not one.
+bool ParseNumber(const std::string& text, double* value);
+/// The whole of `text` as an int. False if it is not one.
+bool ParseInt(const std::string& text, int* value);
+
 /// `name` if it contains a '/', else the first executable `name` on $PATH; empty if none.
 std::string FindOnPath(const std::string& name);
 

@@ -23,12 +23,70 @@ bool IsTrue(const std::string& v) {
     return l == "on" || l == "true" || l == "yes" || l == "1";
 }
 
+/// `text` without one pair of matching surrounding quotes (POV-Ray accepts "..." and '...').
+std::string Unquote(const std::string& text) {
+    if (text.size() >= 2 && (text.front() == '"' || text.front() == '\'') &&
+        text.back() == text.front())
+        return text.substr(1, text.size() - 2);
+    return text;
+}
+
+/// A line of switches split at blanks; quoted parts (+I"my file.pov") stay in one piece.
+std::vector<std::string> SplitSwitches(const std::string& line) {
+    std::vector<std::string> words;
+    std::string word;
+    char quote = 0;
+    for (char c : line) {
+        if (quote) {
+            word += c;
+            if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+            word += c;
+            quote = c;
+        } else if (c == ' ' || c == '\t') {
+            if (!word.empty()) words.push_back(word);
+            word.clear();
+        } else {
+            word += c;
+        }
+    }
+    if (!word.empty()) words.push_back(word);
+    return words;
+}
+
+/// POV-Ray INI keys (and Key=Value command-line options) that change nothing in snell: they
+/// are accepted with a note. Any other key that snell does not translate is unknown: a
+/// warning naming it (POV-Ray stops there; a misspelt key should not stop a render).
+bool IsIgnoredPovKey(const std::string& key) {
+    static const char* kKeys[] = {
+        "all_console", "all_file", "antialias_gamma", "append_file", "bounding",
+        "bounding_method", "bounding_threshold", "buffer_output", "buffer_size",
+        "clockless_animation", "continue_trace", "create_continue_trace_log", "create_ini",
+        "debug_console", "debug_file", "display", "display_gamma", "dither", "dither_method",
+        "draw_vistas", "fatal_console", "fatal_error_command", "fatal_error_return", "fatal_file",
+        "field_render", "file_gamma", "grayscale_output", "histogram_grid_size",
+        "histogram_name", "histogram_type", "include_header", "light_buffer", "odd_field",
+        "output_alpha", "output_to_file", "palette", "pause_when_done", "post_frame_command",
+        "post_frame_return", "post_scene_command", "post_scene_return", "pre_frame_command",
+        "pre_frame_return", "pre_scene_command", "pre_scene_return", "preview_end_size",
+        "preview_start_size", "quality", "radiosity_file_name", "radiosity_from_file",
+        "radiosity_to_file", "radiosity_vain_pretrace", "real_time_raytracing", "remove_bounds",
+        "render_block_size", "render_block_step", "render_console", "render_file",
+        "render_pattern", "split_unions", "statistic_console", "statistic_file", "test_abort",
+        "test_abort_count", "user_abort_command", "user_abort_return", "verbose", "version",
+        "video_mode", "vista_buffer", "warning_console", "warning_file", "warning_level"};
+    for (const char* k : kKeys)
+        if (key == k) return true;
+    return false;
+}
+
 class Translator {
 public:
     Translator(std::vector<std::string>& out, std::string& error, std::vector<std::string>& notes)
         : out(out), error(error), notes(notes) {}
 
     bool Argument(const std::string& arg, int iniDepth);
+    bool Ini(const std::string& spec, int iniDepth);
 
 private:
     void Emit(std::initializer_list<std::string> items) {
@@ -36,11 +94,12 @@ private:
     }
     bool Switch(bool on, std::string body, const std::string& original);
     bool KeyValue(const std::string& key, const std::string& value, const std::string& original);
-    bool Ini(const std::string& path, int iniDepth);
+    bool IniLine(const std::string& line, int iniDepth);
 
     std::vector<std::string>& out;
     std::string& error;
     std::vector<std::string>& notes;
+    std::string where;  ///< "file.ini:12: " while reading an .ini line
 };
 
 bool Translator::Argument(const std::string& arg, int iniDepth) {
@@ -52,21 +111,22 @@ bool Translator::Argument(const std::string& arg, int iniDepth) {
         std::isalpha(static_cast<unsigned char>(arg[1])))
         return Switch(arg[0] == '+', arg.substr(1), arg);
     auto eq = arg.find('=');
-    if (eq != std::string::npos && eq > 0) return KeyValue(arg.substr(0, eq), arg.substr(eq + 1), arg);
+    if (eq != std::string::npos && eq > 0)
+        return KeyValue(arg.substr(0, eq), Unquote(arg.substr(eq + 1)), arg);
     std::string file = arg, section;
     if (auto br = arg.find('['); br != std::string::npos && EndsWith(arg, "]")) {
         file = arg.substr(0, br);
         section = arg.substr(br + 1, arg.size() - br - 2);
     }
     if (EndsWith(file, ".ini")) return Ini(arg, iniDepth);
-    out.push_back(arg);  // the scene file
+    out.push_back(Unquote(arg));  // the scene file
     return true;
 }
 
 bool Translator::Switch(bool on, std::string body, const std::string& original) {
     std::string upper = body;
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    auto value = [&](std::size_t prefix) { return body.substr(prefix); };
+    auto value = [&](std::size_t prefix) { return Unquote(body.substr(prefix)); };
     auto starts = [&](const char* p) { return upper.rfind(p, 0) == 0; };
 
     // Longest prefixes first: +AM before +A, +WT before +W, +SR before ...
@@ -76,6 +136,16 @@ bool Translator::Switch(bool on, std::string body, const std::string& original) 
     if (starts("ER")) return Emit({"--end-row", value(2)}), true;
     if (starts("SC")) return Emit({"--start-col", value(2)}), true;
     if (starts("EC")) return Emit({"--end-col", value(2)}), true;
+    // The animation loop: +KFI +KFF +KI +KF +KC, +SF +EF +STP; +Kn.n is the clock.
+    if (starts("KFI")) return Emit({"--initial-frame", value(3)}), true;
+    if (starts("KFF")) return Emit({"--final-frame", value(3)}), true;
+    if (starts("KI")) return Emit({"--initial-clock", value(2)}), true;
+    if (starts("KF")) return Emit({"--final-clock", value(2)}), true;
+    if (starts("KC")) return Emit({on ? "--cyclic" : "--cyclic=false"}), true;
+    if (starts("SF")) return Emit({"--start-frame", value(2)}), true;
+    if (starts("EF")) return Emit({"--end-frame", value(2)}), true;
+    if (starts("STP")) return Emit({"--frame-step", value(3)}), true;
+    if (starts("K") && body.size() > 1) return Emit({"--clock", value(1)}), true;
     if (starts("FN")) {
         Emit({"--format", "png"});
         if (body.size() > 2) Emit({"--bits", value(2)});
@@ -98,22 +168,18 @@ bool Translator::Switch(bool on, std::string body, const std::string& original) 
     if (starts("H")) return Emit({"-h", value(1)}), true;
     if (starts("R")) return Emit({"--aa-depth", value(1)}), true;
     if (starts("O")) return Emit({"-o", value(1)}), true;
-    if (starts("I")) return out.push_back(value(1)), true;
+    if (starts("I")) return out.push_back(value(1)), true;  // the scene: the last one wins
     if (starts("L")) return Emit({"-L", value(1)}), true;
-    if (starts("K")) {
-        if (upper.size() > 1 && std::isdigit(static_cast<unsigned char>(upper[1])))
-            return Emit({"--clock", value(1)}), true;
-    }
     // Display, verbosity, pause, quality, gamma and similar switches change nothing here.
     static const char* kIgnored[] = {"D", "V", "P", "Q", "GA", "GD", "GF", "GR", "GS", "GW",
                                      "X", "UA", "UV", "UL", "B", "C", "F"};
     for (const char* p : kIgnored) {
         if (starts(p)) {
-            notes.push_back("ignored POV-Ray option '" + original + "'");
+            notes.push_back(where + "note: ignored POV-Ray option '" + original + "'");
             return true;
         }
     }
-    error = "unknown POV-Ray option '" + original + "'";
+    error = where + "unknown POV-Ray option '" + original + "'";
     return false;
 }
 
@@ -134,6 +200,15 @@ bool Translator::KeyValue(const std::string& rawKey, const std::string& value,
     if (key == "jitter") return Emit({"--jitter", IsTrue(value) ? "1" : "0"}), true;
     if (key == "jitter_amount") return Emit({"--jitter", value}), true;
     if (key == "clock") return Emit({"--clock", value}), true;
+    if (key == "initial_frame") return Emit({"--initial-frame", value}), true;
+    if (key == "final_frame") return Emit({"--final-frame", value}), true;
+    if (key == "initial_clock") return Emit({"--initial-clock", value}), true;
+    if (key == "final_clock") return Emit({"--final-clock", value}), true;
+    if (key == "cyclic_animation")
+        return Emit({IsTrue(value) ? "--cyclic" : "--cyclic=false"}), true;
+    if (key == "subset_start_frame") return Emit({"--start-frame", value}), true;
+    if (key == "subset_end_frame") return Emit({"--end-frame", value}), true;
+    if (key == "frame_step") return Emit({"--frame-step", value}), true;
     if (key == "start_row") return Emit({"--start-row", value}), true;
     if (key == "end_row") return Emit({"--end-row", value}), true;
     if (key == "start_column") return Emit({"--start-col", value}), true;
@@ -146,48 +221,74 @@ bool Translator::KeyValue(const std::string& rawKey, const std::string& value,
         if (t == "p") return Emit({"--format", "ppm"}), true;
         if (t == "t") return Emit({"--format", "tiff"}), true;
     }
-    notes.push_back("ignored POV-Ray option '" + original + "'");
+    if (IsIgnoredPovKey(key)) {
+        notes.push_back(where + "note: ignored POV-Ray option '" + original + "'");
+        return true;
+    }
+    notes.push_back(where + "warning: unknown POV-Ray option '" + rawKey + "', ignored");
     return true;
 }
 
 bool Translator::Ini(const std::string& spec, int iniDepth) {
-    if (iniDepth > 8) {
-        error = "too deeply nested .ini files at '" + spec + "'";
+    if (iniDepth >= 10) {  // POV-Ray nests INI files up to ten levels deep
+        error = where + "too deeply nested .ini files at '" + spec + "'";
         return false;
     }
     std::string path = spec, wanted;
-    if (auto br = spec.find('['); br != std::string::npos) {
+    if (auto br = spec.find('['); br != std::string::npos && EndsWith(spec, "]")) {
         path = spec.substr(0, br);
         wanted = Lower(spec.substr(br + 1, spec.size() - br - 2));
     }
     std::ifstream in(path);
     if (!in) {
-        error = "cannot open .ini file '" + path + "'";
+        error = where + "cannot open .ini file '" + path + "'";
         return false;
     }
-    // POV-Ray reads the options before the first [Section], plus the section asked for.
-    std::string line, section;
-    while (std::getline(in, line)) {
+    // POV-Ray 3.7 reads the options before the first [Section], plus the section asked for
+    // (measured: its manual says a label skips the unlabelled part, the binary reads both).
+    std::string line, section, sections;
+    bool found = wanted.empty();
+    std::string outer = where;
+    for (int number = 1; std::getline(in, line); ++number) {
         if (auto c = line.find(';'); c != std::string::npos) line.erase(c);
         line.erase(0, line.find_first_not_of(" \t\r"));
         line.erase(line.find_last_not_of(" \t\r") + 1);
         if (line.empty()) continue;
         if (line.front() == '[') {
-            section = Lower(line.substr(1, line.find(']') - 1));
+            std::string label = line.substr(1, line.find(']') - 1);
+            section = Lower(label);
+            sections += (sections.empty() ? "" : ", ") + label;
+            found = found || section == wanted;
             continue;
         }
         if (!section.empty() && section != wanted) continue;
-        auto eq = line.find('=');
-        if (eq != std::string::npos) {
-            std::string key = line.substr(0, eq), value = line.substr(eq + 1);
-            key.erase(key.find_last_not_of(" \t") + 1);
-            value.erase(0, value.find_first_not_of(" \t"));
-            if (!KeyValue(key, value, line)) return false;
-        } else if (!Argument(line, iniDepth + 1)) {
-            return false;
-        }
+        where = path + ":" + std::to_string(number) + ": ";
+        bool ok = IniLine(line, iniDepth);
+        where = outer;
+        if (!ok) return false;
+    }
+    if (!found) {
+        error = where + "no section [" + spec.substr(path.size() + 1, wanted.size()) + "] in '" +
+                path + "'" + (sections.empty() ? " (it has none)" : " (it has: " + sections + ")");
+        return false;
     }
     return true;
+}
+
+/// One line of an .ini file: switches (several per line, and Key=Value words among them, as
+/// in `+kff20 +kc declare=fp=0`), one `Key = Value`, or the name of another .ini file.
+bool Translator::IniLine(const std::string& line, int iniDepth) {
+    if (line.front() == '+' || line.front() == '-') {
+        for (const std::string& word : SplitSwitches(line))
+            if (!Argument(word, iniDepth + 1)) return false;
+        return true;
+    }
+    auto eq = line.find('=');
+    if (eq == std::string::npos) return Argument(line, iniDepth + 1);
+    std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+    key.erase(key.find_last_not_of(" \t") + 1);
+    value.erase(0, value.find_first_not_of(" \t"));
+    return KeyValue(key, Unquote(value), line);
 }
 
 }  // namespace
@@ -199,6 +300,28 @@ bool LooksLikePovCommandLine(const std::vector<std::string>& args,
     if (std::find(subcommands.begin(), subcommands.end(), first) != subcommands.end())
         return false;
     if (first.rfind("--", 0) == 0 || first == "-h") return false;
+    return true;
+}
+
+bool ExpandIniOptions(std::vector<std::string>& args, std::string& error,
+                      std::vector<std::string>& notes) {
+    if (args.empty() || args.front() != "render") return true;
+    std::vector<std::string> expanded;
+    Translator t(expanded, error, notes);
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (a == "--ini" || a.rfind("--ini=", 0) == 0) {
+            std::string spec = a == "--ini" ? (i + 1 < args.size() ? args[++i] : "") : a.substr(6);
+            if (spec.empty()) {
+                error = "--ini needs a file: --ini FILE.ini[Section]";
+                return false;
+            }
+            if (!t.Ini(spec, 0)) return false;
+        } else {
+            expanded.push_back(a);
+        }
+    }
+    args = std::move(expanded);
     return true;
 }
 

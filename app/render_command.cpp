@@ -1,9 +1,11 @@
 // `snell render`: load a scene, build the tracer, render with the driver, write the image,
 // report statistics. POV-Ray style command lines arrive here translated by pov_args.cpp.
 
+#include "app/animation.h"
 #include "app/aov_output.h"
 #include "app/commands.h"
 #include "app/os_util.h"
+#include "app/piece_file.h"
 #include "app/render_stats.h"
 #include "app/scene_input.h"
 #include "app/trace_pixel_command.h"
@@ -24,6 +26,7 @@
 #include <mutex>
 #include <optional>
 #include <signal.h>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 
@@ -55,6 +58,9 @@ struct RenderOptions {
     bool noProgress = false;
     std::vector<std::string> aovs;  ///< --aov NAME[=FILE], see aov_output.h
     PixelTraceOptions trace;        ///< --pixel X,Y (trace_pixel_command.h)
+    AnimationOptions animation;     ///< +KFI/+KFF/+KI/+KF/+KC/+SF/+EF/+STP (animation.h)
+    std::string ini;                ///< never set: --ini is expanded before parsing
+    std::string tile;               ///< --tile K/N: write piece K of N (piece_file.h)
 };
 
 // Ctrl-C: the first SIGINT asks the driver to stop after the tiles in flight (the partial image
@@ -81,34 +87,52 @@ class InterruptScope {
     struct sigaction previous {};
 };
 
-/// One line on a terminal, rewritten in place: tiles done, percentage, ETA.
+/// One line on a terminal, rewritten in place: tiles done, percentage, ETA; for an animation
+/// the frame too, and the percentage and ETA of the whole animation.
 class ProgressLine {
   public:
-    ProgressLine(bool enabled, std::size_t tiles)
-        : enabled(enabled), tiles(tiles), start(Clock::now()) {}
+    ProgressLine(bool enabled, std::size_t frames)
+        : enabled(enabled), frames(frames), start(Clock::now()) {}
 
+    /// Frame `index` (0-based) of the animation starts, with `tiles` tiles.
+    void StartFrame(std::size_t index, std::size_t frameTiles) {
+        std::lock_guard<std::mutex> lock(mutex);
+        frame = index;
+        tiles = frameTiles;
+    }
     void Update(double fraction) {
         if (!enabled) return;
         std::lock_guard<std::mutex> lock(mutex);
         double elapsed = SecondsSince(start);
-        if (fraction < 1.0 && elapsed - lastPrint < 0.1) return;  // ~10 updates a second
+        double overall = (static_cast<double>(frame) + fraction) / static_cast<double>(frames);
+        if (overall < 1.0 && elapsed - lastPrint < 0.1) return;  // ~10 updates a second
         lastPrint = elapsed;
-        char buf[128];
-        double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
-        std::snprintf(buf, sizeof buf,
-                      "\rrendering: %zu/%zu tiles (%.0f%%), elapsed %.1f s, ETA %.1f s   ",
-                      static_cast<std::size_t>(std::lround(fraction * tiles)), tiles,
-                      100.0 * fraction, elapsed, eta);
+        char buf[160];
+        double eta = overall > 0 ? elapsed * (1.0 - overall) / overall : 0.0;
+        std::size_t done = static_cast<std::size_t>(std::lround(fraction * tiles));
+        if (frames > 1)
+            std::snprintf(buf, sizeof buf,
+                          "\rrendering: frame %zu/%zu, %zu/%zu tiles (%.0f%% of all), elapsed "
+                          "%.1f s, ETA %.1f s   ",
+                          frame + 1, frames, done, tiles, 100.0 * overall, elapsed, eta);
+        else
+            std::snprintf(buf, sizeof buf,
+                          "\rrendering: %zu/%zu tiles (%.0f%%), elapsed %.1f s, ETA %.1f s   ",
+                          done, tiles, 100.0 * overall, elapsed, eta);
         std::cerr << buf << std::flush;
         shown = true;
     }
     void Finish() {
-        if (shown) std::cerr << "\r" << std::string(72, ' ') << "\r" << std::flush;
+        std::lock_guard<std::mutex> lock(mutex);
+        if (shown) std::cerr << "\r" << std::string(90, ' ') << "\r" << std::flush;
+        shown = false;
     }
 
   private:
     bool enabled;
-    std::size_t tiles;
+    std::size_t frames;
+    std::size_t frame = 0;
+    std::size_t tiles = 0;
     Clock::time_point start;
     std::mutex mutex;
     double lastPrint = -1.0;
@@ -120,14 +144,9 @@ class ProgressLine {
 int WindowIndex(const std::string& text, int size, bool isEnd, const char* name) {
     if (text.empty()) return -1;
     double v = 0.0;
-    try {
-        std::size_t used = 0;
-        v = std::stod(text, &used);
-        if (used != text.size()) throw std::invalid_argument(text);
-    } catch (const std::exception&) {
+    if (!ParseNumber(text, &v))
         throw CLI::ValidationError(
             name, "expected a row/column number or a fraction, got '" + text + "'");
-    }
     if (text.find('.') != std::string::npos && v >= 0.0 && v <= 1.0) {
         int i = static_cast<int>(std::floor(v * size));
         return std::clamp(isEnd ? i - 1 : i, 0, size - 1);
@@ -187,7 +206,42 @@ render::RenderSettings Settings(const RenderOptions& o, const CLI::App& command)
     if ((s.startRow >= 0 && s.endRow >= 0 && s.startRow > s.endRow) ||
         (s.startCol >= 0 && s.endCol >= 0 && s.startCol > s.endCol))
         throw CLI::ValidationError("--start-row", "the render window is empty");
+    if (!o.tile.empty()) {
+        std::string why;
+        if (!ParseTileSpec(o.tile, &s.pieceIndex, &s.pieceCount, &why))
+            throw CLI::ValidationError("--tile", why);
+        if (s.startRow >= 0 || s.endRow >= 0 || s.startCol >= 0 || s.endCol >= 0)
+            throw CLI::ValidationError("--tile", "--tile and a render window (+SR/+ER/+SC/+EC) "
+                                                 "exclude each other");
+        if (!o.aovs.empty() || o.trace.Active())
+            throw CLI::ValidationError("--tile", "a piece holds only the image: no --aov or "
+                                                 "--pixel with --tile");
+        std::size_t blocks =
+            render::PieceBlocks(s.width, s.height, s.tileSize, 0, 1).size();
+        if (static_cast<std::size_t>(s.pieceCount) > blocks)
+            throw CLI::ValidationError(
+                "--tile", "a " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                              " image has " + std::to_string(blocks) + " blocks of " +
+                              std::to_string(s.tileSize) + "x" + std::to_string(s.tileSize) +
+                              ", fewer than " + std::to_string(s.pieceCount) + " pieces");
+    }
     return s;
+}
+
+/// Every option that changes the pixels of a render, as one canonical line: pieces whose
+/// lines differ do not belong to the same image.
+std::string PixelOptions(const RenderOptions& o, const render::RenderSettings& s) {
+    std::ostringstream out;
+    out << "size=" << s.width << "x" << s.height << " aa=" << o.aa << " spp=" << o.spp
+        << " aa_method=" << s.aaMethod << " aa_depth=" << s.aaDepth << " jitter=" << s.jitter
+        << " texture_filter=" << o.textureFilter << " isosurface=" << o.isosurfaceMethod
+        << " initial_frame=" << o.animation.initialFrame
+        << " final_frame=" << o.animation.finalFrame
+        << " initial_clock=" << o.animation.initialClock
+        << " final_clock=" << o.animation.finalClock << " cyclic=" << o.animation.cyclic;
+    if (o.input.animation.clockOn) out << " clock=" << o.input.animation.clock;
+    for (const std::string& d : o.input.declares) out << " declare=" << d;
+    return out.str();
 }
 
 /// The output file: -o as given (a folder gets the default name inside it, a name without an
@@ -212,14 +266,35 @@ scene::TextureFilter TextureFilterFromName(const std::string& name) {
     return scene::TextureFilter::Default;
 }
 
-int Run(const RenderOptions& o, const CLI::App& command) {
+/// What stays the same for every frame of a render.
+struct FrameContext {
+    const RenderOptions& o;
+    render::RenderSettings settings;
+    render::ImageFormat format;
+    ProgressLine& progress;
+    bool notesShown = false;  ///< once per run, not once per frame
+    std::size_t frameIndex = 0;
+    PieceHeader piece;  ///< with --tile: what every piece of this run has in common
+};
+
+/// With --tile: the header of this frame's piece, and true if `path` already holds it,
+/// complete and undamaged, from the same scene and options (a requeued task skips it).
+bool PieceUpToDate(const std::string& path, const PieceHeader& piece) {
+    PieceHeader old;
+    std::string ignored;
+    std::error_code ec;
+    return std::filesystem::exists(path, ec) && ReadPiece(path, &old, nullptr, &ignored) &&
+           old.SameRender(piece);
+}
+
+/// Loads the scene of one frame (`input`), renders it and writes `outputPath` (and the
+/// statistics to `statsFile` when asked). Returns the exit code.
+int RenderFrame(FrameContext& c, const SceneInput& input, const std::string& outputPath,
+                const std::string& statsFile) {
+    const RenderOptions& o = c.o;
     Clock::time_point start = Clock::now();
-    render::RenderSettings settings = Settings(o, command);
-    render::ImageFormat format = render::ParseImageFormat(o.format);
-    if (format == render::ImageFormat::FromExtension && !o.output.empty())
-        format = render::FormatOfPath(o.output);
-    if (format == render::ImageFormat::FromExtension) format = render::ImageFormat::Png;
-    std::string outputPath = OutputPath(o, format);
+    render::RenderSettings settings = c.settings;
+    render::ImageFormat format = c.format;
     std::vector<AovOutput> aovOutputs = ParseAovOutputs(o.aovs, outputPath, &settings.aovs);
     render::RayTreeRecorder recorder;
     PreparePixelTrace(o.trace, &settings, &recorder);
@@ -228,9 +303,24 @@ int Run(const RenderOptions& o, const CLI::App& command) {
     support::Diagnostics diags(sources, &std::cerr);
     Clock::time_point parseStart = Clock::now();
     std::optional<scene::Scene> scene =
-        LoadSceneAtSize(o.input, settings.width, settings.height, sources, diags);
+        LoadSceneAtSize(input, settings.width, settings.height, sources, diags);
     double parseSeconds = SecondsSince(parseStart);
     if (!scene) return kSceneError;
+    PieceHeader piece = c.piece;
+    std::string piecePath;
+    if (settings.pieceCount > 0) {
+        piece.image = fs::path(outputPath).filename().string();
+        piece.frame = input.animation.clockOn && c.piece.frameDigits > 0
+                          ? input.animation.frameNumber
+                          : -1;
+        piece.sceneHash = SceneHash(sources);
+        piecePath = PiecePath(outputPath, piece.tile, piece.tiles);
+        if (PieceUpToDate(piecePath, piece)) {
+            if (!input.quiet)
+                std::cerr << "snell: note: " << piecePath << " is complete, skipped\n";
+            return kOk;
+        }
+    }
     if (o.isosurfaceMethod == "pov") scene->globals.isosurfaceMethod = scene::IsosurfaceMethod::Pov;
 
     render::TraceOptions traceOptions;
@@ -253,7 +343,7 @@ int Run(const RenderOptions& o, const CLI::App& command) {
     if (!tracer || diags.ErrorCount() > 0) return kSceneError;
     // snell's default filters patterns over the ray footprint; POV-Ray point-samples them, so
     // a first comparison with povray differs. Said once, where the choice takes effect.
-    if (!filterChosen && tracer->Features().filteredTextures && !o.input.quiet)
+    if (!filterChosen && tracer->Features().filteredTextures && !input.quiet && !c.notesShown)
         std::cerr << "snell: note: texture filter: differentials (POV-Ray point-samples; "
                      "--texture-filter none to match)\n";
 
@@ -266,7 +356,9 @@ int Run(const RenderOptions& o, const CLI::App& command) {
     };
     std::size_t tiles = count(span(settings.startCol, settings.endCol, settings.width)) *
                         count(span(settings.startRow, settings.endRow, settings.height));
-    ProgressLine progress(!o.noProgress && isatty(STDERR_FILENO), tiles);
+    c.notesShown = true;
+    ProgressLine& progress = c.progress;
+    progress.StartFrame(c.frameIndex, tiles);
     render::RenderResult result;
     std::string error;
     bool written = false;
@@ -293,9 +385,13 @@ int Run(const RenderOptions& o, const CLI::App& command) {
         render::WriteOptions writeOptions;
         writeOptions.format = format;
         writeOptions.bits = o.bits;
-        written = o.trace.only || render::WriteImage(outputPath, result.image, writeOptions, &error);
+        if (settings.pieceCount > 0)  // only a whole piece is written; merge checks for it
+            written = !result.interrupted && WritePiece(piecePath, piece, result.image, &error);
+        else
+            written =
+                o.trace.only || render::WriteImage(outputPath, result.image, writeOptions, &error);
         if (written && o.trace.Active())
-            written = WritePixelTrace(o.trace, settings, result, recorder, camera, o.input.file,
+            written = WritePixelTrace(o.trace, settings, result, recorder, camera, input.file,
                                       sources, *tracer, &error);
         std::vector<std::string> aovNotes;
         if (written && !aovOutputs.empty()) {
@@ -310,9 +406,9 @@ int Run(const RenderOptions& o, const CLI::App& command) {
                   << " tiles finished"
                   << (written ? ", partial image written to " + outputPath : std::string()) << "\n";
 
-    if (!o.stats.empty() || !o.statsFile.empty()) {
+    if (!o.stats.empty() || !statsFile.empty()) {
         RenderReport report;
-        report.sceneFile = o.input.file;
+        report.sceneFile = input.file;
         report.outputFile = outputPath;
         report.objects = objectCount;
         report.lights = lightCount;
@@ -325,10 +421,10 @@ int Run(const RenderOptions& o, const CLI::App& command) {
         report.features = &tracer->Features();
         report.peakRssBytes = PeakRssBytes();
         report.sceneBytes = tracer->MemoryBytes();
-        bool json = o.stats == "json" || (o.stats.empty() && !o.statsFile.empty());
+        bool json = o.stats == "json" || (o.stats.empty() && !statsFile.empty());
         std::string text = json ? FormatStatsJson(report) : FormatStatsText(report);
-        if (!o.statsFile.empty()) {
-            if (!WriteFileAtomically(o.statsFile, text, &error)) {
+        if (!statsFile.empty()) {
+            if (!WriteFileAtomically(statsFile, text, &error)) {
                 std::cerr << "snell: error: " << error << "\n";
                 return kSceneError;
             }
@@ -340,6 +436,59 @@ int Run(const RenderOptions& o, const CLI::App& command) {
     }
     if (!written) return kSceneError;
     return result.interrupted ? kInterrupted : kOk;
+}
+
+int Run(const RenderOptions& o, const CLI::App& command) {
+    render::RenderSettings settings = Settings(o, command);
+    AnimationPlan plan;
+    if (std::string error; !PlanAnimation(o.animation, &plan, &error))
+        throw CLI::ValidationError("animation", error);
+    render::ImageFormat format = render::ParseImageFormat(o.format);
+    if (format == render::ImageFormat::FromExtension && !o.output.empty())
+        format = render::FormatOfPath(o.output);
+    if (format == render::ImageFormat::FromExtension) format = render::ImageFormat::Png;
+    std::string outputPath = OutputPath(o, format);
+
+    ProgressLine progress(!o.noProgress && isatty(STDERR_FILENO),
+                          plan.active ? plan.frames.size() : 1);
+    FrameContext context{o, settings, format, progress};
+    if (settings.pieceCount > 0) {
+        PieceHeader& p = context.piece;
+        p.width = settings.width;
+        p.height = settings.height;
+        p.tileSize = settings.tileSize;
+        p.tile = settings.pieceIndex + 1;
+        p.tiles = settings.pieceCount;
+        p.firstFrame = plan.firstFrame;
+        p.lastFrame = plan.lastFrame;
+        p.frameDigits = plan.active ? plan.digits : 0;
+        p.baseImage = fs::path(outputPath).filename().string();
+        p.format = render::FormatExtension(format);
+        p.bits = o.bits;
+        p.options = PixelOptions(o, settings);
+    }
+    if (!plan.active) return RenderFrame(context, o.input, outputPath, o.statsFile);
+    // POV-Ray's internal animation loop: the frames in order, each a fresh parse with its own
+    // clock, each image under its own numbered name. A failed frame stops the loop; the
+    // frames written before it stay (each was written atomically).
+    for (std::size_t k = 0; k < plan.frames.size(); ++k) {
+        SceneInput input = o.input;
+        input.animation = plan.frames[k];
+        int number = input.animation.frameNumber;
+        context.frameIndex = k;
+        std::string stats = o.statsFile.empty()
+                                ? std::string()
+                                : FrameOutputPath(o.statsFile, number, plan.digits);
+        int code = RenderFrame(context, input, FrameOutputPath(outputPath, number, plan.digits),
+                               stats);
+        if (code != kOk) {
+            std::cerr << "snell: error: frame " << number << " (" << k + 1 << " of "
+                      << plan.frames.size() << ") failed; the " << k
+                      << " frames before it are written\n";
+            return code;
+        }
+    }
+    return kOk;
 }
 
 }  // namespace
@@ -428,6 +577,19 @@ void RegisterRenderCommand(CLI::App& app, CommandState& state) {
                      "scale; default <output stem>.footprint.exr/.png). Repeatable")
         ->allow_extra_args(false);
     AddPixelTraceOptions(*render, o->trace);
+    o->animation.AddOptions(*render);
+    // Listed for --help only: `render --ini F.ini[Section]` is replaced by the
+    // file's options where it stands (app/pov_args.cpp ExpandIniOptions, before parsing).
+    render->add_option("--ini", o->ini,
+                       "Read POV-Ray options from an .ini file, FILE.ini or FILE.ini[Section] "
+                       "(read where it stands: a later option wins)");
+    // The scene may be named more than once (an .ini's Input_File_Name, then the command
+    // line): the last one wins, as in POV-Ray.
+    render->get_option("file")->allow_extra_args();
+    render->add_option("--tile", o->tile,
+                       "Render piece K of N (blocks of the image's 32x32 grid) into "
+                       "<output>.tile-K-of-N.piece for `snell merge`; an existing complete piece "
+                       "of the same scene and options is kept");
     render->add_flag("--no-progress", o->noProgress,
                      "No progress line (it is shown only when stderr is a terminal)");
     // POV-Ray lets a later switch override an earlier one (an .ini file, then the command

@@ -26,7 +26,10 @@ void SceneInput::AddOptions(CLI::App& command) {
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     command.add_option("--declare", declares, "Declare NAME=VALUE before the scene is read")
         ->type_name("NAME=VALUE");
-    command.add_option("--clock", clock, "Value of the built-in `clock`");
+    command
+        .add_option("--clock", animation.clock,
+                    "Value of the built-in `clock` (POV-Ray's +K; sets clock_on)")
+        ->each([this](const std::string&) { animation.clockOn = true; });
     command.add_option("--max-steps", budget.steps, "Evaluation step budget")
         ->capture_default_str();
     command.add_option("--max-depth", budget.macroDepth, "Macro recursion depth budget")
@@ -87,9 +90,9 @@ std::vector<std::string> SceneInput::PovrayArgs() const {
         "+L" + std::filesystem::absolute(std::filesystem::path(file), ec).parent_path().string());
     for (const std::string& dir : LibraryPaths())
         args.push_back("+L" + std::filesystem::absolute(dir, ec).string());
-    if (clock != 0) {
+    if (animation.clockOn) {
         char buf[64];
-        std::snprintf(buf, sizeof buf, "+K%.17g", clock);
+        std::snprintf(buf, sizeof buf, "+K%.17g", animation.clock);
         args.push_back(buf);
     }
     return args;
@@ -106,7 +109,7 @@ interp::Options SceneInput::InterpreterOptions() const {
         else
             options.declares.emplace_back(d.substr(0, eq), d.substr(eq + 1));
     }
-    options.clock = clock;
+    options.animation = animation;
     options.budget = budget;
     options.allowWrite = allowWrite;
     options.debugOut = &std::cout;

@@ -23,7 +23,9 @@ struct SceneInput {
     std::vector<std::string> allowWrite;  ///< --allow-write DIR
     std::vector<std::string> declares;  ///< "NAME=VALUE"
     interp::Budget budget;
-    double clock = 0.0;
+    /// The animation identifiers: --clock sets clock and clock_on (POV-Ray's +K); the render
+    /// loop sets all of them for each frame of an animation.
+    interp::AnimationValues animation;
     bool quiet = false;  ///< -q: suppress warnings
     int errorLimit = 20;
 
@@ -34,7 +36,7 @@ struct SceneInput {
     /// Interpreter options built from these settings (stdlib path resolved).
     interp::Options InterpreterOptions() const;
     /// The same inputs as POV-Ray switches: +L for the scene's folder (POV-Ray does not search
-    /// it for #include; snell does) and each -L path, +K for --clock.
+    /// it for #include; snell does) and each -L path, +K for the clock.
     std::vector<std::string> PovrayArgs() const;
 };
 

@@ -24,6 +24,20 @@ struct Budget {
     std::uint64_t memoryBytes = 8ull << 30;  ///< --max-memory: estimated bytes of values
 };
 
+/// What the animation identifiers evaluate to (POV-Ray 3.7's clock, clock_delta, clock_on,
+/// frame_number, initial_frame, final_frame, initial_clock, final_clock). Without an
+/// animation they are 0 (clock_on is 1 when a clock value was given, as +K does).
+struct AnimationValues {
+    double clock = 0.0;
+    double clockDelta = 0.0;
+    bool clockOn = false;
+    int frameNumber = 0;
+    int initialFrame = 0;
+    int finalFrame = 0;
+    double initialClock = 0.0;
+    double finalClock = 0.0;
+};
+
 struct Options {
     /// Extra include directories (-L DIR, +LDIR), searched after the scene's own folder and
     /// before snell's stdlib.
@@ -32,7 +46,7 @@ struct Options {
     std::string stdlibPath;
     /// --declare NAME=VALUE / Declare=NAME=VALUE, evaluated as expressions before the scene.
     std::vector<std::pair<std::string, std::string>> declares;
-    double clock = 0.0;
+    AnimationValues animation;
     /// What `image_width` / `image_height` evaluate to: the render size. POV-Ray's defaults
     /// when no size is given, so `right x*image_width/image_height` checks cleanly.
     int imageWidth = 160;

@@ -13,12 +13,7 @@ namespace snell::render {
 
 namespace {
 
-/// Inclusive pixel rectangle, like POV-Ray's render blocks.
-struct Rect {
-    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
-    int Width() const { return x1 - x0 + 1; }
-    int Height() const { return y1 - y0 + 1; }
-};
+using Rect = PixelRect;
 
 /// What one tile produced besides its pixels; merged in tile order so totals do not depend on
 /// which thread finished first.
@@ -436,6 +431,17 @@ std::vector<Rect> Tiles(const Rect& window, int size) {
 
 }  // namespace
 
+std::vector<PixelRect> PieceBlocks(int width, int height, int tileSize, int index, int count) {
+    Rect image{0, 0, width - 1, height - 1};
+    std::vector<Rect> blocks = Tiles(image, std::max(1, tileSize));
+    std::size_t n = blocks.size();
+    if (count < 1 || index < 0 || index >= count || static_cast<std::size_t>(count) > n)
+        return {};
+    std::size_t c = static_cast<std::size_t>(count), k = static_cast<std::size_t>(index);
+    return std::vector<PixelRect>(blocks.begin() + static_cast<std::ptrdiff_t>(k * n / c),
+                                  blocks.begin() + static_cast<std::ptrdiff_t>((k + 1) * n / c));
+}
+
 glm::vec3 OutputGamma::Apply(const glm::vec3& c) const {
     glm::vec3 out;
     for (int i = 0; i < 3; ++i) {
@@ -464,9 +470,12 @@ RenderResult RenderImage(const Tracer& tracer, const RenderSettings& requested,
     if (settings.keepSampleCounts) result.sampleCounts.assign(result.image.pixels.size(), 0);
 
     Rect window = Window(settings);
-    std::vector<Rect> tiles = window.Width() > 0 && window.Height() > 0
-                                  ? Tiles(window, settings.tileSize)
-                                  : std::vector<Rect>{};
+    std::vector<Rect> tiles =
+        settings.pieceCount > 0
+            ? PieceBlocks(settings.width, settings.height, settings.tileSize, settings.pieceIndex,
+                          settings.pieceCount)
+        : window.Width() > 0 && window.Height() > 0 ? Tiles(window, settings.tileSize)
+                                                    : std::vector<Rect>{};
     std::vector<TileResult> tileResults(tiles.size());
     std::vector<char> tileDone(tiles.size(), 0);
     result.tilesTotal = tiles.size();

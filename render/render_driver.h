@@ -27,6 +27,20 @@ struct Image {
     }
 };
 
+/// Inclusive pixel rectangle, like POV-Ray's render blocks.
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+    int Width() const { return x1 - x0 + 1; }
+    int Height() const { return y1 - y0 + 1; }
+};
+
+/// The blocks of piece `index` (0-based) of `count` of a width x height image: the image's
+/// `tileSize` block grid (aligned at the top left corner, row-major) cut into `count`
+/// contiguous runs of nearly equal length. Each block renders the same bits whichever piece
+/// holds it (adaptive AA reads only its own block and a frame traced afresh), so the pieces
+/// together are the whole render. Empty when there are fewer blocks than pieces.
+std::vector<PixelRect> PieceBlocks(int width, int height, int tileSize, int index, int count);
+
 enum class AntiAlias {
     Off,         ///< one sample per pixel, where POV-Ray puts it
     Adaptive,    ///< POV-Ray's +A with +AM1 / +AM2, +R depth, +J jitter
@@ -50,6 +64,10 @@ struct RenderSettings {
     /// Partial render window (POV-Ray +SR/+ER/+SC/+EC), 0-based inclusive pixel rows/cols;
     /// -1 = full image. Pixels outside stay black.
     int startRow = -1, endRow = -1, startCol = -1, endCol = -1;
+    /// A piece of a render split for several processes (`--tile K/N`): with pieceCount > 0 only
+    /// the blocks of PieceBlocks(width, height, tileSize, pieceIndex, pieceCount) are rendered
+    /// (the window is ignored); the other pixels stay black.
+    int pieceIndex = 0, pieceCount = 0;
     /// Gamma for the AA colour difference: POV-Ray compares colours encoded with 1/gamma, its
     /// Antialias_Gamma option, which defaults to 2.5 in POV-Ray 3.7 (not the display gamma).
     double displayGamma = 2.5;

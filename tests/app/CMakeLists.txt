@@ -1,6 +1,9 @@
 # `snell render` end to end (the built binary on tiny scenes) and the statistics formats.
 add_executable(app_tests
+    animation_test.cpp
     render_stats_test.cpp
+    cli_animation_test.cpp
+    cli_merge_test.cpp
     cli_render_test.cpp
 )
 target_link_libraries(app_tests PRIVATE snell_app snell_options GTest::gtest_main)

@@ -1,31 +1,11 @@
 // End to end: the built `snell` binary renders, writes images, reports statistics, accepts
 // POV-Ray style command lines, and exits with the documented codes (0, 1, 2, 130).
 
+#include "tests/app/cli_util.h"
 #include "tests/app/json_lite.h"
 
-#include "render/render_driver.h"
-
-#include <gtest/gtest.h>
-
-#include <chrono>
-#include <fcntl.h>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <signal.h>
-#include <sstream>
-#include <string>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
-#include <vector>
-
-#ifndef SNELL_BINARY
-#error "SNELL_BINARY must name the snell executable"
-#endif
-#ifndef SNELL_TEST_DATA
-#error "SNELL_TEST_DATA must name tests/app/data"
-#endif
 
 namespace snell::app {
 namespace {
@@ -34,95 +14,7 @@ namespace fs = std::filesystem;
 using testing::Json;
 using testing::JsonReader;
 
-struct Outcome {
-    int exitCode = -1;
-    bool signalled = false;
-    std::string out;
-    std::string err;
-};
-
-std::string Slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
-/// Starts snell with `args` in folder `cwd`, stdout and stderr to files; returns its pid.
-pid_t Start(const std::vector<std::string>& args, const fs::path& cwd, const fs::path& out,
-            const fs::path& err) {
-    pid_t pid = fork();
-    if (pid == 0) {
-        if (chdir(cwd.c_str()) != 0) _exit(127);
-        int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (o < 0 || e < 0) _exit(127);
-        dup2(o, 1);
-        dup2(e, 2);
-        std::vector<char*> argv;
-        std::string binary = SNELL_BINARY;
-        argv.push_back(binary.data());
-        std::vector<std::string> copy = args;
-        for (std::string& a : copy) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        execv(binary.c_str(), argv.data());
-        _exit(127);
-    }
-    return pid;
-}
-
-Outcome Wait(pid_t pid, const fs::path& out, const fs::path& err) {
-    Outcome r;
-    int status = 0;
-    waitpid(pid, &status, 0);
-    r.signalled = WIFSIGNALED(status);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = Slurp(out);
-    r.err = Slurp(err);
-    return r;
-}
-
-/// User + system CPU time of a running process, from /proc/PID/stat (0 if unreadable).
-double CpuSeconds(pid_t pid) {
-    std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-    std::string text((std::istreambuf_iterator<char>(in)), {});
-    std::size_t close = text.rfind(')');  // the command name may hold spaces
-    if (close == std::string::npos) return 0.0;
-    std::istringstream fields(text.substr(close + 2));
-    std::string field;
-    double ticks = 0.0;
-    for (int i = 3; i <= 15 && fields >> field; ++i)
-        if (i == 14 || i == 15) ticks += std::stod(field);  // utime, stime
-    return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
-}
-
-class Cli : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        dir = fs::temp_directory_path() /
-              ("snell-cli-" + std::to_string(getpid()) + "-" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    void TearDown() override { fs::remove_all(dir); }
-
-    Outcome Run(const std::vector<std::string>& args) {
-        pid_t pid = Start(args, dir, dir / "stdout", dir / "stderr");
-        return Wait(pid, dir / "stdout", dir / "stderr");
-    }
-    static std::string Data(const std::string& name) {
-        return (fs::path(SNELL_TEST_DATA) / name).string();
-    }
-    std::string At(const std::string& name) const { return (dir / name).string(); }
-
-    fs::path dir;
-};
-
-render::Image Load(const std::string& path) {
-    render::Image image;
-    std::string error;
-    EXPECT_TRUE(render::ReadImage(path, image, &error)) << error;
-    return image;
-}
+using namespace testing_cli;
 
 TEST_F(Cli, RendersPngAndJsonStats) {
     // 64x48 is four 32x32 tiles, enough work for both threads.

@@ -23,13 +23,24 @@ TEST(Builtin, Constants) {
 
 TEST(Builtin, ClockAndImageSizeComeFromTheOptions) {
     Options o;
-    o.clock = 0.25;
+    o.animation.clock = 0.25;
     o.imageWidth = 640;
     o.imageHeight = 480;
     Eval e("#debug concat(str(clock, 0, 2), \" \", str(image_width / image_height, 0, 4))\n", o);
     EXPECT_EQ(e.Debug(), "0.25 1.3333");
     // Defaults: POV-Ray's 160x120, so `right x*image_width/image_height` checks cleanly.
     EXPECT_EQ(Num("image_width / image_height"), "1.333333");
+}
+
+TEST(Builtin, AnimationIdentifiersComeFromTheOptions) {
+    Options o;
+    o.animation = {0.5, 0.25, true, 3, 1, 5, 0.0, 1.0};
+    Eval e("#debug concat(str(clock, 0, 2), \" \", str(clock_delta, 0, 2), \" \", "
+           "str(clock_on, 0, 0), \" \", str(frame_number, 0, 0), \" \", "
+           "str(initial_frame, 0, 0), \" \", str(final_frame, 0, 0), \" \", "
+           "str(initial_clock, 0, 1), \" \", str(final_clock, 0, 1))\n",
+           o);
+    EXPECT_EQ(e.Debug(), "0.50 0.25 1 3 1 5 0.0 1.0");
 }
 
 TEST(Builtin, Trigonometry) {

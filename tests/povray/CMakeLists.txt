@@ -120,6 +120,21 @@ add_test(NAME povray.beyond.iso_thin_shell
 set_tests_properties(povray.beyond.iso_thin_shell PROPERTIES
     ENVIRONMENT "HOME=${SNELL_POVRAY_TEST_HOME}" TIMEOUT 300 LABELS povray)
 
+# Animations of the corpus through their own .ini (POV-Ray's animation loop, frame numbers,
+# clocks): frames 2-4 at 80x60, AA off; they reach 43.6-45.8 dB (ambient), 48-52 (l_o).
+set(animation_scenes ambient l_o)
+set(animation_floors 34 38)
+foreach(anim IN ZIP_LISTS animation_scenes animation_floors)
+    add_test(NAME povray.animation.${anim_0}
+        COMMAND ${CMAKE_COMMAND} -DSNELL=$<TARGET_FILE:snell> -DPOVRAY=${SNELL_POVRAY_EXECUTABLE}
+            -DINI=/usr/share/povray-3.7/scenes/animations/${anim_0}/${anim_0}.ini
+            -DOUT=${SNELL_POVRAY_OUT}/animation/${anim_0} -DFIRST=2 -DLAST=4
+            -DMIN_PSNR=${anim_1} -DMIN_MARGIN=10 -DINCLUDE=/usr/share/povray-3.7/include
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_animation.cmake)
+    set_tests_properties(povray.animation.${anim_0} PROPERTIES
+        ENVIRONMENT "HOME=${SNELL_POVRAY_TEST_HOME}" TIMEOUT 300 LABELS povray)
+endforeach()
+
 # The command-line paths of compare/export-pov that the scene suite does not take, and the
 # export round trip of an example that uses an extension (fresnel schlick).
 add_test(NAME povray.compare_cli
