@@ -1,6 +1,7 @@
 # The snell binary. Command files are split by concern; the library lets tests link commands.
 add_library(snell_app STATIC
     check_command.cpp
+    farm_command.cpp
     help_command.cpp
     os_util.cpp
     animation.cpp

@@ -24,6 +24,8 @@ void RegisterCheckCommands(CLI::App& app, CommandState& state);
 void RegisterRenderCommand(CLI::App& app, CommandState& state);
 /// `snell merge` (pieces of `render --tile K/N` into images).
 void RegisterMergeCommand(CLI::App& app, CommandState& state);
+/// `snell farm slurm` (batch scripts rendering pieces on a cluster, then merging them).
+void RegisterFarmCommand(CLI::App& app, CommandState& state);
 /// `snell compare` (snell against POV-Ray 3.7) and `snell export-pov`.
 void RegisterCompareCommands(CLI::App& app, CommandState& state);
 /// `snell converge` (error against run time of the sampling and texture-filter settings).

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
     RegisterCheckCommands(app, state);
     RegisterRenderCommand(app, state);
     RegisterMergeCommand(app, state);
+    RegisterFarmCommand(app, state);
     RegisterCompareCommands(app, state);
     RegisterConvergeCommand(app, state);
     RegisterTracePixelCommand(app);

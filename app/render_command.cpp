@@ -316,8 +316,8 @@ int RenderFrame(FrameContext& c, const SceneInput& input, const std::string& out
         piece.sceneHash = SceneHash(sources);
         piecePath = PiecePath(outputPath, piece.tile, piece.tiles);
         if (PieceUpToDate(piecePath, piece)) {
-            if (!input.quiet)
-                std::cerr << "snell: note: " << piecePath << " is complete, skipped\n";
+            // Said even with -q: a farm task's log must show that it rendered nothing.
+            std::cerr << "snell: note: " << piecePath << " is complete, skipped\n";
             return kOk;
         }
     }

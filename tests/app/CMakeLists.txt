@@ -21,3 +21,11 @@ target_compile_definitions(converge_test PRIVATE
     SNELL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(converge_test snell)
 gtest_discover_tests(converge_test PROPERTIES TIMEOUT 120)
+
+# `snell farm slurm` on a one-node Slurm the script starts on localhost (root, as on CI): a
+# 12-frame, 4-tile animation through sbatch, merged byte-identical to a local render, with a
+# task killed and requeued.
+add_test(NAME farm.slurm
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_farm_test.sh $<TARGET_FILE:snell>
+        ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(farm.slurm PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
