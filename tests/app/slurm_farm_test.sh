@@ -5,7 +5,8 @@
 # a merge job with --dependency=afterok); the merged frames must be byte-identical to a local
 # `snell render`. One task is killed while it runs and requeued (`scontrol requeue`, what Slurm
 # does after a node failure); a finished task requeued again finds its piece complete and skips
-# it; the result stays byte-identical.
+# it; the result stays byte-identical. Then a task is cancelled with scancel and requeued, the
+# rest of a resubmitted array skipping their pieces, and the merge is again byte-identical.
 # usage: slurm_farm_test.sh SNELL TEST_DATA_DIR
 set -euo pipefail
 SNELL=$1
@@ -160,4 +161,40 @@ grep -q "is complete, skipped" "$log" || fail "the requeued task did not skip it
 for f in $(seq -w 1 12); do
     cmp "$T/local/anim$f.png" "$T/again/anim$f.png" || fail "frame $f differs after the requeues"
 done
+
+# scancel, then requeue: resubmit the array with one piece gone; every other task finds its
+# piece and skips it. The task is held before it starts (holding it gives it a job record of its
+# own, which a cancelled array task needs to be requeued), cancelled with scancel, requeued and
+# run. Slurm 22.05 then counts the array's afterok as failed for good (the merge job ends up
+# DependencyNeverSatisfied), so the merge is submitted again after the task, as docs/scale.md
+# says; the frames must still be byte-identical.
+gone="$T/farm/pieces/anim05.png.tile-2-of-4.piece"  # task 17: frame 5, tile 2
+rm "$gone"
+array2=$(sbatch --parsable --hold "$T/farm/render.sbatch")
+array2=${array2%%;*}
+merge2=$(sbatch --parsable --dependency=afterok:$array2 "$T/farm/merge.sbatch")
+merge2=${merge2%%;*}
+scontrol hold "${array2}_17"
+scancel "${array2}_17"
+wait_for "${array2}_17" CANCELLED 30
+requeue "${array2}_17"
+scontrol release "$array2"  # the array, 17 with it (a requeued job keeps its hold)
+wait_for "${array2}_17" COMPLETED 60
+[ -f "$gone" ] || fail "the requeued task 17 did not write its piece"
+for i in $(seq 150); do
+    [ -z "$(squeue -h -r -j "$array2" 2>/dev/null)" ] && break
+    sleep 0.2
+done
+sleep 2
+reason=$(scontrol show job "$merge2" | sed -n 's/.*Reason=\([A-Za-z]*\).*/\1/p')
+echo "the merge job after scancel + requeue: $(state "$merge2") ($reason)"
+scancel "$merge2" 2>/dev/null || true
+rm -f "$T"/farm/anim*.png
+merge3=$(sbatch --parsable --dependency=afterok:${array2}_17 "$T/farm/merge.sbatch")
+wait_for "${merge3%%;*}" COMPLETED 60
+for f in $(seq -w 1 12); do
+    cmp "$T/local/anim$f.png" "$T/farm/anim$f.png" || fail "frame $f differs after scancel + requeue"
+done
+grep -L "is complete, skipped" "$T"/farm/logs/render-${array2}_*.log | grep -qv "_17.log" &&
+    fail "tasks of the resubmitted array rendered pieces that were there"
 echo "PASS"
