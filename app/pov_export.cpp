@@ -480,7 +480,11 @@ private:
                 WriteNormal(e.normal);
             }
         } else if (!n.normalMap) {
-            out += ' ';
+            // A head that ends in a value (gradient's vector, spiral1's arms, a fractal's
+            // iterations) needs a comma, or a negative amount would be subtracted from it.
+            bool valueLast = k == scene::PatternKind::Gradient || k == scene::PatternKind::Spiral1 ||
+                             k == scene::PatternKind::Mandel || k == scene::PatternKind::Julia;
+            out += valueLast ? ", " : " ";
             AppendNumber(out, n.amount);
         }
         WritePatternModifiers(*n.pattern);

@@ -214,7 +214,7 @@ void UnsupportedPattern(Interp& in, Stream& s, BlockState& st, const Token& kw) 
 
 /// POV-Ray's patterns, maps and pattern modifiers that snell does not render.
 constexpr std::string_view kUnsupportedPatterns[] = {
-    "aoi",         "average",       "cells",      "crackle",    "cubic",   "density_file",
+    "aoi",         "cells",         "crackle",    "cubic",      "density_file",
     "facets",      "image_pattern", "magnet",     "pavement",
     "quilted",     "slope",         "solid",      "spiral2",
     "square",      "tiling",        "triangular", "uv_mapping", "warp",

@@ -33,6 +33,8 @@ struct PatternName {
 };
 constexpr PatternName kPatterns[] = {
     {"agate", PatternKind::Agate, "veined agate (built-in brown and white map)"},
+    {"average", PatternKind::Average,
+     "the weighted average of a pigment_map's, normal_map's or texture_map's entries"},
     {"boxed", PatternKind::Boxed, "1 at the origin falling to 0 at the unit cube's faces"},
     {"bozo", PatternKind::Bozo, "smooth noise (built-in map)"},
     {"bumps", PatternKind::Bumps, "smooth noise"},

@@ -168,6 +168,13 @@ dvec3 WhittedIntegrator::ShadeMaterial(const Material& mat, const RayDifferentia
                                        const SurfaceInteraction& si, double weight, int level,
                                        const InteriorStack& interiors, RayStats& stats) const {
     if (!mat.patterned) return ShadeLayers(mat, ray, si, weight, level, interiors, stats);
+    if (mat.patterned->pattern->kind == scene::PatternKind::Average) {
+        dvec3 sum(0.0);
+        AverageEntries(mat.patterned->map, [&](std::size_t i, double w) {
+            sum += w * ShadeMaterial(mat.entries[i], ray, si, weight * w, level, interiors, stats);
+        });
+        return sum;
+    }
     // A texture_map shades both textures in full and blends the colours (POV-Ray).
     MapSpan span = mat.EntriesAt(si.p);
     const Material& a = mat.entries[span.lo];
@@ -482,6 +489,13 @@ dvec3 WhittedIntegrator::Refract(const RayDifferential& ray, const SurfaceIntera
 
 dvec3 WhittedIntegrator::Transmittance(const Material& mat, SurfaceInteraction& si,
                                        RayStats& stats) const {
+    if (mat.patterned && mat.patterned->pattern->kind == scene::PatternKind::Average) {
+        dvec3 sum(0.0);
+        AverageEntries(mat.patterned->map, [&](std::size_t i, double w) {
+            sum += w * Transmittance(mat.entries[i], si, stats);
+        });
+        return sum;
+    }
     if (mat.patterned) {
         MapSpan span = mat.EntriesAt(si.p);
         dvec3 a = Transmittance(mat.entries[span.lo], si, stats);

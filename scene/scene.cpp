@@ -86,7 +86,7 @@ const char* PatternKindName(PatternKind k) {
         "cylindrical", "dents",   "gradient", "granite", "hexagon",  "leopard",   "marble",
         "onion",       "planar",  "quilted",  "radial",  "ripples",  "spherical", "spiral1",
         "spiral2",     "spotted", "waves",    "wood",    "wrinkles", "checker",
-        "mandel",      "julia"};
+        "mandel",      "julia",   "average"};
     auto i = static_cast<std::size_t>(k);
     return i < std::size(names) ? names[i] : "?";
 }

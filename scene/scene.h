@@ -73,7 +73,8 @@ enum class PatternKind {
     Wrinkles,
     Checker,
     Mandel,
-    Julia
+    Julia,
+    Average  ///< the weighted average of a map's entries (their values are the weights)
 };
 
 /// How a pattern's value is shaped before the map lookup (`ramp_wave`...).

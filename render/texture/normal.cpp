@@ -119,11 +119,16 @@ glm::dvec3 MapNormal(const scene::Normal& normal, const NormalPlacement& placeme
                      const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& q) {
     const auto& entries = normal.normalMap->entries;
     const scene::Pattern& pat = *normal.pattern;
-    MapSpan span = PatternSpan(pat.kind, entries, PatternValue(pat, q));
     auto at = [&](std::size_t i) {
         const scene::Normal& e = entries[i].normal;
         return PerturbNormal(e, placement.Inner(e.textureFromNormal), p, n);
     };
+    if (pat.kind == PatternKind::Average) {
+        glm::dvec3 sum(0.0);
+        AverageEntries(entries, [&](std::size_t i, double w) { sum += w * at(i); });
+        return SafeUnit(sum, n);
+    }
+    MapSpan span = PatternSpan(pat.kind, entries, PatternValue(pat, q));
     glm::dvec3 a = at(span.lo);
     if (span.lo == span.hi) return a;
     return SafeUnit(a + (at(span.hi) - a) * span.t, n);

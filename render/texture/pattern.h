@@ -78,6 +78,17 @@ scene::WaveType DefaultWave(scene::PatternKind kind);
 /// continuous value; their colours come from a list, not a map.
 bool IsListPattern(scene::PatternKind kind);
 
+/// `average`: calls add(i, w) for each entry with its share w (entries' values are weights,
+/// normalised to sum 1); false (and nothing called) when the weights sum to zero.
+template <class Entries, class Add>
+bool AverageEntries(const Entries& entries, Add&& add) {
+    double total = 0.0;
+    for (const auto& e : entries) total += e.value;
+    if (!(total != 0.0)) return false;
+    for (std::size_t i = 0; i < entries.size(); ++i) add(i, entries[i].value / total);
+    return true;
+}
+
 template <class Entries>
 MapSpan PatternSpan(scene::PatternKind kind, const Entries& entries, double value) {
     if (!IsListPattern(kind)) return SearchMap(entries, value);

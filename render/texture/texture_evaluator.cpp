@@ -219,6 +219,17 @@ scene::Colour TextureEvaluator::MapPigment(const scene::Pigment& pigment, const 
     const auto& entries = pigment.pigmentMap->entries;
     if (entries.empty()) return {};
     const scene::Pattern& pat = *pigment.pattern;
+    if (pat.kind == scene::PatternKind::Average) {
+        scene::Colour sum;
+        AverageEntries(entries, [&](std::size_t i, double w) {
+            const scene::Pigment& e = entries[i].pigment;
+            scene::Colour c = Evaluate(e, Placed(ctx, e.textureFromPigment), stats);
+            sum.rgb += w * c.rgb;
+            sum.filter += w * c.filter;
+            sum.transmit += w * c.transmit;
+        });
+        return sum;
+    }
     MapSpan span = PatternSpan(pat.kind, entries, PatternValue(pat, ctx.p));
     // The entries see the point the pattern's warps moved (POV-Ray), in their own placement.
     TextureContext warped = ctx;

@@ -328,6 +328,17 @@ TEST(Material, NormalMapsAndBlockPatternsOfNormals) {
     EXPECT_DOUBLE_EQ(c.textureFromNormal.Matrix()[0][0], 2.0);
 }
 
+TEST(Material, AverageWeightsDefaultToOne) {
+    Eval e("sphere { 0, 1 normal { average normal_map { [bumps] [2 dents] } } }\n");
+    ASSERT_TRUE(e.Ok()) << e.Messages();
+    const scene::Normal& n = *e.Object(0).texture->normal;
+    EXPECT_EQ(n.pattern->kind, scene::PatternKind::Average);
+    ASSERT_TRUE(n.normalMap);
+    ASSERT_EQ(n.normalMap->entries.size(), 2u);
+    EXPECT_EQ(n.normalMap->entries[0].value, 1.0);
+    EXPECT_EQ(n.normalMap->entries[1].value, 2.0);
+}
+
 TEST(Material, PatternedTextureCannotBeALayer) {
     Eval e("#declare C = texture { checker texture { } texture { } }\n"
            "sphere { 0, 1 texture { C } texture { pigment { rgbt 0.5 } } }\n");
