@@ -29,9 +29,11 @@ FUZZ_SECONDS ?= 60
 fuzz: deps
 	@cmake --preset fuzz >/dev/null
 	@cmake --build --preset fuzz -j $(JOBS) --target fuzz_lang
-	@mkdir -p fuzz-corpus
+	@mkdir -p fuzz-corpus fuzz-artifacts
+	@# Absolute paths: the harness runs every input in its own scratch folder (its cwd).
 	@build/fuzz/tests/fuzz/fuzz_lang -max_total_time=$(FUZZ_SECONDS) -max_len=4096 \
-	    -timeout=10 -rss_limit_mb=2048 fuzz-corpus tests/fuzz/corpus
+	    -timeout=10 -rss_limit_mb=2048 -artifact_prefix=$(CURDIR)/fuzz-artifacts/ \
+	    $(CURDIR)/fuzz-corpus $(CURDIR)/tests/fuzz/corpus
 
 bench: PRESET = release
 bench: build

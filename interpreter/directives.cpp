@@ -240,7 +240,7 @@ void Engine::While(const grammar::Token& d) {
         throw;
     }
     if (run)
-        frames.back().conds.push_back({Cond::Kind::While, start, 0, 0, 0, d.range});
+        PushLoop({Cond::Kind::While, start, 0, 0, 0, d.range});
     else
         SkipToEnd(d, 1);
 }
@@ -273,7 +273,7 @@ void Engine::For(const grammar::Token& d) {
     in.symbols.Local(var, Value::Float(start));
     bool run = step > 0 ? start < end + kEpsilon : start > end - kEpsilon;
     if (run)
-        frames.back().conds.push_back({Cond::Kind::For, frames.back().index, var, end, step, d.range});
+        PushLoop({Cond::Kind::For, frames.back().index, var, end, step, d.range});
     else
         SkipToEnd(d, 1);
 }
@@ -343,6 +343,7 @@ void Engine::End(const grammar::Token& d) {
             in.CountStep();
             std::uint32_t after = f.index;
             f.index = c.start;
+            bool outermost = c.outermost;  // the condition may run macros (frames grow)
             bool again = false;
             try {
                 again = Interp::Truthy(ParseFloatInParens("#while"));
@@ -350,7 +351,9 @@ void Engine::End(const grammar::Token& d) {
             }
             if (!again) {
                 frames.back().index = after;
-                frames.back().conds.pop_back();
+                DropConds(frames.back(), frames.back().conds.size() - 1);
+            } else if (outermost) {
+                in.diags.NextIteration();
             }
             return;
         }
@@ -359,16 +362,18 @@ void Engine::End(const grammar::Token& d) {
             in.CountStep();
             const Value* cur = in.symbols.Lookup(c.var);
             if (!cur || !cur->Is(ValueKind::Float)) {
-                f.conds.pop_back();
+                DropConds(f, f.conds.size() - 1);
                 return;
             }
             double next = cur->AsFloat() + c.step;
             in.symbols.Local(c.var, Value::Float(next));
             bool again = c.step > 0 ? next < c.end + kEpsilon : next > c.end - kEpsilon;
-            if (again)
-                f.index = c.start;
-            else
-                f.conds.pop_back();
+            if (!again) {
+                DropConds(f, f.conds.size() - 1);
+                return;
+            }
+            f.index = c.start;
+            if (c.outermost) in.diags.NextIteration();
             return;
         }
     }
@@ -380,14 +385,14 @@ void Engine::Break(const grammar::Token& d) {
         Cond::Kind k = f.conds[i].kind;
         if (k == Cond::Kind::Switch || k == Cond::Kind::While || k == Cond::Kind::For) {
             int levels = static_cast<int>(f.conds.size() - i);
-            f.conds.resize(i);
+            DropConds(f, i);
             SkipToEnd(d, levels);
             return;
         }
     }
     if (f.kind == FrameKind::Macro) {
         // POV-Ray: #break in a macro outside any loop leaves the macro.
-        f.conds.clear();
+        DropConds(f, 0);
         f.index = f.end;
         return;
     }

@@ -100,6 +100,7 @@ void Engine::LeaveFrame() {
         in.Error(c.at, fmt::format("this directive is not closed by an #end in {}", where));
     }
     FrameKind kind = f.kind;
+    DropConds(f, 0);
     frames.pop_back();
     if (kind == FrameKind::Macro) {
         in.symbols.PopScope();
@@ -107,6 +108,23 @@ void Engine::LeaveFrame() {
     } else if (kind == FrameKind::Include) {
         in.symbols.PopScope();
         in.includeStack.pop_back();
+    }
+}
+
+void Engine::PushLoop(Cond c) {
+    c.outermost = loopsOpen++ == 0;
+    in.diags.BeginFold();
+    frames.back().conds.push_back(c);
+}
+
+void Engine::DropConds(Frame& f, std::size_t keep) {
+    while (f.conds.size() > keep) {
+        Cond::Kind k = f.conds.back().kind;
+        f.conds.pop_back();
+        if (k == Cond::Kind::While || k == Cond::Kind::For) {
+            --loopsOpen;
+            in.diags.EndFold();
+        }
     }
 }
 
@@ -123,7 +141,7 @@ bool Engine::Fill(bool stopAtDirective) {
             if (f.kind == FrameKind::Main && frames.size() == 1) {
                 if (!f.conds.empty()) {
                     Cond c = f.conds.back();
-                    f.conds.clear();
+                    DropConds(f, 0);
                     in.Error(c.at, "this directive is not closed by an #end in the file");
                 }
                 current = f.file->tokens[f.end];

@@ -71,6 +71,7 @@ class Engine : public grammar::TokenSource {
         double end = 0.0, step = 0.0;
         support::SourceRange at;  ///< the directive
         bool inElse = false;      ///< If: its #else branch is running
+        bool outermost = false;   ///< While/For: no other loop was open when it began
     };
     struct Frame {
         FrameKind kind = FrameKind::Main;
@@ -89,6 +90,11 @@ class Engine : public grammar::TokenSource {
     /// directive whose value just ended come before it.
     void Rewind();
     void Bind(grammar::Token& t);
+    /// Loops fold their repeated diagnostics (Diagnostics::BeginFold): every loop cond is
+    /// pushed by PushLoop and removed by DropConds, wherever it ends.
+    void PushLoop(Cond c);
+    void DropConds(Frame& f, std::size_t keep);
+    int loopsOpen = 0;
     void LeaveFrame();
     void RunDirective(const grammar::Token& d);
     // Directives (directives.cpp).

@@ -261,8 +261,9 @@ void Engine::Read(const grammar::Token& d) {
     auto f = std::static_pointer_cast<FileHandle>(v->PayloadPtr());
     if (f->writing) in.Fail(name.range, fmt::format("'{}' is open for writing, not reading", name.text));
     std::vector<grammar::Token> targets;
-    while (Peek().kind == Tok::Comma) {
-        Take();
+    // POV-Ray's commas between the file and the names are optional.
+    while (Peek().kind != Tok::RParen && Peek().kind != Tok::End) {
+        if (Peek().kind == Tok::Comma) Take();
         grammar::Token t = Take();
         if (t.kind != Tok::Ident) parser.Unexpected(t, "a name to read into");
         targets.push_back(std::move(t));
@@ -273,8 +274,11 @@ void Engine::Read(const grammar::Token& d) {
         Value item;
         std::string error = scan.Item(item);
         if (error.empty() && !scan.Separator()) error = "two items without a ',' between them";
-        if (!error.empty())
+        if (!error.empty()) {
+            // As POV-Ray stops here, the file is done: `#while (defined(F))` loops end.
+            in.symbols.Undef(in.symbols.Intern(name.text));
             in.Fail(t.range, fmt::format("#read of '{}' from '{}': {}", t.text, f->name, error));
+        }
         in.symbols.Declare(in.symbols.Intern(t.text), std::move(item));
     }
     // At the end of the file the identifier becomes undefined (`#while (defined(F))`).
@@ -290,8 +294,9 @@ void Engine::Write(const grammar::Token& d) {
     auto f = std::static_pointer_cast<FileHandle>(v->PayloadPtr());
     if (!f->writing) in.Fail(name.range, fmt::format("'{}' is open for reading, not writing", name.text));
     std::string text;
-    while (Peek().kind == Tok::Comma) {
-        Take();
+    // POV-Ray's commas between the file and the items are optional: `#write (F "a" X)`.
+    while (Peek().kind != Tok::RParen && Peek().kind != Tok::End) {
+        if (Peek().kind == Tok::Comma) Take();
         grammar::ExprPtr e = parser.ParseValue();
         Value item = in.Eval(*e);
         // POV-Ray's formats: strings as they are, numbers as %g, vectors as <a,b,c> and a space.

@@ -107,7 +107,10 @@ void Interp::RunDeclares() {
             if (t.kind == Token::Kind::End) break;
             Error(t.range, "--declare gives a value; this is something else");
         }
-        engine->frames.clear();
+        while (!engine->frames.empty()) {
+            engine->DropConds(engine->frames.back(), 0);
+            engine->frames.pop_back();
+        }
         engine->hasCurrent = false;
     }
 }
@@ -192,6 +195,7 @@ std::optional<scene::Scene> Evaluate(support::SourceManager& sources, support::F
             diags.Error({}, "internal error while evaluating the scene");
         }
     });
+    diags.EndAllFolds();  // a loop left open by an error that stopped the evaluation
     if (diags.ErrorCount() != errorsBefore) result.reset();
     return result;
 }

@@ -21,11 +21,48 @@ void Diagnostics::Warning(SourceRange range, std::string message) {
     Report({Severity::Warning, range, std::move(message), {}});
 }
 
+namespace {
+
+bool SameRange(const SourceRange& a, const SourceRange& b) {
+    return a.file == b.file && a.begin == b.begin && a.end == b.end;
+}
+
+bool SameDiagnostic(const Diagnostic& a, const Diagnostic& b) {
+    if (a.severity != b.severity || !SameRange(a.range, b.range) || a.message != b.message ||
+        a.notes.size() != b.notes.size())
+        return false;
+    // Notes by place only: a "did you mean" may change as names get declared; a macro call
+    // stack shows in its places.
+    for (std::size_t i = 0; i < a.notes.size(); ++i)
+        if (!SameRange(a.notes[i].range, b.notes[i].range)) return false;
+    return true;
+}
+
+}  // namespace
+
 void Diagnostics::Report(Diagnostic d) {
+    // Include stack: one note per enclosing #include, innermost first.
+    if (d.range.IsValid()) {
+        SourceRange from = sources.IncludedFrom(d.range.file);
+        for (int depth = 0; from.IsValid() && depth < 64; ++depth) {
+            d.Note(from, "in file included from here");
+            from = sources.IncludedFrom(from.file);
+        }
+    }
+    if (foldDepth > 0) {
+        for (Held& h : held) {
+            if (!SameDiagnostic(h.diagnostic, d)) continue;
+            if (h.lastIteration != foldIteration) ++h.iterations;
+            h.lastIteration = foldIteration;
+            ++repeats;
+            return;
+        }
+    }
     if (d.severity == Severity::Error) {
         if (errors >= errorLimit) {
             // Past the limit: count, but print one closing line only.
             ++errors;
+            if (!limitAnnounced) FlushHeld(foldIteration);  // what came before, first
             if (!limitAnnounced && out) {
                 *out << "snell: fatal error: too many errors emitted (" << errorLimit
                      << "), stopping now\n";
@@ -37,16 +74,51 @@ void Diagnostics::Report(Diagnostic d) {
     } else if (d.severity == Severity::Warning) {
         ++warnings;
     }
-    // Include stack: one note per enclosing #include, innermost first.
-    if (d.range.IsValid()) {
-        SourceRange from = sources.IncludedFrom(d.range.file);
-        for (int depth = 0; from.IsValid() && depth < 64; ++depth) {
-            d.Note(from, "in file included from here");
-            from = sources.IncludedFrom(from.file);
-        }
-    }
+    if (foldDepth > 0)
+        held.push_back({std::move(d), 1, foldIteration});
+    else
+        Emit(std::move(d));
+}
+
+void Diagnostics::Emit(Diagnostic d) {
     if (out && !(d.severity == Severity::Warning && warningsSuppressed)) *out << Format(d);
     all.push_back(std::move(d));
+}
+
+void Diagnostics::BeginFold() {
+    if (foldDepth++ == 0) foldIteration = 1;
+}
+
+void Diagnostics::NextIteration() {
+    if (foldDepth > 0) ++foldIteration;
+}
+
+void Diagnostics::EndFold() {
+    if (foldDepth == 0 || --foldDepth > 0) return;
+    FlushHeld(foldIteration);
+}
+
+void Diagnostics::FlushHeld(std::size_t iterations) {
+    std::vector<Held> done = std::move(held);
+    held.clear();
+    std::string stopped = repeats >= kRepeatLimit ? ", then the loop was stopped" : "";
+    repeats = 0;
+    for (Held& h : done) {
+        if (h.iterations > 1) {
+            h.diagnostic.message +=
+                h.iterations == iterations
+                    ? " (in each of " + std::to_string(iterations) + " iterations" + stopped + ")"
+                    : " (in " + std::to_string(h.iterations) + " of " +
+                          std::to_string(iterations) + " iterations" + stopped + ")";
+        }
+        Emit(std::move(h.diagnostic));
+    }
+}
+
+void Diagnostics::EndAllFolds() {
+    if (foldDepth == 0) return;
+    foldDepth = 1;
+    EndFold();
 }
 
 std::string Diagnostics::Where(SourceRange range) const {

@@ -7,11 +7,14 @@
 #include "support/diagnostics.h"
 #include "support/source.h"
 
+#include <unistd.h>
+
 #include <cctype>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -161,9 +164,34 @@ class JsonValidator {
     std::size_t i = 0;
 };
 
+// Every input runs in a fresh, empty scratch folder that is also the current folder, so
+// `#fopen ... write|append` (allowed in the current folder and the scene's folder, as POV-Ray)
+// only ever writes there, and no input sees the files of an earlier one.
+std::filesystem::path g_scratch;
+
+void ResetScratch() {
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(g_scratch, error))
+        std::filesystem::remove_all(entry.path(), error);
+}
+
 }  // namespace
 
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    char pattern[] = "/tmp/snell-fuzz-XXXXXX";
+    if (!mkdtemp(pattern)) Fail("cannot make the scratch folder");
+    g_scratch = pattern;
+    if (chdir(pattern) != 0) Fail("cannot enter the scratch folder");
+    std::atexit([] {
+        std::error_code error;
+        std::filesystem::remove_all(g_scratch, error);
+    });
+    return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    if (g_scratch.empty()) Fail("LLVMFuzzerInitialize was not called");
+    ResetScratch();
     snell::support::SourceManager sources;
     snell::support::Diagnostics diags(sources);  // collect only
     std::string text(reinterpret_cast<const char*>(data), size);

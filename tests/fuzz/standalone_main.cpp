@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv);
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
 namespace {
@@ -130,8 +131,11 @@ std::string Mutate(const std::vector<std::string>& corpus, Rng& rng) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::filesystem::path dir = argc > 1 ? argv[1] : SNELL_FUZZ_CORPUS_DIR;
+    // Absolute before the harness makes its scratch folder the current folder.
+    std::filesystem::path dir =
+        std::filesystem::absolute(argc > 1 ? argv[1] : SNELL_FUZZ_CORPUS_DIR);
     long iterations = argc > 2 ? std::strtol(argv[2], nullptr, 10) : 6000;
+    LLVMFuzzerInitialize(&argc, &argv);
 
     std::vector<std::filesystem::path> files;
     std::error_code error;

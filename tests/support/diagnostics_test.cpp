@@ -23,6 +23,48 @@ TEST(Diagnostics, GnuFormatWithUnderline) {
     EXPECT_EQ(diags.ErrorCount(), 1u);
 }
 
+TEST(Diagnostics, FoldHoldsRepeatsAndCountsIterations) {
+    SourceManager sources;
+    FileId f = sources.AddBuffer("loop.pov", "A B C\n");
+    std::ostringstream out;
+    Diagnostics diags(sources, &out);
+    diags.BeginFold();
+    for (int i = 0; i < 3; ++i) {
+        if (i > 0) diags.NextIteration();
+        diags.Error({f, 0, 1}, "every time");
+        if (i == 2) diags.Error({f, 2, 3}, "once");
+        diags.BeginFold();  // an inner loop: its two repeats count once per outer iteration
+        diags.Error({f, 4, 5}, "inner");
+        diags.Error({f, 4, 5}, "inner");
+        diags.EndFold();
+    }
+    EXPECT_EQ(out.str(), "");  // held until the outermost loop ends
+    diags.EndFold();
+    ASSERT_EQ(diags.All().size(), 3u);
+    EXPECT_EQ(diags.All()[0].message, "every time (in each of 3 iterations)");
+    EXPECT_EQ(diags.All()[1].message, "inner (in each of 3 iterations)");
+    EXPECT_EQ(diags.All()[2].message, "once");
+    EXPECT_EQ(diags.ErrorCount(), 3u);  // repeats do not count against the error limit
+    EXPECT_FALSE(diags.ShouldStop());
+}
+
+TEST(Diagnostics, FoldStopsALoopThatOnlyRepeats) {
+    SourceManager sources;
+    FileId f = sources.AddBuffer("loop.pov", "A\n");
+    Diagnostics diags(sources);
+    diags.BeginFold();
+    std::size_t iterations = 1;
+    while (!diags.ShouldStop()) {
+        diags.Error({f, 0, 1}, "again");
+        diags.NextIteration();
+        ++iterations;
+        ASSERT_LT(iterations, 10 * Diagnostics::kRepeatLimit);
+    }
+    diags.EndAllFolds();
+    ASSERT_EQ(diags.All().size(), 1u);
+    EXPECT_NE(diags.All()[0].message.find("then the loop was stopped"), std::string::npos);
+}
+
 TEST(Diagnostics, TabsKeepUnderlineAligned) {
     SourceManager sources;
     FileId f = sources.AddBuffer("t.pov", "\tbox { 1 }\n");
