@@ -509,7 +509,11 @@ void RegisterCompareCommands(CLI::App& app, CommandState& state) {
     compare->add_flag("--export", o->alwaysExport,
                       "Give POV-Ray the export-pov output even without snell extensions");
     compare->add_flag("--json", o->json, "Print the metrics as JSON");
-    compare->callback([o, &state] { RunCompare(*o, state); });
+    compare->callback([o, &state] {
+        // What snell accepts but POV-Ray rejects would make POV-Ray's side fail: say so.
+        o->input.povStrict = true;
+        RunCompare(*o, state);
+    });
 
     auto d = std::make_shared<ImageDiffOptions>();
     CLI::App* diff = app.add_subcommand(

@@ -41,6 +41,8 @@ void SceneInput::AddOptions(CLI::App& command) {
     command.add_option("--error-limit", errorLimit, "Stop after this many errors")
         ->capture_default_str();
     command.add_flag("-q,--quiet", quiet, "Do not print warnings");
+    command.add_flag("--pov-strict", povStrict,
+                     "Warn where snell accepts what POV-Ray 3.7 rejects (compare always does)");
     command
         .add_option("--allow-write", allowWrite,
                     "Folder #fopen may write into besides the current and the scene's (repeatable)")
@@ -112,6 +114,7 @@ interp::Options SceneInput::InterpreterOptions() const {
     options.animation = animation;
     options.budget = budget;
     options.allowWrite = allowWrite;
+    options.povStrict = povStrict;
     options.debugOut = &std::cout;
     options.geometry = &render::RenderGeometryQuery();
     return options;

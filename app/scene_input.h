@@ -27,6 +27,7 @@ struct SceneInput {
     /// loop sets all of them for each frame of an animation.
     interp::AnimationValues animation;
     bool quiet = false;  ///< -q: suppress warnings
+    bool povStrict = false;  ///< --pov-strict (compare sets it)
     int errorLimit = 20;
 
     /// Adds FILE, -L/--library-path, -D/--declare, --clock, --max-* and -q to `command`.

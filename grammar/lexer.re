@@ -396,6 +396,15 @@ Token Lexer::LexWord(Cursor start) {
     lastWord = word;
     Token t = Make(Tok::Ident, start);
     t.text = word;
+    if (word == "declare" || word == "include") {
+        // POV-Ray's old directives without '#': read as the directive, with its warning.
+        diags.Warning(t.range, "'" + std::string(word) + "' without '#' is an old form; write '#" +
+                                   std::string(word) + "'");
+        lastWord = {};
+        t.kind = Tok::Directive;
+        t.dir = word == "declare" ? Dir::Declare : Dir::Include;
+        return t;
+    }
     if (const WordToken* colour = Find(kColourWords, word)) {
         t.kind = colour->kind;
     } else if (word == "array") {

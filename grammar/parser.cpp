@@ -85,6 +85,22 @@ Token Parser::Expect(Tok kind, std::string_view context) {
     Unexpected(t, expected);
 }
 
+struct Parser::InParens {
+    explicit InParens(Parser& p) : p(p) { ++p.parens; }
+    ~InParens() { --p.parens; }
+    InParens(const InParens&) = delete;
+    InParens& operator=(const InParens&) = delete;
+    Parser& p;
+};
+
+void Parser::StrictOperator(const Token& op) {
+    // POV-Ray's float expressions read these only inside parentheses (function bodies have
+    // their own grammar, which takes them anywhere).
+    if (!povStrict || parens > 0 || !functionParams.empty()) return;
+    diags.Warning(op.range, Spell(op) + " outside parentheses: POV-Ray 3.7 rejects it here; write "
+                                        "the comparison or condition in '( )' (--pov-strict)");
+}
+
 void Parser::Enter(support::SourceRange where) {
     if (++nesting > limits.maxDepth) {
         nesting = 0;  // the error unwinds everything; the next parse starts afresh
@@ -153,7 +169,7 @@ ExprPtr Parser::ParseTernary(Level level) {
     ExprPtr cond = ParseOr(level);
     if (in.PeekOperator().kind != Tok::Question) return cond;
     Enter(in.Peek().range);
-    in.Take();
+    StrictOperator(in.Take());
     ExprPtr yes = ParseValue();
     Expect(Tok::Colon, "in '?:'");
     ExprPtr no = ParseTernary(level);
@@ -165,7 +181,7 @@ ExprPtr Parser::ParseTernary(Level level) {
 ExprPtr Parser::ParseOr(Level level) {
     ExprPtr left = ParseAnd(level);
     while (in.PeekOperator().kind == Tok::Or) {
-        in.Take();
+        StrictOperator(in.Take());
         ExprPtr right = ParseAnd(level);
         support::SourceRange r = Span(left->range, right->range);
         left = Node(Expr::Kind::Binary, r, std::move(left), std::move(right));
@@ -177,7 +193,7 @@ ExprPtr Parser::ParseOr(Level level) {
 ExprPtr Parser::ParseAnd(Level level) {
     ExprPtr left = ParseRelational(level);
     while (in.PeekOperator().kind == Tok::And) {
-        in.Take();
+        StrictOperator(in.Take());
         ExprPtr right = ParseRelational(level);
         support::SourceRange r = Span(left->range, right->range);
         left = Node(Expr::Kind::Binary, r, std::move(left), std::move(right));
@@ -200,7 +216,7 @@ ExprPtr Parser::ParseRelational(Level level) {
         else if (k == Tok::Gt && level != Level::Vector) op = BinaryOp::Greater;
         else if (k == Tok::Ge && level != Level::Vector) op = BinaryOp::GreaterEqual;
         else return left;
-        in.Take();
+        StrictOperator(in.Take());
         ExprPtr right = ParseAdditive();
         support::SourceRange r = Span(left->range, right->range);
         left = Node(Expr::Kind::Binary, r, std::move(left), std::move(right));
@@ -309,6 +325,7 @@ ExprPtr Parser::ParsePrimary() {
         }
         case Tok::LParen: {
             Enter(t.range);
+            InParens inParens(*this);
             ExprPtr inner = ParseValue();
             ExpectCloser(Tok::RParen, t, "'('");
             Token close = in.Take();
@@ -324,6 +341,7 @@ ExprPtr Parser::ParsePrimary() {
 ExprPtr Parser::ParseCallArgs(Token name) {
     Token open = in.Take();  // '('
     Enter(open.range);
+    InParens inParens(*this);
     auto call = Leaf(Expr::Kind::Call, name);
     call->nameRange = name.range;
     int depth = 0;
@@ -421,6 +439,7 @@ ExprPtr Parser::ParseColour() {
 ExprPtr Parser::ParseParenthesised(std::string_view what) {
     Token open = Expect(Tok::LParen, "after " + std::string(what));
     Enter(open.range);
+    InParens inParens(*this);
     ExprPtr e = ParseValue();
     Expect(Tok::RParen, "to close the " + std::string(what) + " condition");
     Leave();

@@ -90,6 +90,9 @@ class Parser {
     void QuietAtEnd() { reportedEnd = true; }
     /// How many brackets and operators the parser is inside now.
     int Nesting() const { return nesting; }
+    /// --pov-strict: warn where snell accepts what POV-Ray 3.7 rejects (comparisons, '&', '|'
+    /// and '?:' outside parentheses).
+    void SetPovStrict(bool on) { povStrict = on; }
 
     TokenSource& in;
     support::Diagnostics& diags;
@@ -116,8 +119,14 @@ class Parser {
     void Enter(support::SourceRange where);
     void Leave() { --nesting; }
 
+    /// Warns (under --pov-strict) about operator `op` at `where` outside parentheses.
+    void StrictOperator(const Token& op);
+    struct InParens;
+
     ParseLimits limits;
     int nesting = 0;
+    int parens = 0;  ///< '(' open around the expression being parsed (calls, conditions)
+    bool povStrict = false;
     int vectors = 0;
     bool reportedEnd = false;
     /// Parameter names of the function bodies being parsed (innermost last).

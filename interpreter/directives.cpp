@@ -118,7 +118,7 @@ void Engine::Declare(const grammar::Token& d) {
     }
     if (!indices.empty()) {
         Value element = ReadValue();
-        TakeSemicolon();
+        StrictSemicolon(TakeSemicolon(), element, name);
         Rewind();
         in.AssignElement(name.text, name.range, indices, std::move(element));
         return;
@@ -148,7 +148,7 @@ void Engine::Declare(const grammar::Token& d) {
             v = Value::Block(ValueKind::Texture,
                              std::make_shared<TextureValue>(std::move(layered)));
         }
-        TakeSemicolon();
+        StrictSemicolon(TakeSemicolon(), v, name);
     } catch (const EvalError&) {
         failed = true;
         SkipRestOfDirective();

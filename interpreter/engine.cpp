@@ -16,6 +16,7 @@ using grammar::Dir;
 using grammar::Tok;
 
 Engine::Engine(Interp& in) : parser(*this, in.diags), in(in) {
+    parser.SetPovStrict(in.options.povStrict);
     synthetic.kind = Tok::Semi;
     frames.reserve(64);
 }
@@ -184,9 +185,19 @@ bool Engine::Fill(bool stopAtDirective) {
 
 // ------------------------------------------------------------------------------ skipping
 
-void Engine::TakeSemicolon() {
+bool Engine::TakeSemicolon() {
     const grammar::Token& t = PeekOperator();
-    if (t.kind == Tok::Semi && &t != &synthetic) Take();
+    if (t.kind != Tok::Semi || &t == &synthetic) return false;
+    Take();
+    return true;
+}
+
+void Engine::StrictSemicolon(bool took, const Value& v, const grammar::Token& name) {
+    if (took || !in.options.povStrict) return;
+    if (!v.Is(ValueKind::Float) && !v.Is(ValueKind::Vector) && !v.Is(ValueKind::Colour)) return;
+    in.Warn(name.range, fmt::format("no ';' after the value of '{}': POV-Ray 3.7 requires it "
+                                    "after a float, vector or colour (--pov-strict)",
+                                    name.text));
 }
 
 void Engine::SkipRestOfDirective() {

@@ -127,7 +127,10 @@ class Engine : public grammar::TokenSource {
     /// when the #end came first (consumed).
     bool SkipToCase(const grammar::Token& opener, double value);
     /// Takes the ';' that may end a directive's value (not the one standing for a directive).
-    void TakeSemicolon();
+    /// True when there was one.
+    bool TakeSemicolon();
+    /// --pov-strict: POV-Ray 3.7 needs ';' after a float, vector or colour #declare/#local.
+    void StrictSemicolon(bool took, const Value& v, const grammar::Token& name);
     /// After an error in a directive: drops the look-ahead and skips raw tokens to the
     /// directive's ';' or the next directive, so its pieces do not come out as items.
     void SkipRestOfDirective();

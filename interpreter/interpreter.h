@@ -55,6 +55,8 @@ struct Options {
     /// Folders `#fopen ... write|append` may write into besides the current folder and the
     /// scene's folder tree (--allow-write DIR).
     std::vector<std::string> allowWrite;
+    /// Warn where snell accepts what POV-Ray 3.7 rejects (--pov-strict; `compare` always does).
+    bool povStrict = false;
     /// Where #debug text goes (null: discarded). #warning/#error go to the diagnostics.
     std::ostream* debugOut = nullptr;
     /// Answers trace(), inside(), min_extent() and max_extent() (null: those are errors). The
