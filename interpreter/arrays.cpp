@@ -145,6 +145,7 @@ void Interp::AssignElement(std::string_view name, support::SourceRange nameAt,
         Fail(nameAt,
              fmt::format("'{}' needs {} indices to assign an element", name, a.dims.size()));
     a.elements[offset] = std::move(value);
+    symbols.WriteThrough(id);
 }
 
 bool Interp::ElementDefined(std::string_view name, support::SourceRange at,

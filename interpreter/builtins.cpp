@@ -474,8 +474,10 @@ const Function kFunctions[] = {
          int width = a.Int(3), precision = a.Int(4);
          std::string s;
          for (int i = 0; i < n; ++i) {
-             double c =
-                 vec.Is(ValueKind::Float) ? vec.AsFloat() : (i < vec.Dims() ? vec.Num(i) : 0);
+             // A float is its first component only, the rest 0, as POV-Ray 3.7 prints it
+             // (vstr(3, 90, ...) is "90,0,0": math.inc's VRotationD returns a float).
+             double c = vec.Is(ValueKind::Float) ? (i == 0 ? vec.AsFloat() : 0)
+                                                 : (i < vec.Dims() ? vec.Num(i) : 0);
              if (i) s += sep;
              s += FormatNumber(c, width, precision);
          }

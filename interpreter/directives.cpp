@@ -84,6 +84,7 @@ Value Engine::ReadValue() {
 
 void Engine::Declare(const grammar::Token& d) {
     bool local = d.dir == Dir::Local;
+    const std::size_t framesAtStart = frames.size();
     grammar::Token name = Take();
     std::optional<Deprecation> deprecation;
     if (name.kind == Tok::Ident && name.text == "deprecated") {
@@ -158,6 +159,12 @@ void Engine::Declare(const grammar::Token& d) {
     }
     in.deferral = outer;
     Rewind();
+    // A macro whose expansion the value ended with is finished first (POV-Ray reads its #end
+    // before assigning), so `#declare B = Round_Box(A, B, ...)` does not bind the macro's
+    // parameter B.
+    while (frames.size() > framesAtStart && pushed.empty() && !hasCurrent &&
+           frames.back().index >= frames.back().end)
+        LeaveFrame();
     auto bind = [&](Value value) {
         if (local)
             in.symbols.LocalAt(id, std::move(value), scopeDepth);
@@ -509,7 +516,7 @@ void Engine::Include(const grammar::Token& d) {
         in.Fail(d.range,
                 fmt::format("#include nested more than {} files deep", in.options.budget.includeDepth));
 
-    // Search: the including file's folder, then -L folders, then snell's stdlib.
+    // Search: the including file's folder, the current folder, the -L folders, snell's stdlib.
     std::string found;
     auto consider = [&](const fs::path& candidate) {
         if (!found.empty()) return;
@@ -522,6 +529,9 @@ void Engine::Include(const grammar::Token& d) {
     } else {
         fs::path dir = fs::path(in.sources.Path(d.range.file)).parent_path();
         consider(dir / asked);
+        // POV-Ray searches the current folder first: strings.inc's Parse_String writes a file
+        // there and includes it.
+        consider(asked);
         for (const std::string& lib : in.options.libraryPaths) consider(fs::path(lib) / asked);
         if (!in.options.stdlibPath.empty()) consider(fs::path(in.options.stdlibPath) / asked);
     }
@@ -530,7 +540,7 @@ void Engine::Include(const grammar::Token& d) {
                                  fmt::format("cannot find include file '{}'", name), {}};
         if (!asked.is_absolute()) {
             // Name the places in words: absolute paths would differ from machine to machine.
-            std::string where = "the including file's folder";
+            std::string where = "the including file's folder, the current folder";
             if (!in.options.libraryPaths.empty()) where += ", the -L folders";
             if (!in.options.stdlibPath.empty()) where += " and snell's stdlib";
             diag.Note({}, fmt::format("searched {}", where));

@@ -100,6 +100,11 @@ void Engine::FileIo(const grammar::Token& d) {
             auto f = std::static_pointer_cast<FileHandle>(v->PayloadPtr());
             if (f->writing && !f->Commit())
                 in.Fail(name.range, fmt::format("cannot write '{}': {}", f->name, std::strerror(errno)));
+            if (f->writing) {
+                // A file written here may be included next (Parse_String): read it afresh.
+                std::error_code ec;
+                in.includeCache.erase(fs::weakly_canonical(f->path, ec).string());
+            }
             in.symbols.Undef(in.symbols.Intern(name.text));
             return;
         }

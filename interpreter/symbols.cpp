@@ -34,6 +34,13 @@ void SymbolTable::Assign(SymbolId id, Binding& b, Value value) {
     b.value = std::move(value);
 }
 
+void SymbolTable::WriteThrough(SymbolId id) {
+    Symbol& s = symbols[id];
+    if (s.stack.empty() || !s.stack.back().hasOrigin) return;
+    Binding& b = s.stack.back();
+    Assign(id, b, b.value);
+}
+
 void SymbolTable::Declare(SymbolId id, Value value) {
     Symbol& s = symbols[id];
     if (!s.stack.empty()) {

@@ -43,6 +43,10 @@ class SymbolTable {
         Symbol& s = symbols[id];
         return s.stack.empty() ? nullptr : &s.stack.back().value;
     }
+    /// After the visible value was changed in place (LookupMutable): a macro parameter that
+    /// aliases a caller's variable passes the change on (POV-Ray passes arrays by reference:
+    /// arrays.inc's Sort_Array sorts the caller's array).
+    void WriteThrough(SymbolId id);
 
     void Declare(SymbolId id, Value value);
     void Local(SymbolId id, Value value);

@@ -114,7 +114,7 @@ TEST(Include, MissingFileIsReportedAndEvaluationGoesOn) {
             " #include \"nope.inc\"\n"
             "          ^~~~~~~~~~\n" +
             dir +
-            "/main.pov:1:10: note: searched the including file's folder and snell's stdlib\n" +
+            "/main.pov:1:10: note: searched the including file's folder, the current folder and snell's stdlib\n" +
             dir +
             "/main.pov:2:18: error: division by zero\n"
             " #declare A = 1 / 0;\n"
