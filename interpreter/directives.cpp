@@ -74,8 +74,8 @@ void Engine::RunDirective(const grammar::Token& d) {
 
 Value Engine::ReadValue() {
     ArgScope args(*this);
-    grammar::ExprPtr e = parser.ParseValue();
-    Value v = in.Eval(*e);
+    grammar::ExprPtr live;
+    Value v = in.Eval(ParseValueCached(false, {}, live));
     if (v.Is(ValueKind::Error)) throw EvalError{};
     return v;
 }

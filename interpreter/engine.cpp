@@ -36,13 +36,21 @@ void Engine::PushFile(std::shared_ptr<const grammar::TokenFile> file, FrameKind 
     Frame f;
     f.kind = kind;
     f.end = static_cast<std::uint32_t>(file->tokens.size() - 1);  // the End token
+    f.ids = IdsOf(*file);
     f.file = std::move(file);
     frames.push_back(std::move(f));
 }
 
-void Engine::Bind(grammar::Token& t) {
+SymbolId* Engine::IdsOf(const grammar::TokenFile& file) {
+    std::vector<SymbolId>& ids = idCaches[file.file];
+    if (ids.size() != file.tokens.size()) ids.assign(file.tokens.size(), kNoId);
+    return ids.data();
+}
+
+void Engine::Bind(grammar::Token& t, SymbolId& slot) {
     if (t.kind != Tok::Ident) return;
-    SymbolId id = in.symbols.Intern(t.text);
+    if (slot == kNoId) slot = in.symbols.Intern(t.text);
+    SymbolId id = slot;
     const Value* v = in.symbols.Lookup(id);
     if (!v) return;
     in.CheckDeprecated(id, t.range);
@@ -177,7 +185,7 @@ bool Engine::Fill(bool stopAtDirective) {
         currentIndex = f.index;
         ++f.index;
         current = raw;
-        Bind(current);
+        Bind(current, f.ids[currentIndex]);
         hasCurrent = true;
     }
     return true;
@@ -286,8 +294,107 @@ bool Engine::SkipToCase(const grammar::Token& opener, double value) {
 }
 
 double Engine::ParseFloatInParens(std::string_view what) {
-    grammar::ExprPtr e = parser.ParseParenthesised(what);
-    return in.EvalFloat(*e, fmt::format("the {} condition", what));
+    grammar::ExprPtr live;
+    const grammar::Expr& e = ParseValueCached(true, what, live);
+    return in.EvalFloat(e, fmt::format("the {} condition", what));
+}
+
+namespace {
+
+bool PlainKind(ValueKind k) {
+    return k == ValueKind::None || k == ValueKind::Float || k == ValueKind::Vector ||
+           k == ValueKind::Colour || k == ValueKind::String || k == ValueKind::Array;
+}
+
+// Collects the nodes that carry a bound value; false for trees that are not plain
+// expressions (blocks, array literals, entries).
+bool CollectIdents(grammar::Expr& e, Interp& in, std::vector<std::pair<grammar::Expr*, SymbolId>>& out) {
+    using K = grammar::Expr::Kind;
+    if (e.kind == K::Block || e.kind == K::Entry || e.kind == K::Array || e.kind == K::List ||
+        !e.body.empty())
+        return false;
+    if (e.bound) {
+        if (e.kind != K::Ident) return false;
+        out.emplace_back(&e, in.symbols.Intern(e.text));
+    }
+    for (grammar::ExprPtr& a : e.args)
+        if (a && !CollectIdents(*a, in, out)) return false;
+    for (grammar::ColourItem& c : e.colour)
+        if (c.value && !CollectIdents(*c.value, in, out)) return false;
+    return true;
+}
+
+}  // namespace
+
+bool Engine::CacheParse(CachedParse& entry, std::uint32_t start, std::uint32_t end) {
+    const grammar::TokenFile& file = *frames.back().file;
+    for (std::uint32_t i = start; i < end; ++i) {
+        const grammar::Token& t = file.tokens[i];
+        if (t.kind == Tok::Directive || t.kind == Tok::LBrace || t.kind == Tok::RBrace) return false;
+        if (t.kind != Tok::Ident) continue;
+        SymbolId id = in.symbols.Intern(t.text);
+        const Value* v = in.symbols.Lookup(id);
+        ValueKind kind = v ? v->Kind() : ValueKind::None;
+        if (!PlainKind(kind)) return false;
+        entry.names.emplace_back(id, kind);
+    }
+    if (!CollectIdents(*entry.expr, in, entry.idents)) return false;
+    entry.end = end;
+    return true;
+}
+
+const grammar::Expr& Engine::ParseValueCached(bool parenthesised, std::string_view what,
+                                              grammar::ExprPtr& live) {
+    auto parse = [&] {
+        return parenthesised ? parser.ParseParenthesised(what) : parser.ParseValue();
+    };
+    // Only from a clean position: no look-ahead (a token just peeked from the top frame is put
+    // back: reading it again has no effect), no deprecation warnings to give per use.
+    if (hasCurrent && pushed.empty() && in.deprecated.empty()) Rewind();
+    if (frames.empty() || hasCurrent || !pushed.empty() || !in.deprecated.empty()) {
+        live = parse();
+        return *live;
+    }
+    Frame& f = frames.back();
+    const std::uint32_t start = f.index;
+    const std::uint64_t key = (std::uint64_t{f.file->file} << 32) | start;
+    if (auto it = parseCache.find(key); it != parseCache.end()) {
+        CachedParse& entry = it->second;
+        bool same = true;
+        for (const auto& [id, kind] : entry.names) {
+            const Value* v = in.symbols.Lookup(id);
+            if ((v ? v->Kind() : ValueKind::None) != kind) {
+                same = false;
+                break;
+            }
+        }
+        if (same) {
+            for (const auto& [node, id] : entry.idents) {
+                const Value* v = in.symbols.Lookup(id);
+                node->bound = v ? std::make_shared<const Value>(*v) : nullptr;
+            }
+            f.index = entry.end;
+            return *entry.expr;
+        }
+        parseCache.erase(it);
+    }
+    const std::size_t depth = frames.size();
+    const grammar::TokenFile* file = f.file.get();
+    live = parse();
+    // The value's tokens: all in this frame, up to the look-ahead (if it came from here).
+    if (frames.size() != depth || frames.back().file.get() != file || !pushed.empty()) return *live;
+    std::uint32_t end = frames.back().index;
+    if (hasCurrent) {
+        if (currentFrame != depth - 1) return *live;
+        end = currentIndex;
+    }
+    CachedParse entry;
+    entry.expr = std::move(live);
+    if (!CacheParse(entry, start, end)) {
+        live = std::move(entry.expr);
+        return *live;
+    }
+    return *parseCache.emplace(key, std::move(entry)).first->second.expr;
 }
 
 // ------------------------------------------------------------------------------ macros
@@ -326,12 +433,14 @@ bool Engine::ExpandMacro(grammar::Parser& p) {
             origins.emplace_back();
             continue;
         }
-        grammar::ExprPtr a = p.ParseValue();
-        Value v = in.Eval(*a);
+        grammar::ExprPtr live;
+        const grammar::Expr& a = &p == &parser ? ParseValueCached(false, {}, live)
+                                               : *(live = p.ParseValue());
+        Value v = in.Eval(a);
         if (v.Is(ValueKind::Error)) throw EvalError{};
         std::optional<SymbolId> origin;
         // POV-Ray passes identifiers by reference; remember whose value this is.
-        if (a->kind == grammar::Expr::Kind::Ident && a->bound) origin = in.symbols.Intern(a->text);
+        if (a.kind == grammar::Expr::Kind::Ident && a.bound) origin = in.symbols.Intern(a.text);
         args.push_back(std::move(v));
         origins.push_back(origin);
         if (Peek().kind != Tok::Comma) break;
@@ -366,6 +475,7 @@ bool Engine::ExpandMacro(grammar::Parser& p) {
     Frame f;
     f.kind = FrameKind::Macro;
     f.file = def->file;
+    f.ids = IdsOf(*def->file);
     f.index = def->begin;
     f.end = def->end;
     f.macro = std::move(def);

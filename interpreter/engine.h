@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 /// The directive engine: POV-Ray's token-level semantics. It replays the tokens of files
@@ -80,7 +81,13 @@ class Engine : public grammar::TokenSource {
         std::uint32_t end = 0;  ///< one past the last token to read (a macro body's #end)
         std::vector<Cond> conds;
         std::shared_ptr<const MacroDef> macro;
+        SymbolId* ids = nullptr;  ///< the file's identifier ids (IdsOf), one slot per token
     };
+    /// Symbol ids of a file's identifier tokens, interned on first use: a macro body read a
+    /// million times hashes its names once. Keyed by FileId (never reused).
+    static constexpr SymbolId kNoId = 0xFFFFFFFFu;
+    SymbolId* IdsOf(const grammar::TokenFile& file);
+    std::unordered_map<support::FileId, std::vector<SymbolId>> idCaches;
 
     /// Makes `current` the next token that is not a directive, running directives. With
     /// `stopAtDirective`, stops (returns false) instead of running a directive or leaving a
@@ -89,7 +96,7 @@ class Engine : public grammar::TokenSource {
     /// Puts an unconsumed look-ahead token back into its frame, so the effects of the
     /// directive whose value just ended come before it.
     void Rewind();
-    void Bind(grammar::Token& t);
+    void Bind(grammar::Token& t, SymbolId& slot);
     /// Loops fold their repeated diagnostics (Diagnostics::BeginFold): every loop cond is
     /// pushed by PushLoop and removed by DropConds, wherever it ends.
     void PushLoop(Cond c);
@@ -138,6 +145,22 @@ class Engine : public grammar::TokenSource {
     /// the block directives opened on the way); null at the end of the frame.
     const grammar::Token* NextDirectiveAtLevel(int& depth);
     double ParseFloatInParens(std::string_view what);
+    /// A directive's value (or parenthesised condition) parsed at the read position, or the
+    /// tree parsed there before: a macro body or loop reads the same tokens again and again,
+    /// and their parse only depends on which names are bound to what kind of value. Reused
+    /// when every identifier in the tokens has the kind it had then; its nodes are rebound to
+    /// the values now. Only plain expressions are kept (no directive, block, macro, function).
+    const grammar::Expr& ParseValueCached(bool parenthesised, std::string_view what,
+                                          grammar::ExprPtr& live);
+    struct CachedParse {
+        std::uint32_t end = 0;  ///< the first token after the value
+        grammar::ExprPtr expr;
+        std::vector<std::pair<SymbolId, ValueKind>> names;     ///< each identifier token
+        std::vector<std::pair<grammar::Expr*, SymbolId>> idents;  ///< nodes to rebind
+    };
+    /// Keyed by the source file (FileIds are never reused) and the first token's index.
+    std::unordered_map<std::uint64_t, CachedParse> parseCache;
+    bool CacheParse(CachedParse& entry, std::uint32_t start, std::uint32_t end);
     /// A value for #declare and friends: parsed and evaluated here, with live blocks.
     Value ReadValue();
 
