@@ -12,11 +12,21 @@ TEST(Diagnostic, WarningInALoopIsReportedOnce) {
     EXPECT_EQ(e.diags.WarningCount(), 1u);
 }
 
-TEST(Diagnostic, ErrorsInALoopStopAtTheErrorLimit) {
+TEST(Diagnostic, AnErrorRepeatedInALoopIsReportedOnceAndStopsIt) {
     Eval e("#for (I, 1, 100000) #declare A = 1 / 0; #end\n#debug \"after\"\n");
     EXPECT_FALSE(e.Ok());
+    ASSERT_EQ(e.diags.All().size(), 1u) << e.Messages();
+    EXPECT_NE(e.diags.All()[0].message.find("then the loop was stopped"), std::string::npos)
+        << e.Messages();
+    EXPECT_EQ(e.Debug(), "");  // evaluation stopped there
+}
+
+TEST(Diagnostic, DistinctErrorsStillStopAtTheErrorLimit) {
+    std::string text;
+    for (int i = 0; i < 30; ++i) text += "#declare A" + std::to_string(i) + " = 1 / 0;\n";
+    Eval e(text + "#debug \"after\"\n");
     EXPECT_EQ(e.diags.All().size(), 20u);
-    EXPECT_EQ(e.Debug(), "");  // evaluation stopped at the limit
+    EXPECT_EQ(e.Debug(), "");
 }
 
 TEST(Diagnostic, RecoveryKeepsTheRestOfTheBlock) {
