@@ -1,5 +1,5 @@
 # Benchmarks (Google Benchmark targets here; scripts timing whole commands sit next to them:
-# run-all, compare_povray.py, parse_sphereflake.sh).
+# run-all, compare_povray.py, parse_bench.sh).
 find_package(benchmark QUIET)
 if(TARGET benchmark::benchmark)
     # The ray-tracing core: sphereflake BVH build, rays per second.

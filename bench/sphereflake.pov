@@ -7,6 +7,9 @@
 #version 3.7;
 
 #ifndef (Depth) #declare Depth = 6; #end
+// Textured=1: every sphere names one declared texture (snell shares it instead of copying).
+#ifndef (Textured) #declare Textured = 0; #end
+#declare FlakeTexture = texture { pigment { rgb <0.8, 0.75, 0.7> } finish { specular 0.5 } }
 
 global_settings { assumed_gamma 1.0 max_trace_level 5 }
 
@@ -30,7 +33,7 @@ plane { y, -1
 // children down to Level 0. The children sit six around the equator and three higher up,
 // each touching its parent.
 #macro Flake(Centre, Dir, Radius, Level)
-  sphere { Centre, Radius }
+  #if (Textured) sphere { Centre, Radius texture { FlakeTexture } } #else sphere { Centre, Radius } #end
   #if (Level > 0)
     // An orthonormal frame (Side, Front, Dir) around the growth direction.
     #local Helper = (abs(Dir.y) < 0.9 ? y : x);
