@@ -159,7 +159,7 @@ void VSteps(Interp& in, Stream& s, BlockState& st, const Token& kw) {
 /// Control points not read yet are NaN.
 void PatchInit(Interp&, Stream&, scene::Object& o) {
     scene::BicubicPatch p;
-    p.points.fill(glm::dvec3(std::numeric_limits<double>::quiet_NaN()));
+    p.points.assign(16, glm::dvec3(std::numeric_limits<double>::quiet_NaN()));
     o.shape = p;
 }
 

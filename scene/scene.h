@@ -474,7 +474,9 @@ struct BicubicPatch {
     int type = 0;
     double flatness = 0.0;
     int uSteps = 0, vSteps = 0;
-    std::array<glm::dvec3, 16> points{};
+    /// The 16 control points, on the heap: inline they would make every Object (the shape
+    /// variant is as large as its largest alternative) 400 bytes.
+    std::vector<glm::dvec3> points = std::vector<glm::dvec3>(16);
 };
 
 enum class SweepSpline { Linear, BSpline, Cubic };
@@ -617,7 +619,7 @@ struct Object {
     std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg, Isosurface,
                  Lathe, Sor, Mesh, PolygonShape, Poly, Superellipsoid, Blob, HeightField,
                  BicubicPatch, SphereSweep>
-        shape;
+        shape;  ///< keep alternatives small (see the size check after Object): one per object
     /// Maps this object's own coordinates to its parent's (the world for top-level objects).
     Transform parentFromObject;
     /// Null: inherit from the enclosing CSG, or POV-Ray's default texture at the top.
@@ -641,6 +643,9 @@ struct Object {
     const Csg* AsCsg() const { return std::get_if<Csg>(&shape); }
     Csg* AsCsg() { return std::get_if<Csg>(&shape); }
 };
+// A scene holds one Object per primitive (the sphereflake: 600,000). The shape variant is as
+// large as its largest alternative, so a shape with bulky data keeps it on the heap.
+static_assert(sizeof(decltype(Object::shape)) <= 224, "a shape alternative grew: move its bulk to the heap");
 
 inline std::size_t ObjectList::size() const {
     return rest.empty() ? first.size() : kChunk * rest.size() + rest.back().size();
