@@ -123,8 +123,8 @@ const char* CsgKeyword(scene::CsgOp op) {
 
 bool UsesInternalFunctions(const scene::ObjectList& objects) {
     for (const scene::Object& o : objects) {
-        if (const auto* iso = std::get_if<scene::Isosurface>(&o.shape))
-            if (iso->functionText.find("f_") != std::string::npos) return true;
+        if (const auto* iso = std::get_if<scene::Boxed<scene::Isosurface>>(&o.shape))
+            if ((*iso)->functionText.find("f_") != std::string::npos) return true;
         if (const scene::Csg* c = o.AsCsg())
             if (UsesInternalFunctions(c->children)) return true;
     }
@@ -893,7 +893,8 @@ private:
                     AppendVector(out, p);
                 }
             }
-            void operator()(const scene::HeightField& h) {
+            void operator()(const scene::Boxed<scene::HeightField>& boxed) {
+                const scene::HeightField& h = *boxed;
                 if (h.function)
                     out += "height_field { function " + std::to_string(h.functionWidth) + ", " +
                            std::to_string(h.functionHeight) + " { " + h.functionText + " }";
@@ -913,7 +914,8 @@ private:
                 AppendNumber(out, s.n);
                 out += ">";
             }
-            void operator()(const scene::Isosurface& s) {
+            void operator()(const scene::Boxed<scene::Isosurface>& boxed) {
+                const scene::Isosurface& s = *boxed;
                 out += "isosurface { function { " + s.functionText + " } contained_by { ";
                 if (s.sphereContainer)
                     AppendShapeHead(out, "sphere", s.center, s.radius);

@@ -17,7 +17,8 @@ namespace snell::interp {
 namespace {
 
 scene::Isosurface* Iso(BlockState& st) {
-    return std::get_if<scene::Isosurface>(&ObjectOf(st).shape);
+    auto* boxed = std::get_if<scene::Boxed<scene::Isosurface>>(&ObjectOf(st).shape);
+    return boxed ? &**boxed : nullptr;
 }
 
 scene::Isosurface& RequireIso(Interp& in, BlockState& st, const Token& kw) {
@@ -34,7 +35,7 @@ bool IsContainedBy(const Token& t) {
 
 /// isosurface values: the function block and contained_by { box | sphere }.
 bool TakeIsoValue(Interp& in, Stream&, scene::Object& o, Token& t) {
-    auto& iso = std::get<scene::Isosurface>(o.shape);
+    auto& iso = *std::get<scene::Boxed<scene::Isosurface>>(o.shape);
     if (t.value.Is(ValueKind::Function)) {
         if (iso.function) in.Fail(t.range, "the isosurface already has a function");
         iso.function = t.value.Payload<fn::Program>().shared_from_this();
@@ -62,7 +63,7 @@ bool TakeIsoValue(Interp& in, Stream&, scene::Object& o, Token& t) {
 }
 
 void CheckIso(Interp& in, scene::Object& o, const grammar::Expr& block) {
-    auto& iso = std::get<scene::Isosurface>(o.shape);
+    auto& iso = *std::get<scene::Boxed<scene::Isosurface>>(o.shape);
     if (!iso.function)
         in.Fail(block.nameRange.IsValid() ? block.nameRange : block.range,
                 "isosurface needs a function { ... }");

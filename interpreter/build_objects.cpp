@@ -285,8 +285,8 @@ void Open(Interp& in, Stream&, BlockState& st, const Token& kw) {
         k->open = true;
     else if (auto* p = std::get_if<scene::Prism>(&shape))
         p->open = true;
-    else if (auto* iso = std::get_if<scene::Isosurface>(&shape))
-        iso->open = true;
+    else if (auto* iso = std::get_if<scene::Boxed<scene::Isosurface>>(&shape))
+        (*iso)->open = true;
     else if (auto* r = std::get_if<scene::Sor>(&shape))
         r->open = true;
     else

@@ -35,7 +35,7 @@ bool IsType(std::string_view word) {
                std::end(kOtherTypes);
 }
 
-scene::HeightField& Field(scene::Object& o) { return std::get<scene::HeightField>(o.shape); }
+scene::HeightField& Field(scene::Object& o) { return *std::get<scene::Boxed<scene::HeightField>>(o.shape); }
 
 /// `function W, H { f }` straight from the engine: the stream would read `function` followed
 /// by a number as an expression.
@@ -96,7 +96,8 @@ void HeightFieldArgs(Interp& in, Stream& s, scene::Object& o) {
 }
 
 scene::HeightField& RequireField(Interp& in, BlockState& st, const Token& kw) {
-    auto* hf = std::get_if<scene::HeightField>(&ObjectOf(st).shape);
+    auto* boxed = std::get_if<scene::Boxed<scene::HeightField>>(&ObjectOf(st).shape);
+    scene::HeightField* hf = boxed ? &**boxed : nullptr;
     if (!hf)
         in.Fail(kw.range, fmt::format("'{}' applies to height_field, not {}", kw.name, st.Name()));
     return *hf;

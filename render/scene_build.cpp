@@ -408,7 +408,7 @@ Shape* Builder::MakeShape(const Object& o, const Transform& worldFromObject) {
             return sh;
         }
         case scene::ShapeKind::Isosurface: {
-            const auto& s = std::get<scene::Isosurface>(o.shape);
+            const auto& s = *std::get<scene::Boxed<scene::Isosurface>>(o.shape);
             if (!s.function) return degenerate("isosurface");
             Shape* sh = &out.isosurfaces.emplace_back(s, in.globals.isosurfaceMethod);
             sh->worldFromObject = affine();
@@ -485,7 +485,7 @@ Shape* Builder::MakeShape(const Object& o, const Transform& worldFromObject) {
             return sh;
         }
         case scene::ShapeKind::HeightField: {
-            const auto& h = std::get<scene::HeightField>(o.shape);
+            const auto& h = *std::get<scene::Boxed<scene::HeightField>>(o.shape);
             HeightGrid grid;
             std::string error;
             if (!LoadHeightGrid(h, &grid, &error)) {

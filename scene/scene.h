@@ -614,11 +614,34 @@ enum class ShapeKind {
     SphereSweep
 };
 
+/// A shape alternative kept on the heap, with value semantics (a copy is a deep copy): the shape
+/// variant is as large as its largest alternative, and every object pays for it.
+template <class T>
+class Boxed {
+  public:
+    Boxed() : p(std::make_unique<T>()) {}
+    Boxed(T value) : p(std::make_unique<T>(std::move(value))) {}  // NOLINT: implicit on purpose
+    Boxed(const Boxed& o) : p(std::make_unique<T>(*o.p)) {}
+    Boxed(Boxed&&) noexcept = default;
+    Boxed& operator=(const Boxed& o) {
+        if (this != &o) p = std::make_unique<T>(*o.p);
+        return *this;
+    }
+    Boxed& operator=(Boxed&&) noexcept = default;
+    T& operator*() { return *p; }
+    const T& operator*() const { return *p; }
+    T* operator->() { return p.get(); }
+    const T* operator->() const { return p.get(); }
+
+  private:
+    std::unique_ptr<T> p;
+};
+
 /// One node of the object tree: a primitive or a CSG of children.
 struct Object {
-    std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg, Isosurface,
-                 Lathe, Sor, Mesh, PolygonShape, Poly, Superellipsoid, Blob, HeightField,
-                 BicubicPatch, SphereSweep>
+    std::variant<Sphere, Plane, Box, Cylinder, Cone, Disc, Torus, Text, Prism, Csg,
+                 Boxed<Isosurface>, Lathe, Sor, Mesh, PolygonShape, Poly, Superellipsoid, Blob,
+                 Boxed<HeightField>, BicubicPatch, SphereSweep>
         shape;  ///< keep alternatives small (see the size check after Object): one per object
     /// Maps this object's own coordinates to its parent's (the world for top-level objects).
     Transform parentFromObject;
@@ -645,7 +668,7 @@ struct Object {
 };
 // A scene holds one Object per primitive (the sphereflake: 600,000). The shape variant is as
 // large as its largest alternative, so a shape with bulky data keeps it on the heap.
-static_assert(sizeof(decltype(Object::shape)) <= 224, "a shape alternative grew: move its bulk to the heap");
+static_assert(sizeof(decltype(Object::shape)) <= 80, "a shape alternative grew: move its bulk to the heap");
 
 inline std::size_t ObjectList::size() const {
     return rest.empty() ? first.size() : kChunk * rest.size() + rest.back().size();

@@ -218,7 +218,8 @@ class TextPrinter {
                     std::to_string(x.vSteps);
                 for (const glm::dvec3& p : x.points) s += " " + Vec(p);
             }
-            void operator()(const HeightField& x) {
+            void operator()(const Boxed<HeightField>& boxed) {
+                const HeightField& x = *boxed;
                 s = "height_field " +
                     (x.function ? "function " + std::to_string(x.functionWidth) + " " +
                                       std::to_string(x.functionHeight) + " { " +
@@ -226,7 +227,8 @@ class TextPrinter {
                                 : x.format + " \"" + FileName(x.path) + "\"") +
                     (x.smooth ? " smooth" : "") + " water_level " + Num(x.waterLevel);
             }
-            void operator()(const Isosurface& x) {
+            void operator()(const Boxed<Isosurface>& boxed) {
+                const Isosurface& x = *boxed;
                 s = "isosurface function { " + x.functionText + " } contained_by " +
                     (x.sphereContainer ? "sphere " + Vec(x.center) + " " + Num(x.radius)
                                        : "box " + Vec(x.corner1) + " " + Vec(x.corner2)) +
@@ -511,14 +513,16 @@ class JsonWriter {
                 for (std::size_t i = 0; i < x.points.size(); ++i) s += (i ? "," : "") + V(x.points[i]);
                 s += "]";
             }
-            void operator()(const HeightField& x) {
+            void operator()(const Boxed<HeightField>& boxed) {
+                const HeightField& x = *boxed;
                 s += "\"kind\":\"height_field\",\"format\":" + Quote(x.format) +
                      ",\"path\":" + Quote(x.path) + ",\"function\":" + Quote(x.functionText) +
                      ",\"functionWidth\":" + std::to_string(x.functionWidth) +
                      ",\"functionHeight\":" + std::to_string(x.functionHeight) +
                      ",\"smooth\":" + B(x.smooth) + ",\"waterLevel\":" + N(x.waterLevel);
             }
-            void operator()(const Isosurface& x) {
+            void operator()(const Boxed<Isosurface>& boxed) {
+                const Isosurface& x = *boxed;
                 s += "\"kind\":\"isosurface\",\"function\":" + Quote(x.functionText) +
                      ",\"container\":" + Quote(x.sphereContainer ? "sphere" : "box") +
                      ",\"threshold\":" + N(x.threshold) + ",\"accuracy\":" + N(x.accuracy) +
