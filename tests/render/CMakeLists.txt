@@ -24,6 +24,15 @@ target_link_libraries(render_tests PRIVATE snell_render snell_options OpenImageI
     GTest::gtest_main)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
+# The exact oracle for the triangle test (CGAL's exact kernel: one heavy translation unit,
+# so an executable of its own that the rest of render_tests does not wait for).
+find_package(CGAL REQUIRED)
+add_executable(render_oracle_tests core_mesh_oracle_test.cpp)
+target_include_directories(render_oracle_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(render_oracle_tests PRIVATE snell_render snell_options CGAL::CGAL
+    GTest::gtest_main)
+gtest_discover_tests(render_oracle_tests DISCOVERY_TIMEOUT 60)
+
 # Texture-filtering tests (issue 4), a separate executable owned by that module; included once
 # every source it lists exists (the module is written concurrently).
 set(_texture_tests ${CMAKE_CURRENT_SOURCE_DIR}/texture_tests.cmake)
