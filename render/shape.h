@@ -39,6 +39,15 @@ struct Span {
 /// Sorted, disjoint spans along the whole line of a ray (t from -inf to +inf).
 using SpanList = InlineVector<Span, 6>;
 
+/// Appends [in, o] to spans found in order along the ray, joining it to the last one when they
+/// touch (a root shared by two inside pieces is no boundary).
+inline void AppendSpan(SpanList* out, const Boundary& in, const Boundary& o) {
+    if (!out->empty() && out->back().out.t == in.t)
+        out->back().out = o;
+    else
+        out->push_back(Span{in, o});
+}
+
 /// Anything the aggregate or a CSG node can hold: a leaf shape or a CSG node. All queries
 /// take world-space rays; t is the world ray's parameter everywhere, so children of a CSG
 /// node with different transforms produce comparable spans.

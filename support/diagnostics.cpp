@@ -23,18 +23,14 @@ void Diagnostics::Warning(SourceRange range, std::string message) {
 
 namespace {
 
-bool SameRange(const SourceRange& a, const SourceRange& b) {
-    return a.file == b.file && a.begin == b.begin && a.end == b.end;
-}
-
 bool SameDiagnostic(const Diagnostic& a, const Diagnostic& b) {
-    if (a.severity != b.severity || !SameRange(a.range, b.range) || a.message != b.message ||
+    if (a.severity != b.severity || a.range != b.range || a.message != b.message ||
         a.notes.size() != b.notes.size())
         return false;
     // Notes by place only: a "did you mean" may change as names get declared; a macro call
     // stack shows in its places.
     for (std::size_t i = 0; i < a.notes.size(); ++i)
-        if (!SameRange(a.notes[i].range, b.notes[i].range)) return false;
+        if (a.notes[i].range != b.notes[i].range) return false;
     return true;
 }
 

@@ -142,10 +142,7 @@ void HeightField::ObjectSpans(const Ray& r, SpanList* out) const {
         if (!ObjectInside(r(probe))) continue;
         Boundary in{a, this, part[k], false, surface(k)};
         Boundary o{b, this, part[k + 1], false, surface(k + 1)};
-        if (!out->empty() && out->back().out.t == in.t)
-            out->back().out = o;
-        else
-            out->push_back(Span{in, o});
+        AppendSpan(out, in, o);
     }
 }
 

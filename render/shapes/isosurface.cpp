@@ -197,10 +197,7 @@ void Isosurface::ObjectSpans(const Ray& r, SpanList* out) const {
         bool capA = i == 0, capB = i + 2 == n;
         Boundary in{a, this, capA ? kContainer : kSurface, false, !(capA && open)};
         Boundary o{b, this, capB ? kContainer : kSurface, false, !(capB && open)};
-        if (!out->empty() && out->back().out.t == in.t)
-            out->back().out = o;
-        else
-            out->push_back(Span{in, o});
+        AppendSpan(out, in, o);
     }
 }
 

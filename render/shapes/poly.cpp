@@ -162,10 +162,7 @@ void Poly::ObjectSpans(const Ray& r, SpanList* out) const {
                                                         : 0.0;
         if (!ObjectInside(r(m))) continue;
         Boundary in{a, this, 0, false, std::isfinite(a)}, o{b, this, 0, false, std::isfinite(b)};
-        if (!out->empty() && out->back().out.t == in.t)
-            out->back().out = o;
-        else
-            out->push_back(Span{in, o});
+        AppendSpan(out, in, o);
     }
 }
 

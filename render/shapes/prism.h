@@ -110,10 +110,7 @@ void SpansFromCrossings(const Ray& r, const double* t, const std::uint32_t* part
         if (!inside(r(0.5 * (t[i] + t[i + 1])))) continue;
         Boundary in{t[i], shape, part[i], false, surface(part[i])};
         Boundary o{t[i + 1], shape, part[i + 1], false, surface(part[i + 1])};
-        if (!out->empty() && out->back().out.t == in.t)
-            out->back().out = o;
-        else
-            out->push_back(Span{in, o});
+        AppendSpan(out, in, o);
     }
 }
 

@@ -190,10 +190,7 @@ void Torus::ObjectSpans(const Ray& r, SpanList* out) const {
     for (int i = 0; i + 1 < n; ++i) {
         if (!ObjectInside(r(0.5 * (roots[i] + roots[i + 1])))) continue;
         Boundary in{roots[i], this, 0, false, true}, o{roots[i + 1], this, 0, false, true};
-        if (!out->empty() && out->back().out.t == in.t)
-            out->back().out = o;
-        else
-            out->push_back(Span{in, o});
+        AppendSpan(out, in, o);
     }
 }
 
